@@ -1,0 +1,1 @@
+"""OmniXtreme reproduction library: G1 model, motions, simulation, policies, evaluation."""

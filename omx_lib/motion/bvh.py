@@ -1,0 +1,299 @@
+"""BVH reading, forward kinematics and writing; known human skeletons (LAFAN1, CMU) and their keypoints."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from omx_lib.errors import InputError
+
+
+@dataclass
+class BvhSkeleton:
+    names: list[str]
+    parents: list[int]  # -1 for the root; parents precede children
+    offsets: np.ndarray  # (J, 3) in file units
+    channels: list[list[str]]  # per joint, e.g. ["Xposition", ..., "Zrotation", "Yrotation", "Xrotation"]
+
+    @property
+    def num_channels(self) -> int:
+        return sum(len(c) for c in self.channels)
+
+
+@dataclass
+class BvhClip:
+    skeleton: BvhSkeleton
+    frames: np.ndarray  # (T, C) channel values in file units and degrees
+    frame_time_s: float
+
+
+@dataclass(frozen=True)
+class HumanSkeletonKind:
+    """A known mocap skeleton: how to recognise it, its units, and where its keypoints are."""
+
+    name: str
+    unit_m: float  # metres per file unit
+    keypoints: dict[str, str]  # canonical keypoint -> joint name in the file
+
+
+_LIMBS = {
+    "pelvis": "Hips", "neck": "Neck", "head": "Head",
+    "left_hip": "LeftUpLeg", "left_knee": "LeftLeg", "left_ankle": "LeftFoot",
+    "right_hip": "RightUpLeg", "right_knee": "RightLeg", "right_ankle": "RightFoot",
+    "left_shoulder": "LeftArm", "left_elbow": "LeftForeArm", "left_wrist": "LeftHand",
+    "right_shoulder": "RightArm", "right_elbow": "RightForeArm", "right_wrist": "RightHand",
+}  # fmt: skip
+
+# Both are Y-up. LAFAN1 is in cm; the CMU (cgspeed) conversion uses ~0.0564 m per unit.
+SKELETONS: tuple[HumanSkeletonKind, ...] = (
+    HumanSkeletonKind("lafan1", 0.01, {**_LIMBS, "chest": "Spine2", "left_toe": "LeftToe", "right_toe": "RightToe"}),
+    HumanSkeletonKind("cmu", 0.056444, {**_LIMBS, "chest": "Spine1", "left_toe": "LeftToeBase", "right_toe": "RightToeBase"}),
+)
+KEYPOINTS: tuple[str, ...] = tuple(SKELETONS[0].keypoints)
+
+# Y-up (x, y, z) -> Z-up (x, -z, y), as GMR's LAFAN1 loader does.
+Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+
+
+def _tokens(path: Path) -> list[str]:
+    try:
+        return path.read_text(errors="strict").split()
+    except UnicodeDecodeError as e:
+        raise InputError(path, f"not a text BVH file ({e.reason} at byte {e.start})") from None
+
+
+def read_bvh(path: str | Path) -> BvhClip:
+    """Parse a BVH file; every structural problem becomes an InputError naming the file."""
+    path = Path(path)
+    tok = _tokens(path)
+    pos = 0
+
+    def take() -> str:
+        nonlocal pos
+        if pos >= len(tok):
+            raise InputError(path, "truncated BVH: the file ends inside the HIERARCHY section")
+        pos += 1
+        return tok[pos - 1]
+
+    def number(what: str) -> float:
+        t = take()
+        try:
+            return float(t)
+        except ValueError:
+            raise InputError(path, f"malformed BVH: expected a number for {what}, got {t!r}") from None
+
+    if take() != "HIERARCHY":
+        raise InputError(path, "malformed BVH: does not start with HIERARCHY")
+    names: list[str] = []
+    parents: list[int] = []
+    offsets: list[list[float]] = []
+    channels: list[list[str]] = []
+    stack: list[int] = []
+    end_site = 0
+    kw = take()
+    if kw != "ROOT":
+        raise InputError(path, f"malformed BVH: expected ROOT, got {kw!r}")
+    while True:
+        if kw in ("ROOT", "JOINT"):
+            name = take()
+            if take() != "{":
+                raise InputError(path, f"malformed BVH: expected '{{' after joint {name}")
+            if take() != "OFFSET":
+                raise InputError(path, f"malformed BVH: joint {name} has no OFFSET")
+            off = [number(f"{name} OFFSET") for _ in range(3)]
+            if take() != "CHANNELS":
+                raise InputError(path, f"malformed BVH: joint {name} has no CHANNELS")
+            n = int(number(f"{name} channel count"))
+            ch = [take() for _ in range(n)]
+            for c in ch:
+                if c not in ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation"):
+                    raise InputError(path, f"malformed BVH: unknown channel {c!r} on joint {name}")
+            names.append(name)
+            parents.append(stack[-1] if stack else -1)
+            offsets.append(off)
+            channels.append(ch)
+            stack.append(len(names) - 1)
+        elif kw == "End":
+            take()  # "Site"
+            if take() != "{" or take() != "OFFSET":
+                raise InputError(path, "malformed BVH: bad End Site block")
+            for _ in range(3):
+                number("End Site OFFSET")
+            if take() != "}":
+                raise InputError(path, "malformed BVH: End Site block not closed")
+            end_site += 1
+        elif kw == "}":
+            if not stack:
+                raise InputError(path, "malformed BVH: unbalanced '}'")
+            stack.pop()
+        elif kw == "MOTION":
+            break
+        else:
+            raise InputError(path, f"malformed BVH: unexpected token {kw!r} in HIERARCHY")
+        kw = take()
+        if not stack and kw != "MOTION":
+            raise InputError(path, f"malformed BVH: expected MOTION after the hierarchy, got {kw!r}")
+    if stack:
+        raise InputError(path, "malformed BVH: hierarchy not closed before MOTION")
+    if take() != "Frames:":
+        raise InputError(path, "malformed BVH: expected 'Frames:' after MOTION")
+    num_frames = int(number("Frames"))
+    if take() != "Frame" or take() != "Time:":
+        raise InputError(path, "malformed BVH: expected 'Frame Time:'")
+    frame_time = number("Frame Time")
+    if not frame_time > 0:
+        raise InputError(path, f"malformed BVH: Frame Time must be positive, got {frame_time}")
+    skeleton = BvhSkeleton(names, parents, np.array(offsets, dtype=np.float64), channels)
+    n_ch = skeleton.num_channels
+    body = tok[pos:]
+    if len(body) < num_frames * n_ch:
+        got = len(body) // n_ch if n_ch else 0
+        raise InputError(path, f"truncated BVH: header declares {num_frames} frames of {n_ch} channels, file holds {got}")
+    if len(body) > num_frames * n_ch:
+        raise InputError(path, f"malformed BVH: {len(body) - num_frames * n_ch} values beyond the declared {num_frames} frames")
+    try:
+        frames = np.array(body, dtype=np.float64).reshape(num_frames, n_ch)
+    except ValueError:
+        bad = next(t for t in body if not _is_float(t))
+        raise InputError(path, f"malformed BVH: non-numeric value {bad!r} in MOTION") from None
+    if not np.all(np.isfinite(frames)):
+        row = int(np.argwhere(~np.isfinite(frames))[0, 0])
+        raise InputError(path, f"malformed BVH: NaN or inf in frame {row}")
+    if num_frames < 2:
+        raise InputError(path, f"BVH holds {num_frames} frame(s); a motion needs at least 2")
+    return BvhClip(skeleton, frames, frame_time)
+
+
+def _is_float(t: str) -> bool:
+    try:
+        float(t)
+        return True
+    except ValueError:
+        return False
+
+
+def _axis_rotation(axis: str, angle_rad: np.ndarray) -> np.ndarray:
+    c, s = np.cos(angle_rad), np.sin(angle_rad)
+    z, o = np.zeros_like(c), np.ones_like(c)
+    if axis == "X":
+        rows = [[o, z, z], [z, c, -s], [z, s, c]]
+    elif axis == "Y":
+        rows = [[c, z, s], [z, o, z], [-s, z, c]]
+    else:
+        rows = [[c, -s, z], [s, c, z], [z, z, o]]
+    return np.stack([np.stack(r, axis=-1) for r in rows], axis=-2)
+
+
+def forward_kinematics(clip: BvhClip) -> tuple[np.ndarray, np.ndarray]:
+    """Global joint positions (T,J,3, file units) and rotations (T,J,3,3), in the file's axes."""
+    sk = clip.skeleton
+    t = clip.frames.shape[0]
+    n = len(sk.names)
+    pos = np.zeros((t, n, 3))
+    rot = np.zeros((t, n, 3, 3))
+    col = 0
+    for j in range(n):
+        local_r = np.broadcast_to(np.eye(3), (t, 3, 3)).copy()
+        local_p = np.broadcast_to(sk.offsets[j], (t, 3)).copy()
+        translated = False
+        for c in sk.channels[j]:
+            v = clip.frames[:, col]
+            col += 1
+            if c.endswith("rotation"):
+                local_r = local_r @ _axis_rotation(c[0], np.deg2rad(v))
+            else:
+                if not translated:
+                    local_p[:] = 0.0 if j > 0 else local_p
+                    translated = True
+                local_p[:, "XYZ".index(c[0])] = v
+        p = sk.parents[j]
+        if p < 0:
+            pos[:, j] = local_p
+            rot[:, j] = local_r
+        else:
+            pos[:, j] = pos[:, p] + np.einsum("tij,tj->ti", rot[:, p], local_p)
+            rot[:, j] = rot[:, p] @ local_r
+    return pos, rot
+
+
+def detect_skeleton(path: str | Path, skeleton: BvhSkeleton) -> HumanSkeletonKind:
+    names = set(skeleton.names)
+    for kind in SKELETONS:
+        if set(kind.keypoints.values()) <= names:
+            return kind
+    raise InputError(
+        path,
+        f"unknown BVH skeleton: its joints match neither LAFAN1 nor CMU (first joints: {', '.join(skeleton.names[:6])})",
+    )
+
+
+@dataclass
+class HumanMotion:
+    """Keypoint trajectories of a human in Z-up metres."""
+
+    fps: float
+    keypoint_pos_w: np.ndarray  # (T, K, 3) in KEYPOINTS order
+    skeleton: str
+    source: str
+
+    def keypoint(self, name: str) -> np.ndarray:
+        return self.keypoint_pos_w[:, KEYPOINTS.index(name)]
+
+
+def _drop_leading_pose_jumps(keypoints: np.ndarray) -> np.ndarray:
+    """Drop leading frames that jump to the rest of the clip (cgspeed CMU files start with a T-pose)."""
+    step = np.linalg.norm(np.diff(keypoints, axis=0), axis=-1).max(axis=-1)
+    typical = float(np.median(step))
+    start = 0
+    while start < len(step) - 1 and step[start] > max(0.05, 10.0 * typical):
+        start += 1
+    return keypoints[start:]
+
+
+def _frame_rate(frame_time_s: float) -> float:
+    """Frames/s, snapped to an integer when the file's rounded frame time (e.g. 0.033333) implies one."""
+    fps = 1.0 / frame_time_s
+    return float(round(fps)) if abs(fps - round(fps)) < 1e-3 * fps else fps
+
+
+def load_human_bvh(path: str | Path) -> HumanMotion:
+    clip = read_bvh(path)
+    kind = detect_skeleton(path, clip.skeleton)
+    pos, _ = forward_kinematics(clip)
+    idx = [clip.skeleton.names.index(kind.keypoints[k]) for k in KEYPOINTS]
+    keypoints = _drop_leading_pose_jumps(pos[:, idx] * kind.unit_m @ Y_UP_TO_Z_UP.T)
+    return HumanMotion(_frame_rate(clip.frame_time_s), keypoints, kind.name, str(path))
+
+
+def write_bvh(path: str | Path, clip: BvhClip) -> None:
+    """Write a clip as BVH text (parents must precede children, as read_bvh returns them)."""
+    sk = clip.skeleton
+    children: dict[int, list[int]] = {j: [] for j in range(len(sk.names))}
+    for j, p in enumerate(sk.parents):
+        if p >= 0:
+            children[p].append(j)
+    lines = ["HIERARCHY"]
+
+    def emit(j: int, depth: int) -> None:
+        ind = "\t" * depth
+        lines.append(f"{ind}{'ROOT' if sk.parents[j] < 0 else 'JOINT'} {sk.names[j]}")
+        lines.append(f"{ind}{{")
+        lines.append(f"{ind}\tOFFSET {' '.join(f'{v:.6f}' for v in sk.offsets[j])}")
+        lines.append(f"{ind}\tCHANNELS {len(sk.channels[j])} {' '.join(sk.channels[j])}")
+        for c in children[j]:
+            emit(c, depth + 1)
+        if not children[j]:
+            lines.append(f"{ind}\tEnd Site")
+            lines.append(f"{ind}\t{{")
+            lines.append(f"{ind}\t\tOFFSET 0.000000 0.000000 0.000000")
+            lines.append(f"{ind}\t}}")
+        lines.append(f"{ind}}}")
+
+    emit(0, 0)
+    lines += ["MOTION", f"Frames: {clip.frames.shape[0]}", f"Frame Time: {clip.frame_time_s:.8f}"]
+    lines += [" ".join(f"{v:.5f}" for v in row) for row in clip.frames]
+    from omx_lib.io import write_text
+
+    write_text(path, "\n".join(lines) + "\n")

@@ -1,0 +1,383 @@
+"""Human keypoints -> G1 by mink differential IK (GMR style), then ground offset and quality checks.
+
+Differences from GMR, chosen so one code path serves every known skeleton:
+- orientation targets are built from keypoint geometry (hip line, shoulder line, shank, foot)
+  rather than from per-skeleton rotation offsets of the BVH joint frames;
+- per-body scales are measured bone by bone (G1 over human length) and the keypoints are rebuilt
+  along the limbs from hips and shoulders placed where the G1 has them, instead of GMR's fixed
+  root-relative table for a 1.8 m human, so subjects of any height and proportions map alike;
+- foot skate is removed on the human side: while a foot is in contact its ankle and toe targets
+  are pinned to their contact-phase median before IK.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+
+import mink
+import mujoco
+import numpy as np
+from tqdm import tqdm
+
+from omx_lib.motion import quat
+from omx_lib.motion.bvh import KEYPOINTS, HumanMotion
+from omx_lib.motion.canonical import CANONICAL_FPS, Motion, motion_from_root_and_joints, output_times, resample
+from omx_lib.robot import g1
+from omx_lib.robot.model import kinematic_model
+
+# Thigh + shank length over standing height (Drillis & Contini segment table: 0.245 + 0.246). Head
+# joints sit at different heights on the skull in LAFAN1 and CMU, so the legs are the reliable ruler.
+_LEG_FRACTION_OF_HEIGHT = 0.491
+
+
+@dataclass(frozen=True)
+class IkTarget:
+    robot_body: str
+    keypoint: str | None  # position target, or None for orientation only
+    frame: str | None  # orientation target built by `_target_frames`, or None
+    position_cost: float
+    orientation_cost: float
+
+
+IK_TARGETS: tuple[IkTarget, ...] = (
+    IkTarget("pelvis", "pelvis", "pelvis", 100.0, 10.0),
+    IkTarget("torso_link", None, "torso", 0.0, 10.0),
+    IkTarget("left_knee_link", "left_knee", None, 10.0, 0.0),
+    IkTarget("right_knee_link", "right_knee", None, 10.0, 0.0),
+    IkTarget("left_ankle_roll_link", "left_ankle", "left_foot", 50.0, 10.0),
+    IkTarget("right_ankle_roll_link", "right_ankle", "right_foot", 50.0, 10.0),
+    IkTarget("left_elbow_link", "left_elbow", None, 10.0, 0.0),
+    IkTarget("right_elbow_link", "right_elbow", None, 10.0, 0.0),
+    IkTarget("left_wrist_yaw_link", "left_wrist", None, 10.0, 0.0),
+    IkTarget("right_wrist_yaw_link", "right_wrist", None, 10.0, 0.0),
+)
+
+
+@dataclass(frozen=True)
+class RetargetConfig:
+    fps: float = CANONICAL_FPS
+    first_frame_iterations: int = 60
+    iterations_per_frame: int = 4
+    convergence_tol: float = 1e-3  # stop iterating a frame once the task error improves less than this
+    solver: str = "daqp"
+    damping: float = 1e-1
+    contact_height_m: float = 0.03  # tolerance band above the ground for a contact
+    contact_speed_m_s: float = 0.4
+    max_penetration_m: float = 0.01
+    progress: bool = True
+
+
+@dataclass
+class RetargetQuality:
+    keypoint_error_mean_mm: float | None
+    keypoint_error_max_mm: float | None
+    max_penetration_m: float
+    foot_skate_mean_m_s: float
+    foot_contact_ratio: float
+    joint_limit_violations: int
+    joint_limit_violation_max_rad: float
+    human_height_m: float | None = None
+    scales: dict[str, float] = field(default_factory=dict)
+
+    def as_dict(self) -> dict:
+        return {k: (round(v, 6) if isinstance(v, float) else v) for k, v in self.__dict__.items()}
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-9)
+
+
+def _frame_from_axes(x_hint: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Rotation (T,3,3) with y along `y` and x as close to `x_hint` as orthogonality allows."""
+    y = _unit(y)
+    x = _unit(x_hint - np.sum(x_hint * y, axis=-1, keepdims=True) * y)
+    z = np.cross(x, y)
+    return np.stack([x, y, z], axis=-1)
+
+
+def _frame_from_up(z_hint: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Rotation (T,3,3) with y along `y` and z as close to `z_hint` as orthogonality allows."""
+    y = _unit(y)
+    z = _unit(z_hint - np.sum(z_hint * y, axis=-1, keepdims=True) * y)
+    x = np.cross(y, z)
+    return np.stack([x, y, z], axis=-1)
+
+
+def human_height_m(human: HumanMotion) -> float:
+    """Standing height (m) estimated from the mean thigh + shank length over both legs and all frames."""
+    legs = [
+        np.linalg.norm(human.keypoint(f"{s}_hip") - human.keypoint(f"{s}_knee"), axis=-1)
+        + np.linalg.norm(human.keypoint(f"{s}_knee") - human.keypoint(f"{s}_ankle"), axis=-1)
+        for s in ("left", "right")
+    ]
+    return float(np.mean(legs) / _LEG_FRACTION_OF_HEIGHT)
+
+
+# Keypoints placed on the G1 body they attach to: (frame of `_target_frames`, G1 parent, G1 body).
+# Hips and shoulders sit where the G1 has them in its pelvis and torso frames, since human and
+# robot hip and shoulder widths differ more than one scale can absorb.
+_ATTACHED: dict[str, tuple[str, str, str]] = {}
+# Limb bones: child keypoint -> (parent keypoint, G1 bodies whose distance is that bone's length).
+_BONES: dict[str, tuple[str, tuple[str, str]]] = {}
+for _side in ("left", "right"):
+    _ATTACHED |= {
+        f"{_side}_hip": ("pelvis", "pelvis", f"{_side}_hip_pitch_link"),
+        f"{_side}_shoulder": ("torso", "pelvis", f"{_side}_shoulder_pitch_link"),
+    }
+    _BONES |= {
+        f"{_side}_knee": (f"{_side}_hip", (f"{_side}_hip_pitch_link", f"{_side}_knee_link")),
+        f"{_side}_ankle": (f"{_side}_knee", (f"{_side}_knee_link", f"{_side}_ankle_roll_link")),
+        f"{_side}_elbow": (f"{_side}_shoulder", (f"{_side}_shoulder_pitch_link", f"{_side}_elbow_link")),
+        f"{_side}_wrist": (f"{_side}_elbow", (f"{_side}_elbow_link", f"{_side}_wrist_yaw_link")),
+    }
+# Keypoints that only orient a frame keep the human geometry, scaled like their parent's bone.
+_SHAPE_ONLY = {"left_toe": "left_ankle", "right_toe": "right_ankle", "chest": "pelvis", "neck": "chest", "head": "neck"}
+_SHAPE_SCALE_OF = {"left_toe": "left_ankle", "right_toe": "right_ankle", "chest": "root", "neck": "root", "head": "root"}
+_ROOT_HEIGHT_G1 = ("pelvis", "left_ankle_roll_link")
+
+
+def _g1_rest_points() -> dict[str, np.ndarray]:
+    model = kinematic_model()
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    return {model.body(i).name: data.xpos[i].copy() for i in range(1, model.nbody)}
+
+
+def _dist(points: dict[str, np.ndarray], a: str, b: str) -> float:
+    return float(np.mean(np.linalg.norm(points[a] - points[b], axis=-1)))
+
+
+def bone_scales(human: HumanMotion) -> dict[str, float]:
+    """Per-bone scale (G1 length over human length, mean over frames), keyed by the child keypoint.
+
+    'root' scales the pelvis trajectory: the G1's pelvis-to-ankle reach over the human's leg length.
+    """
+    kp = {n: human.keypoint(n) for n in KEYPOINTS}
+    g1p = _g1_rest_points()
+    scales = {child: _dist(g1p, *bodies) / _dist(kp, parent, child) for child, (parent, bodies) in _BONES.items()}
+    human_leg = _dist(kp, "left_hip", "left_knee") + _dist(kp, "left_knee", "left_ankle")
+    scales["root"] = _dist(g1p, *_ROOT_HEIGHT_G1) / human_leg
+    return scales
+
+
+def _scaled_keypoints(
+    human: HumanMotion, times_s: np.ndarray
+) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray], dict[str, float]]:
+    """Resample keypoints to `times_s` and rebuild them with G1 proportions; also the target frames."""
+    t_in = np.arange(human.keypoint_pos_w.shape[0]) / human.fps
+    raw = dict(zip(KEYPOINTS, np.moveaxis(resample(t_in, human.keypoint_pos_w, times_s), 1, 0), strict=True))
+    frames = _target_frames(raw)
+    scales = bone_scales(human)
+    g1p = _g1_rest_points()
+    out = {"pelvis": raw["pelvis"] * scales["root"]}
+    for k, (frame, parent_body, body) in _ATTACHED.items():
+        out[k] = out["pelvis"] + np.einsum("tij,j->ti", frames[frame], g1p[body] - g1p[parent_body])
+    for k, (parent, _) in _BONES.items():
+        out[k] = out[parent] + scales[k] * (raw[k] - raw[parent])
+    for k, parent in _SHAPE_ONLY.items():
+        out[k] = out[parent] + scales[_SHAPE_SCALE_OF[k]] * (raw[k] - raw[parent])
+    return out, frames, scales
+
+
+def _contact_mask(foot_z: np.ndarray, foot_xy: np.ndarray, ground_z: float, dt_s: float, cfg: RetargetConfig) -> np.ndarray:
+    speed = np.linalg.norm(np.gradient(foot_xy, dt_s, axis=0), axis=-1)
+    return (foot_z - ground_z < cfg.contact_height_m) & (speed < cfg.contact_speed_m_s)
+
+
+def _segments(mask: np.ndarray) -> list[tuple[int, int]]:
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True))
+
+
+def _pin_feet(kp: dict[str, np.ndarray], dt_s: float, cfg: RetargetConfig) -> None:
+    """Pin ankle and toe targets (position) while the human foot is in contact, in place."""
+    ground_z = min(float(v[:, 2].min()) for v in kp.values())
+    for side in ("left", "right"):
+        toe, ankle = kp[f"{side}_toe"], kp[f"{side}_ankle"]
+        in_contact = _contact_mask(toe[:, 2], toe[:, :2], ground_z, dt_s, cfg)
+        for a, b in _segments(in_contact):
+            if b - a < 3:
+                continue
+            for arr in (toe, ankle):
+                arr[a:b] = np.median(arr[a:b], axis=0)
+
+
+def _target_frames(kp: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """Orientation targets (T,3,3) from keypoint geometry: x forward, y left, z up, as the G1 bodies."""
+    up_spine = kp["chest"] - kp["pelvis"]
+    frames = {
+        "pelvis": _frame_from_up(up_spine, kp["left_hip"] - kp["right_hip"]),
+        "torso": _frame_from_up(kp["neck"] - kp["chest"] + up_spine, kp["left_shoulder"] - kp["right_shoulder"]),
+    }
+    for side in ("left", "right"):
+        lateral = kp["left_hip"] - kp["right_hip"]
+        foot_dir = kp[f"{side}_toe"] - kp[f"{side}_ankle"]
+        # The toe keypoint sits lower than the ankle: take the sole as the ankle->toe direction with
+        # its pitch removed relative to the shank's lateral axis.
+        shank = kp[f"{side}_knee"] - kp[f"{side}_ankle"]
+        y = _unit(np.cross(shank, foot_dir))
+        y = np.where(np.sum(y * lateral, axis=-1, keepdims=True) < 0, -y, y)
+        frames[f"{side}_foot"] = _frame_from_axes(foot_dir, y)
+        frames[f"{side}_foot"] = _level_sole(frames[f"{side}_foot"], foot_dir, shank)
+    return frames
+
+
+def _level_sole(rot: np.ndarray, foot_dir: np.ndarray, shank: np.ndarray) -> np.ndarray:
+    """Rotate the foot frame about its y axis so that its x axis is perpendicular to the shank in a
+    neutral ankle, i.e. pitch the ankle->toe direction up by its angle below the shank normal."""
+    x = rot[..., 0]
+    y = rot[..., 1]
+    shank_u = _unit(shank)
+    # Neutral sole direction: perpendicular to the shank, in the plane spanned by x and the shank.
+    neutral = _unit(x - np.sum(x * shank_u, axis=-1, keepdims=True) * shank_u)
+    # Keep the measured ankle pitch but about the neutral direction: average the two, which removes
+    # the fixed ~25 degree toe drop while keeping plantar/dorsiflexion.
+    x_new = _unit(neutral + (x - neutral) * 0.5)
+    z_new = np.cross(x_new, y)
+    return np.stack([x_new, y, z_new], axis=-1)
+
+
+def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetConfig, source: str) -> np.ndarray:
+    model = kinematic_model()
+    configuration = mink.Configuration(model)
+    tasks = [
+        mink.FrameTask(t.robot_body, "body", position_cost=t.position_cost, orientation_cost=t.orientation_cost, lm_damping=1.0)
+        for t in IK_TARGETS
+    ]
+    limits = [mink.ConfigurationLimit(model)]
+    n = next(iter(kp.values())).shape[0]
+    q0 = model.qpos0.copy()
+    q0[:3] = kp["pelvis"][0]
+    q0[3:7] = quat.from_matrix(frames["pelvis"][0])
+    q0[7:] = g1.DEFAULT_JOINT_POS
+    configuration.update(q0)
+    qpos = np.empty((n, model.nq))
+    dt = 1.0 / cfg.fps
+    identity = np.eye(3)
+    for t_idx in tqdm(range(n), desc=f"retarget {source}", disable=not cfg.progress, leave=False, mininterval=1.0):
+        for task, spec in zip(tasks, IK_TARGETS, strict=True):
+            pos = kp[spec.keypoint][t_idx] if spec.keypoint else np.zeros(3)
+            rot = frames[spec.frame][t_idx] if spec.frame else identity
+            task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
+        iterations = cfg.first_frame_iterations if t_idx == 0 else cfg.iterations_per_frame
+        prev_err = np.inf
+        for _ in range(iterations):
+            vel = mink.solve_ik(configuration, tasks, dt, cfg.solver, cfg.damping, limits=limits)
+            configuration.integrate_inplace(vel, dt)
+            err = sum(float(np.linalg.norm(task.compute_error(configuration))) for task in tasks)
+            if prev_err - err < cfg.convergence_tol:
+                break
+            prev_err = err
+        qpos[t_idx] = configuration.q
+    return qpos
+
+
+def _geom_lowest_z(model: mujoco.MjModel, data: mujoco.MjData, geom_ids: np.ndarray) -> np.ndarray:
+    """Lowest world z (m) of capsule/sphere geoms after mj_kinematics."""
+    half_len = np.where(model.geom_type[geom_ids] == mujoco.mjtGeom.mjGEOM_CAPSULE, model.geom_size[geom_ids, 1], 0.0)
+    axis_z = data.geom_xmat[geom_ids].reshape(-1, 3, 3)[:, 2, 2]
+    return data.geom_xpos[geom_ids, 2] - np.abs(axis_z) * half_len - model.geom_size[geom_ids, 0]
+
+
+def _collision_geoms() -> tuple[np.ndarray, np.ndarray]:
+    model = kinematic_model()
+    ids = np.flatnonzero(model.geom_group == 3)
+    foot_bodies = {model.body(b).id for b in g1.FOOT_BODIES}
+    is_foot = np.array([model.geom_bodyid[i] in foot_bodies for i in ids])
+    return ids, is_foot
+
+
+def lowest_points(qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per frame: lowest foot point z, lowest point z of any collision geom, per-foot lowest z (T,2)."""
+    model = kinematic_model()
+    data = mujoco.MjData(model)
+    ids, is_foot = _collision_geoms()
+    foot_body_of_geom = model.geom_bodyid[ids[is_foot]]
+    left = model.body(g1.FOOT_BODIES[0]).id
+    n = qpos.shape[0]
+    foot_z, all_z, per_foot = np.empty(n), np.empty(n), np.empty((n, 2))
+    for t in range(n):
+        data.qpos[:] = qpos[t]
+        mujoco.mj_kinematics(model, data)
+        z = _geom_lowest_z(model, data, ids)
+        fz = z[is_foot]
+        all_z[t] = z.min()
+        foot_z[t] = fz.min()
+        per_foot[t] = fz[foot_body_of_geom == left].min(), fz[foot_body_of_geom != left].min()
+    return foot_z, all_z, per_foot
+
+
+def ground_root(qpos: np.ndarray, cfg: RetargetConfig) -> np.ndarray:
+    """Shift the root so the lowest foot point over the motion touches z = 0, then lift frames in
+    which any other body part would sink deeper than the allowed penetration."""
+    qpos = qpos.copy()
+    foot_z, all_z, _ = lowest_points(qpos)
+    qpos[:, 2] -= foot_z.min()
+    all_z -= foot_z.min()
+    lift = np.maximum(0.0, -all_z - 0.5 * cfg.max_penetration_m)
+    if lift.any():
+        # Widen and smooth the lift so that it does not add a velocity spike.
+        widened = np.max(np.stack([np.roll(lift, s) for s in range(-3, 4)]), axis=0)
+        kernel = np.hanning(9)[1:-1]
+        smooth = np.convolve(widened, kernel / kernel.sum(), mode="same")
+        qpos[:, 2] += np.maximum(smooth, lift)
+    return qpos
+
+
+def quality(motion: Motion, cfg: RetargetConfig, keypoint_error_mm: np.ndarray | None = None) -> RetargetQuality:
+    """Quality record shared by all input kinds; keypoint error only for IK retargets."""
+    qpos = np.concatenate([motion.body_pos_w[:, 0], motion.body_quat_w[:, 0], motion.joint_pos], axis=1).astype(np.float64)
+    _, all_z, per_foot = lowest_points(qpos)
+    model = kinematic_model()
+    lo, hi = model.jnt_range[1:, 0], model.jnt_range[1:, 1]
+    over = np.maximum(motion.joint_pos - hi, lo - motion.joint_pos)
+    violated = over > 1e-3
+    feet = [motion.body_index(b) for b in g1.FOOT_BODIES]
+    skate, contact_frames = [], 0
+    for k, b in enumerate(feet):
+        xy = motion.body_pos_w[:, b, :2].astype(np.float64)
+        speed = np.linalg.norm(np.gradient(xy, motion.dt_s, axis=0), axis=-1)
+        in_contact = per_foot[:, k] < cfg.contact_height_m
+        skate.append(speed[in_contact])
+        contact_frames += int(in_contact.sum())
+    skate_all = np.concatenate(skate)
+    return RetargetQuality(
+        keypoint_error_mean_mm=None if keypoint_error_mm is None else float(keypoint_error_mm.mean()),
+        keypoint_error_max_mm=None if keypoint_error_mm is None else float(keypoint_error_mm.max()),
+        max_penetration_m=float(max(0.0, -all_z.min())),
+        foot_skate_mean_m_s=float(skate_all.mean()) if skate_all.size else 0.0,
+        foot_contact_ratio=contact_frames / (2 * motion.num_frames),
+        joint_limit_violations=int(violated.sum()),
+        joint_limit_violation_max_rad=float(max(0.0, over.max())),
+    )
+
+
+def _keypoint_error_mm(motion: Motion, kp: dict[str, np.ndarray], root_shift: np.ndarray) -> np.ndarray:
+    """Per-frame mean distance (mm) between position-tasked robot bodies and their targets, after
+    moving the targets with the same root shift the grounding applied to the robot."""
+    errs = []
+    for t in IK_TARGETS:
+        if t.keypoint is None:
+            continue
+        target = kp[t.keypoint].copy()
+        target[:, 2] += root_shift
+        errs.append(np.linalg.norm(motion.body_pos_w[:, motion.body_index(t.robot_body)] - target, axis=-1))
+    return 1000.0 * np.mean(errs, axis=0)
+
+
+def retarget_human(human: HumanMotion, cfg: RetargetConfig | None = None) -> tuple[Motion, RetargetQuality]:
+    """Retarget a human keypoint motion to the G1; returns the canonical motion and its quality."""
+    cfg = cfg or RetargetConfig()
+    _, times = output_times(human.keypoint_pos_w.shape[0], human.fps, cfg.fps)
+    kp, frames, scales = _scaled_keypoints(human, times)
+    _pin_feet(kp, 1.0 / cfg.fps, cfg)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        qpos = _ik(kp, frames, cfg, human.source)
+    grounded = ground_root(qpos, cfg)
+    motion = motion_from_root_and_joints(grounded[:, :3], grounded[:, 3:7], grounded[:, 7:], cfg.fps, human.source, cfg.fps)
+    q = quality(motion, cfg, _keypoint_error_mm(motion, kp, grounded[:, 2] - qpos[:, 2]))
+    q.human_height_m = human_height_m(human)
+    q.scales = scales
+    return motion, q

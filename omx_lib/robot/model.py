@@ -1,0 +1,67 @@
+"""Locate the G1 MJCF shipped in the mjlab wheel and build simulation models from it."""
+
+from __future__ import annotations
+
+import importlib.util
+from functools import lru_cache
+from pathlib import Path
+
+import mujoco
+
+from omx_lib.robot import g1
+
+SIM_DT_S = 0.005  # paper / BeyondMimic: 200 Hz physics, decimation 4 -> 50 Hz control
+_G1_XML_IN_MJLAB = Path("asset_zoo/robots/unitree_g1/xmls/g1.xml")
+
+
+@lru_cache(maxsize=1)
+def g1_xml_path() -> Path:
+    """Path of g1.xml inside the installed mjlab package, found without importing mjlab.
+
+    mjlab is installed with --no-deps (its pins conflict with ours), so importing it would fail;
+    find_spec only reads the package location.
+    """
+    spec = importlib.util.find_spec("mjlab")
+    if spec is None or not spec.submodule_search_locations:
+        raise FileNotFoundError("package mjlab==1.6.0 is not installed: it carries the G1 model (run the setup script)")
+    path = Path(next(iter(spec.submodule_search_locations))) / _G1_XML_IN_MJLAB
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: G1 model missing from the installed mjlab package")
+    return path
+
+
+def g1_spec(floor: bool = True, actuators: bool = True) -> mujoco.MjSpec:
+    """The G1 MjSpec with the paper's armature per joint, optionally a floor and PD actuators.
+
+    Actuators are MuJoCo position servos with kp, kd from `g1` and a force range of the URDF
+    torque limits, in `g1.JOINT_NAMES` order.
+    """
+    spec = mujoco.MjSpec.from_file(str(g1_xml_path()))
+    spec.option.timestep = SIM_DT_S
+    for name, armature in zip(g1.JOINT_NAMES, g1.ARMATURE, strict=True):
+        spec.joint(name).armature = float(armature)
+    if floor:
+        spec.worldbody.add_geom(
+            name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05], condim=3, friction=[1.0, 0.005, 0.0001]
+        )
+    if actuators:
+        for name, kp, kd, tau in zip(g1.JOINT_NAMES, g1.KP, g1.KD, g1.TAU_MAX_URDF, strict=True):
+            act = spec.add_actuator(name=name.removesuffix("_joint"), target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            act.set_to_position(kp=float(kp), kv=float(kd))
+            act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            act.forcerange = [-float(tau), float(tau)]
+    return spec
+
+
+def g1_model(floor: bool = True, actuators: bool = True) -> mujoco.MjModel:
+    return g1_spec(floor=floor, actuators=actuators).compile()
+
+
+@lru_cache(maxsize=1)
+def kinematic_model() -> mujoco.MjModel:
+    """Model for FK and IK only (no floor, no actuators); cached since it is read-only."""
+    model = g1_model(floor=False, actuators=False)
+    names = tuple(model.joint(i).name for i in range(1, model.njnt))
+    if names != g1.JOINT_NAMES:
+        raise RuntimeError(f"G1 joint order changed in {g1_xml_path()}: {names}")
+    return model

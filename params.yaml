@@ -1,0 +1,40 @@
+# Every knob the pipeline reads. Stages declare the sections they use.
+
+# The embedded default input: a SYNTHETIC procedural motion library (not motion capture).
+library:
+  seed: 0
+  num_unseen: 4
+
+# Motions to process. Each entry: source file, format (bvh | g1_csv | npz), fps (G1 CSV only:
+# the file does not store it), set (standard | extreme | unseen | any label for the reports).
+# Point source at your own LAFAN1/AMASS-derived BVH or G1 CSV/npz files to use real data.
+motions:
+  walk: {source: data/raw/synthetic/walk.bvh, format: bvh, fps: 0, set: standard}
+  jog: {source: data/raw/synthetic/jog.bvh, format: bvh, fps: 0, set: standard}
+  turn_in_place: {source: data/raw/synthetic/turn_in_place.bvh, format: bvh, fps: 0, set: standard}
+  squat: {source: data/raw/synthetic/squat.bvh, format: bvh, fps: 0, set: standard}
+  side_step: {source: data/raw/synthetic/side_step.bvh, format: bvh, fps: 0, set: standard}
+  arm_dance: {source: data/raw/synthetic/arm_dance.bvh, format: bvh, fps: 0, set: standard}
+  jump: {source: data/raw/synthetic/jump.bvh, format: bvh, fps: 0, set: extreme}
+  spin_jump: {source: data/raw/synthetic/spin_jump.bvh, format: bvh, fps: 0, set: extreme}
+  kick: {source: data/raw/synthetic/kick.bvh, format: bvh, fps: 0, set: extreme}
+  cartwheel: {source: data/raw/synthetic/cartwheel.bvh, format: bvh, fps: 0, set: extreme}
+  forward_roll: {source: data/raw/synthetic/forward_roll.bvh, format: bvh, fps: 0, set: extreme}
+  kip_up: {source: data/raw/synthetic/kip_up.bvh, format: bvh, fps: 0, set: extreme}
+  unseen_00: {source: data/raw/synthetic/unseen_00.bvh, format: bvh, fps: 0, set: unseen}
+  unseen_01: {source: data/raw/synthetic/unseen_01.bvh, format: bvh, fps: 0, set: unseen}
+  unseen_02: {source: data/raw/synthetic/unseen_02.bvh, format: bvh, fps: 0, set: unseen}
+  unseen_03: {source: data/raw/synthetic/unseen_03.bvh, format: bvh, fps: 0, set: unseen}
+
+# Human -> G1 retargeting (mink differential IK), omx_lib/motion/retarget.py RetargetConfig.
+retarget:
+  fps: 50.0
+  first_frame_iterations: 60
+  iterations_per_frame: 4
+  convergence_tol: 0.001
+  solver: daqp
+  damping: 0.1
+  contact_height_m: 0.03
+  contact_speed_m_s: 0.4
+  max_penetration_m: 0.01
+  progress: true

@@ -1,0 +1,22 @@
+"""Shared test helpers: the real motion fixtures beside the repo (never copied into it)."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+FIXTURES = REPO.parent / "shared" / "fixtures" / "motions"
+
+
+def fixture_file(name: str) -> Path:
+    """Path of a real motion fixture; missing files fail in CI (CI=true) and skip elsewhere."""
+    path = FIXTURES / name
+    if not path.is_file():
+        message = f"motion fixture {path} is missing"
+        if os.environ.get("CI") == "true":
+            pytest.fail(message)
+        pytest.skip(message)
+    return path

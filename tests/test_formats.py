@@ -1,0 +1,167 @@
+"""Readers of BVH, G1 CSV and BeyondMimic npz on the real fixtures, and their bad-input errors."""
+
+import numpy as np
+import pytest
+
+from omx_lib.errors import InputError
+from omx_lib.motion import bvh
+from omx_lib.motion.canonical import forward_kinematics, load_canonical
+from omx_lib.motion.g1_formats import ISAAC_TO_MUJOCO, read_beyondmimic_npz, read_g1_csv
+from omx_lib.robot import g1
+from tests.conftest import fixture_file
+
+NPZ = "G1_Take_102.bvh_60hz.npz"
+GANGNAM = "G1_gangnam_style_V01.bvh_60hz.csv"
+FIGHT = "fight1_subject2.csv"
+LAFAN = "lafan1_dance1_subject2__bvhtools_test2.bvh"
+CMU = "cmu_12_01_walk.bvh"
+
+
+def test_isaac_order_npz_is_remapped_and_fk_reproduces_its_bodies():
+    path = fixture_file(NPZ)
+    motion = read_beyondmimic_npz(path)
+    with np.load(path) as d:
+        stored_pos, stored_quat, stored_joints = d["body_pos_w"], d["body_quat_w"], d["joint_pos"]
+    assert motion.fps == 50 and motion.num_frames == stored_pos.shape[0]
+    # The canonical joints are the stored columns permuted from Isaac Lab to MuJoCo order.
+    assert np.allclose(motion.joint_pos, stored_joints[:, ISAAC_TO_MUJOCO])
+    assert motion.joint_pos[0, g1.JOINT_NAMES.index("waist_yaw_joint")] == pytest.approx(stored_joints[0, 2])
+    # FK of the remapped root pose and joints reproduces the file's own body positions within 1 mm:
+    # every G1 body has a stored body that it matches on all frames.
+    fk_pos, _ = forward_kinematics(stored_pos[:, 0].astype(float), stored_quat[:, 0].astype(float), motion.joint_pos)
+    dist = np.linalg.norm(fk_pos[:, :, None] - stored_pos[:, None], axis=-1).max(axis=0)  # (30 G1, 32 stored)
+    assert dist.min(axis=1).max() < 1e-3
+    # Read as MuJoCo order instead, the same check misses by centimetres: the remap is what matters.
+    wrong, _ = forward_kinematics(stored_pos[:, 0].astype(float), stored_quat[:, 0].astype(float), stored_joints)
+    assert np.linalg.norm(wrong[:, :, None] - stored_pos[:, None], axis=-1).max(axis=0).min(axis=1).max() > 0.05
+
+
+def _write_npz(path, **arrays):
+    np.savez(path, **arrays)
+    return path
+
+
+def test_mujoco_order_npz_is_read_as_is(tmp_path):
+    csv_motion = read_g1_csv(fixture_file(GANGNAM), 60.0).slice(0, 100)
+    path = _write_npz(
+        tmp_path / "mujoco_order.npz",
+        fps=np.array([50]),
+        joint_pos=csv_motion.joint_pos,
+        body_pos_w=csv_motion.body_pos_w,
+        body_quat_w=csv_motion.body_quat_w,
+    )
+    motion = read_beyondmimic_npz(path)
+    assert np.allclose(motion.joint_pos, csv_motion.joint_pos)
+    assert np.allclose(motion.body_pos_w, csv_motion.body_pos_w, atol=1e-5)
+
+
+def test_npz_with_unknown_joint_order_is_refused(tmp_path):
+    csv_motion = read_g1_csv(fixture_file(GANGNAM), 60.0).slice(0, 50)
+    shuffled = csv_motion.joint_pos[:, ::-1]
+    path = _write_npz(
+        tmp_path / "shuffled.npz",
+        fps=np.array([50]),
+        joint_pos=shuffled,
+        body_pos_w=csv_motion.body_pos_w,
+        body_quat_w=csv_motion.body_quat_w,
+    )
+    with pytest.raises(InputError, match="neither MuJoCo nor Isaac Lab"):
+        read_beyondmimic_npz(path)
+
+
+def test_npz_missing_keys(tmp_path):
+    path = _write_npz(tmp_path / "partial.npz", fps=np.array([50]), joint_pos=np.zeros((5, 29)))
+    with pytest.raises(InputError, match=r"partial\.npz: npz misses keys \['body_pos_w', 'body_quat_w'\]"):
+        read_beyondmimic_npz(path)
+
+
+def test_g1_csv_fixtures_convert_at_50_fps():
+    gangnam = read_g1_csv(fixture_file(GANGNAM), 60.0)
+    assert gangnam.fps == 50
+    assert gangnam.duration_s == pytest.approx(32.4, abs=0.1)
+    fight = read_g1_csv(fixture_file(FIGHT), 30.0)
+    assert fight.duration_s == pytest.approx(244.9, abs=0.1)
+    raw = np.loadtxt(fixture_file(FIGHT), delimiter=",", max_rows=1)
+    # Row 0 at t = 0 is kept exactly; quaternion x,y,z,w became w,x,y,z.
+    assert np.allclose(fight.body_pos_w[0, 0], raw[:3], atol=1e-6)
+    assert np.allclose(fight.body_quat_w[0, 0], raw[[6, 3, 4, 5]] / np.linalg.norm(raw[3:7]), atol=1e-5)
+    assert np.allclose(fight.joint_pos[0], raw[7:], atol=1e-6)
+    # Velocities are finite differences of the positions.
+    assert np.allclose(fight.joint_vel[1], (fight.joint_pos[2] - fight.joint_pos[0]) * 25.0, atol=1e-4)
+
+
+def test_canonical_npz_round_trip(tmp_path):
+    motion = read_g1_csv(fixture_file(GANGNAM), 60.0).slice(0, 20)
+    motion.save(tmp_path / "m.npz")
+    back = load_canonical(tmp_path / "m.npz")
+    assert back.joint_names == g1.JOINT_NAMES and back.body_names == g1.BODY_NAMES
+    assert np.array_equal(back.body_quat_w, motion.body_quat_w.astype(np.float32))
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        ("0,0,0.8,0,0,0,1," + ",".join(["0"] * 28) + "\n", "row 0 has 35 columns"),
+        ("0,0,0.8,0,0,0,1," + ",".join(["0"] * 29) + "\n" + "0,0,nan,0,0,0,1," + ",".join(["0"] * 29) + "\n", "NaN"),
+        (("0,0,0.8,0,0,0,2," + ",".join(["0"] * 29) + "\n") * 2, "non-unit root quaternion at row 0"),
+        ("0,0,0.8,0,0,0,1,a" + ",0" * 28 + "\n", "non-numeric"),
+    ],
+)
+def test_bad_g1_csv(tmp_path, content, message):
+    path = tmp_path / "bad.csv"
+    path.write_text(content)
+    with pytest.raises(InputError, match=message) as err:
+        read_g1_csv(path, 30.0)
+    assert str(err.value).startswith(str(path))
+
+
+def test_bvh_skeletons_units_and_rates():
+    lafan = bvh.load_human_bvh(fixture_file(LAFAN))
+    assert lafan.skeleton == "lafan1" and lafan.fps == 30
+    # LAFAN1 is in cm, Y-up: the standing hips are about 0.9 m above the toes, on the Z axis.
+    assert lafan.keypoint("pelvis")[0, 2] - lafan.keypoint("left_toe")[0, 2] == pytest.approx(0.9, abs=0.05)
+    cmu = bvh.load_human_bvh(fixture_file(CMU))
+    assert cmu.skeleton == "cmu" and cmu.fps == 120
+    assert cmu.keypoint("pelvis")[:, 2].mean() == pytest.approx(0.9, abs=0.1)
+    # The file's leading T-pose frame is dropped: no keypoint jumps more than 5 cm between frames.
+    assert np.linalg.norm(np.diff(cmu.keypoint_pos_w, axis=0), axis=-1).max() < 0.05
+
+
+def _lines(path):
+    return fixture_file(path).read_text().splitlines()
+
+
+def test_truncated_bvh(tmp_path):
+    lines = _lines(CMU)
+    path = tmp_path / "cut.bvh"
+    path.write_text("\n".join(lines[: len(lines) // 2]) + "\n")
+    with pytest.raises(InputError, match="truncated BVH: header declares 524 frames"):
+        bvh.read_bvh(path)
+    path.write_text("\n".join(lines[:40]))
+    with pytest.raises(InputError, match="truncated BVH"):
+        bvh.read_bvh(path)
+
+
+def test_malformed_bvh(tmp_path):
+    lines = _lines(CMU)
+    start = lines.index("MOTION") + 3
+    bad = [*lines[:start], lines[start].replace("0", "x", 1), *lines[start + 1 :]]
+    path = tmp_path / "bad.bvh"
+    path.write_text("\n".join(bad))
+    with pytest.raises(InputError, match="non-numeric value"):
+        bvh.read_bvh(path)
+    nan = [*lines[:start], "nan " + lines[start].split(" ", 1)[1], *lines[start + 1 :]]
+    path.write_text("\n".join(nan))
+    with pytest.raises(InputError, match="NaN or inf in frame 0"):
+        bvh.read_bvh(path)
+    path.write_text("HIERARCHY\nROOT Hips\n{\nOFFSET 0 0\n")
+    with pytest.raises(InputError, match="malformed BVH|truncated BVH"):
+        bvh.read_bvh(path)
+
+
+def test_unknown_skeleton(tmp_path):
+    text = fixture_file(CMU).read_text().replace("LeftUpLeg", "Thigh_L").replace("RightUpLeg", "Thigh_R")
+    path = tmp_path / "odd.bvh"
+    path.write_text(text)
+    with pytest.raises(InputError, match="unknown BVH skeleton"):
+        bvh.load_human_bvh(path)
