@@ -155,7 +155,7 @@ def test_malformed_bvh(tmp_path):
     with pytest.raises(InputError, match="NaN or inf in frame 0"):
         bvh.read_bvh(path)
     path.write_text("HIERARCHY\nROOT Hips\n{\nOFFSET 0 0\n")
-    with pytest.raises(InputError, match="malformed BVH|truncated BVH"):
+    with pytest.raises(InputError, match=r"malformed BVH|truncated BVH"):
         bvh.read_bvh(path)
 
 

@@ -114,16 +114,18 @@ def human_height_m(human: HumanMotion) -> float:
     return float(np.mean(legs) / _LEG_FRACTION_OF_HEIGHT)
 
 
-# Keypoints placed on the G1 body they attach to: (frame of `_target_frames`, G1 parent, G1 body).
-# Hips and shoulders sit where the G1 has them in its pelvis and torso frames, since human and
-# robot hip and shoulder widths differ more than one scale can absorb.
-_ATTACHED: dict[str, tuple[str, str, str]] = {}
+# Hips and shoulders are placed in the target pelvis / torso frame where the G1's own would be, so
+# that human and robot hip and shoulder widths need not agree. They are virtual joints: straight
+# above the G1's knee / elbow at rest by the thigh / upper-arm length, because the G1's hip-pitch and
+# shoulder-pitch origins sit ~5 cm beside and behind the knee and elbow that hang below them.
+# keypoint -> (target frame, G1 body below it, G1 bodies spanning the bone).
+_VIRTUAL_JOINTS: dict[str, tuple[str, str, tuple[str, str]]] = {}
 # Limb bones: child keypoint -> (parent keypoint, G1 bodies whose distance is that bone's length).
 _BONES: dict[str, tuple[str, tuple[str, str]]] = {}
 for _side in ("left", "right"):
-    _ATTACHED |= {
-        f"{_side}_hip": ("pelvis", "pelvis", f"{_side}_hip_pitch_link"),
-        f"{_side}_shoulder": ("torso", "pelvis", f"{_side}_shoulder_pitch_link"),
+    _VIRTUAL_JOINTS |= {
+        f"{_side}_hip": ("pelvis", f"{_side}_knee_link", (f"{_side}_hip_pitch_link", f"{_side}_knee_link")),
+        f"{_side}_shoulder": ("torso", f"{_side}_elbow_link", (f"{_side}_shoulder_pitch_link", f"{_side}_elbow_link")),
     }
     _BONES |= {
         f"{_side}_knee": (f"{_side}_hip", (f"{_side}_hip_pitch_link", f"{_side}_knee_link")),
@@ -171,8 +173,9 @@ def _scaled_keypoints(
     scales = bone_scales(human)
     g1p = _g1_rest_points()
     out = {"pelvis": raw["pelvis"] * scales["root"]}
-    for k, (frame, parent_body, body) in _ATTACHED.items():
-        out[k] = out["pelvis"] + np.einsum("tij,j->ti", frames[frame], g1p[body] - g1p[parent_body])
+    for k, (frame, below, bone) in _VIRTUAL_JOINTS.items():
+        offset = g1p[below] - g1p["pelvis"] + np.array([0.0, 0.0, _dist(g1p, *bone)])
+        out[k] = out["pelvis"] + np.einsum("tij,j->ti", frames[frame], offset)
     for k, (parent, _) in _BONES.items():
         out[k] = out[parent] + scales[k] * (raw[k] - raw[parent])
     for k, parent in _SHAPE_ONLY.items():

@@ -1,0 +1,135 @@
+"""Stage scripts and the DVC graph, run as a user would: CLI exit codes, outputs, caching."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from tests.conftest import REPO, fixture_file
+
+
+def _env(tmp: Path) -> dict[str, str]:
+    env = dict(os.environ)
+    env |= {
+        "PATH": f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}",
+        "DVC_NO_ANALYTICS": "1",
+        "DVC_SITE_CACHE_DIR": str(tmp / "dvc-site-cache"),
+        "GIT_AUTHOR_NAME": "t",
+        "GIT_AUTHOR_EMAIL": "t@localhost",
+        "GIT_COMMITTER_NAME": "t",
+        "GIT_COMMITTER_EMAIL": "t@localhost",
+    }
+    return env
+
+
+def _run(args: list[str], cwd: Path, tmp: Path, check: bool = True) -> subprocess.CompletedProcess:
+    proc = subprocess.run(args, cwd=cwd, env=_env(tmp), capture_output=True, text=True, timeout=900)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"{args} failed ({proc.returncode}):\n{proc.stdout}\n{proc.stderr}")
+    return proc
+
+
+def _stage(name: str, *args: str, cwd: Path, tmp: Path) -> subprocess.CompletedProcess:
+    return _run([sys.executable, "-m", f"pipeline.{name}", *args], cwd, tmp, check=False)
+
+
+@pytest.fixture
+def workdir(tmp_path: Path) -> Path:
+    """A copy of the project's tracked files (no data, no caches) as a fresh git + DVC repo."""
+    files = subprocess.run(["git", "ls-files"], cwd=REPO, capture_output=True, text=True, check=True).stdout.split()
+    work = tmp_path / "work"
+    for f in files:
+        if (REPO / f).is_file():
+            (work / f).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(REPO / f, work / f)
+    _run(["git", "init", "-q"], work, tmp_path)
+    return work
+
+
+def _bad_bvh(tmp_path: Path) -> Path:
+    lines = fixture_file("cmu_12_01_walk.bvh").read_text().splitlines()
+    path = tmp_path / "cut.bvh"
+    path.write_text("\n".join(lines[:300]))
+    return path
+
+
+@pytest.mark.parametrize("kind", ["truncated_bvh", "wrong_columns_csv", "missing_file", "unknown_format"])
+def test_retarget_stage_rejects_bad_input_with_one_line_and_no_output(workdir, tmp_path, kind):
+    if kind == "truncated_bvh":
+        source, fmt, needle = _bad_bvh(tmp_path), "bvh", "truncated BVH"
+    elif kind == "wrong_columns_csv":
+        source, fmt, needle = tmp_path / "bad.csv", "g1_csv", "columns"
+        source.write_text("1,2,3\n4,5,6\n")
+    elif kind == "missing_file":
+        source, fmt, needle = tmp_path / "nope.bvh", "bvh", "not found"
+    else:
+        source, fmt, needle = _bad_bvh(tmp_path), "fbx", "unknown motion format"
+    proc = _stage("retarget", "bad", "--source", str(source), "--format", fmt, "--fps", "30", cwd=workdir, tmp=tmp_path)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0] and str(source) in lines[0], proc.stderr
+    assert "Traceback" not in proc.stderr
+    out = workdir / "data" / "retargeted"
+    assert not out.exists() or not any(out.iterdir())
+
+
+def test_unknown_params_key_is_refused(workdir, tmp_path):
+    params = yaml.safe_load((workdir / "params.yaml").read_text())
+    params["retarget"]["iterations"] = 3
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params))
+    source = fixture_file("cmu_12_01_walk.bvh")
+    proc = _stage("retarget", "walk", "--source", str(source), "--format", "bvh", cwd=workdir, tmp=tmp_path)
+    assert proc.returncode == 2
+    assert "params.yaml: retarget: unknown keys ['iterations']" in proc.stderr
+
+
+def _stages_run(output: str) -> set[str]:
+    return {line.split("'")[1] for line in output.splitlines() if line.startswith("Running stage '")}
+
+
+def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
+    """Two motions end to end; a second repro is a no-op; editing one motion reruns only its stages."""
+    params = yaml.safe_load((workdir / "params.yaml").read_text())
+    params["motions"] = {k: params["motions"][k] for k in ("walk", "jump")}
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    _run(["git", "add", "-A"], workdir, tmp_path)
+    _run(["git", "commit", "-qm", "init"], workdir, tmp_path)
+
+    first = _run(["dvc", "repro"], workdir, tmp_path)
+    assert _stages_run(first.stdout) == {
+        "synth_library",
+        "retarget@walk",
+        "retarget@jump",
+        "score@walk",
+        "score@jump",
+        "difficulty_report",
+    }
+    report = (workdir / "reports" / "difficulty.md").read_text()
+    assert "synthetic" in report and "| walk | standard |" in report and "| jump | extreme |" in report
+    assert (workdir / "reports" / "figures" / "difficulty_radar.png").stat().st_size > 10_000
+    assert yaml.safe_load((workdir / "data" / "retargeted" / "walk.json").read_text())["quality"]["max_penetration_m"] <= 0.01
+
+    second = _run(["dvc", "repro"], workdir, tmp_path)
+    assert _stages_run(second.stdout) == set()
+
+    params["motions"]["jump"]["set"] = "hard"
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    third = _run(["dvc", "repro"], workdir, tmp_path)
+    assert _stages_run(third.stdout) == {"retarget@jump", "score@jump", "difficulty_report"}
+    assert "| jump | hard |" in (workdir / "reports" / "difficulty.md").read_text()
+
+
+@pytest.mark.slow
+def test_dvc_repro_default_library(workdir, tmp_path):
+    """The README's main job on the full default library."""
+    _run(["git", "add", "-A"], workdir, tmp_path)
+    _run(["git", "commit", "-qm", "init"], workdir, tmp_path)
+    _run(["dvc", "repro"], workdir, tmp_path)
+    report = (workdir / "reports" / "difficulty.md").read_text()
+    assert "| extreme |" in report and "| standard |" in report

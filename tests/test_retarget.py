@@ -1,0 +1,71 @@
+"""Human BVH -> G1 retargeting on the real LAFAN1 and CMU fixtures."""
+
+import numpy as np
+import pytest
+
+from omx_lib.motion import bvh
+from omx_lib.motion.retarget import RetargetConfig, lowest_points, retarget_human
+from omx_lib.robot import g1
+from omx_lib.robot.model import kinematic_model
+from tests.conftest import fixture_file
+
+CFG = RetargetConfig(progress=False)
+
+
+def _crop(human: bvh.HumanMotion, seconds: float) -> bvh.HumanMotion:
+    n = int(seconds * human.fps)
+    return bvh.HumanMotion(human.fps, human.keypoint_pos_w[:n], human.skeleton, human.source)
+
+
+@pytest.fixture(scope="module", params=["lafan1_dance1_subject2__bvhtools_test2.bvh", "cmu_12_01_walk.bvh"])
+def retargeted(request):
+    human = _crop(bvh.load_human_bvh(fixture_file(request.param)), 8.0)
+    motion, quality = retarget_human(human, CFG)
+    return human, motion, quality
+
+
+def test_retarget_output_is_a_canonical_50fps_motion(retargeted):
+    human, motion, _ = retargeted
+    assert motion.fps == 50
+    assert motion.num_frames == pytest.approx(human.keypoint_pos_w.shape[0] / human.fps * 50, abs=1)
+    assert motion.body_pos_w.shape == (motion.num_frames, len(g1.BODY_NAMES), 3)
+    assert np.all(np.isfinite(motion.joint_vel))
+
+
+def test_feet_touch_the_ground_and_nothing_penetrates_beyond_1cm(retargeted):
+    _, motion, quality = retargeted
+    qpos = np.concatenate([motion.body_pos_w[:, 0], motion.body_quat_w[:, 0], motion.joint_pos], axis=1).astype(float)
+    foot_z, all_z, _ = lowest_points(qpos)
+    assert foot_z.min() == pytest.approx(0.0, abs=2e-3)  # ground offset: the lowest foot touches z = 0
+    assert -all_z.min() <= 0.01
+    assert quality.max_penetration_m <= 0.01
+
+
+def test_joint_limits_hold(retargeted):
+    _, motion, quality = retargeted
+    model = kinematic_model()
+    assert np.all(motion.joint_pos >= model.jnt_range[1:, 0] - 1e-3)
+    assert np.all(motion.joint_pos <= model.jnt_range[1:, 1] + 1e-3)
+    assert quality.joint_limit_violations == 0
+
+
+def test_keypoint_error_is_reported_and_small(retargeted):
+    _, _, quality = retargeted
+    # Mean distance of the ten tracked G1 bodies to their scaled human targets.
+    assert 0.0 < quality.keypoint_error_mean_mm < 40.0
+    assert quality.keypoint_error_max_mm >= quality.keypoint_error_mean_mm
+
+
+def test_hands_follow_the_human_arms(retargeted):
+    """A wrong arm mapping (left/right swap, bad frames) would fail this correlation."""
+    human, motion, _ = retargeted
+    t = np.arange(motion.num_frames) / motion.fps
+    src_t = np.arange(human.keypoint_pos_w.shape[0]) / human.fps
+    for side in ("left", "right"):
+        human_rel = human.keypoint(f"{side}_wrist") - human.keypoint("pelvis")
+        robot_rel = motion.body_pos_w[:, motion.body_index(f"{side}_wrist_yaw_link")] - motion.body_pos_w[:, 0]
+        h = np.interp(t, src_t, human_rel[:, 2])
+        if h.std() > 0.02:
+            assert np.corrcoef(h, robot_rel[:, 2])[0, 1] > 0.8
+        lateral = np.interp(t, src_t, human_rel[:, 1])
+        assert np.sign(np.mean(robot_rel[:, 1])) == np.sign(np.mean(lateral))
