@@ -29,7 +29,7 @@ motions:
 # Human -> G1 retargeting (mink differential IK), omx_lib/motion/retarget.py RetargetConfig.
 retarget:
   fps: 50.0
-  first_frame_iterations: 60
+  first_frame_iterations: 200
   iterations_per_frame: 4
   convergence_tol: 0.001
   solver: daqp

@@ -258,13 +258,17 @@ def _frame_rate(frame_time_s: float) -> float:
     return float(round(fps)) if abs(fps - round(fps)) < 1e-3 * fps else fps
 
 
-def load_human_bvh(path: str | Path) -> HumanMotion:
-    clip = read_bvh(path)
-    kind = detect_skeleton(path, clip.skeleton)
+def human_from_clip(clip: BvhClip, source: str | Path) -> HumanMotion:
+    """Keypoints of a clip of a known skeleton, in Z-up metres."""
+    kind = detect_skeleton(source, clip.skeleton)
     pos, _ = forward_kinematics(clip)
     idx = [clip.skeleton.names.index(kind.keypoints[k]) for k in KEYPOINTS]
     keypoints = _drop_leading_pose_jumps(pos[:, idx] * kind.unit_m @ Y_UP_TO_Z_UP.T)
-    return HumanMotion(_frame_rate(clip.frame_time_s), keypoints, kind.name, str(path))
+    return HumanMotion(_frame_rate(clip.frame_time_s), keypoints, kind.name, str(source))
+
+
+def load_human_bvh(path: str | Path) -> HumanMotion:
+    return human_from_clip(read_bvh(path), path)
 
 
 def write_bvh(path: str | Path, clip: BvhClip) -> None:

@@ -6,8 +6,8 @@ Differences from GMR, chosen so one code path serves every known skeleton:
 - per-body scales are measured bone by bone (G1 over human length) and the keypoints are rebuilt
   along the limbs from hips and shoulders placed where the G1 has them, instead of GMR's fixed
   root-relative table for a 1.8 m human, so subjects of any height and proportions map alike;
-- foot skate is removed on the human side: while a foot is in contact its ankle and toe targets
-  are pinned to their contact-phase median before IK.
+- foot skate is removed on the human side: while a foot is planted its ankle target is pinned
+  horizontally to its median over the planted phase before IK.
 """
 
 from __future__ import annotations
@@ -57,7 +57,7 @@ IK_TARGETS: tuple[IkTarget, ...] = (
 @dataclass(frozen=True)
 class RetargetConfig:
     fps: float = CANONICAL_FPS
-    first_frame_iterations: int = 60
+    first_frame_iterations: int = 200
     iterations_per_frame: int = 4
     convergence_tol: float = 1e-3  # stop iterating a frame once the task error improves less than this
     solver: str = "daqp"
@@ -136,7 +136,6 @@ for _side in ("left", "right"):
 # Keypoints that only orient a frame keep the human geometry, scaled like their parent's bone.
 _SHAPE_ONLY = {"left_toe": "left_ankle", "right_toe": "right_ankle", "chest": "pelvis", "neck": "chest", "head": "neck"}
 _SHAPE_SCALE_OF = {"left_toe": "left_ankle", "right_toe": "right_ankle", "chest": "root", "neck": "root", "head": "root"}
-_ROOT_HEIGHT_G1 = ("pelvis", "left_ankle_roll_link")
 
 
 def _g1_rest_points() -> dict[str, np.ndarray]:
@@ -151,28 +150,43 @@ def _dist(points: dict[str, np.ndarray], a: str, b: str) -> float:
 
 
 def bone_scales(human: HumanMotion) -> dict[str, float]:
-    """Per-bone scale (G1 length over human length, mean over frames), keyed by the child keypoint.
-
-    'root' scales the pelvis trajectory: the G1's pelvis-to-ankle reach over the human's leg length.
-    """
+    """Per-bone scale (G1 length over human length, mean over frames), keyed by the child keypoint."""
     kp = {n: human.keypoint(n) for n in KEYPOINTS}
     g1p = _g1_rest_points()
-    scales = {child: _dist(g1p, *bodies) / _dist(kp, parent, child) for child, (parent, bodies) in _BONES.items()}
-    human_leg = _dist(kp, "left_hip", "left_knee") + _dist(kp, "left_knee", "left_ankle")
-    scales["root"] = _dist(g1p, *_ROOT_HEIGHT_G1) / human_leg
-    return scales
+    return {child: _dist(g1p, *bodies) / _dist(kp, parent, child) for child, (parent, bodies) in _BONES.items()}
+
+
+def human_ground_z(raw: dict[str, np.ndarray]) -> float:
+    """Floor height (m) of a mocap clip: a low percentile of the lower toe, robust to outlier frames."""
+    return float(np.percentile(np.minimum(raw["left_toe"][:, 2], raw["right_toe"][:, 2]), 2.0))
+
+
+def _standing_pelvis_height(raw: dict[str, np.ndarray], pelvis_frame: np.ndarray, ground_z: float) -> float:
+    """The human's pelvis height above the floor when standing straight: thigh + shank + hip drop
+    along the pelvis' up axis + the ankle's height above the floor in stance (its low percentile)."""
+    legs, ankles, drops = [], [], []
+    for side in ("left", "right"):
+        hip, knee, ankle = raw[f"{side}_hip"], raw[f"{side}_knee"], raw[f"{side}_ankle"]
+        legs.append(np.linalg.norm(hip - knee, axis=-1).mean() + np.linalg.norm(knee - ankle, axis=-1).mean())
+        ankles.append(np.percentile(ankle[:, 2] - ground_z, 10.0))
+        drops.append(np.mean(np.einsum("ti,ti->t", raw["pelvis"] - hip, pelvis_frame[:, :, 2])))
+    return float(np.mean(legs) + np.mean(ankles) + np.mean(drops))
 
 
 def _scaled_keypoints(
     human: HumanMotion, times_s: np.ndarray
 ) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray], dict[str, float]]:
-    """Resample keypoints to `times_s` and rebuild them with G1 proportions; also the target frames."""
+    """Resample keypoints to `times_s` and rebuild them with G1 proportions on a floor at z = 0;
+    also the target frames. The pelvis trajectory is scaled by the ratio of standing pelvis heights
+    above the floor, so that the G1's feet reach the floor where the human's do."""
     t_in = np.arange(human.keypoint_pos_w.shape[0]) / human.fps
     raw = dict(zip(KEYPOINTS, np.moveaxis(resample(t_in, human.keypoint_pos_w, times_s), 1, 0), strict=True))
     frames = _target_frames(raw)
     scales = bone_scales(human)
     g1p = _g1_rest_points()
-    out = {"pelvis": raw["pelvis"] * scales["root"]}
+    ground = human_ground_z(raw)
+    scales["root"] = (g1p["pelvis"][2] - _sole_z_at_rest()) / _standing_pelvis_height(raw, frames["pelvis"], ground)
+    out = {"pelvis": (raw["pelvis"] - np.array([0.0, 0.0, ground])) * scales["root"]}
     for k, (frame, below, bone) in _VIRTUAL_JOINTS.items():
         offset = g1p[below] - g1p["pelvis"] + np.array([0.0, 0.0, _dist(g1p, *bone)])
         out[k] = out["pelvis"] + np.einsum("tij,j->ti", frames[frame], offset)
@@ -181,6 +195,15 @@ def _scaled_keypoints(
     for k, parent in _SHAPE_ONLY.items():
         out[k] = out[parent] + scales[_SHAPE_SCALE_OF[k]] * (raw[k] - raw[parent])
     return out, frames, scales
+
+
+def _sole_z_at_rest() -> float:
+    """Lowest foot collision point (m) of the G1 in its zero pose."""
+    model = kinematic_model()
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    ids, is_foot = _collision_geoms()
+    return float(_geom_lowest_z(model, data, ids[is_foot]).min())
 
 
 def _contact_mask(foot_z: np.ndarray, foot_xy: np.ndarray, ground_z: float, dt_s: float, cfg: RetargetConfig) -> np.ndarray:
@@ -194,16 +217,18 @@ def _segments(mask: np.ndarray) -> list[tuple[int, int]]:
 
 
 def _pin_feet(kp: dict[str, np.ndarray], dt_s: float, cfg: RetargetConfig) -> None:
-    """Pin ankle and toe targets (position) while the human foot is in contact, in place."""
-    ground_z = min(float(v[:, 2].min()) for v in kp.values())
+    """Pin the ankle target horizontally while the foot is planted (ankle low and slow), in place.
+
+    Only planted frames count: during heel raise the toe stays on the floor while the ankle rises
+    and moves, and pinning it there would drive the robot's toe into the floor.
+    """
+    ankle_rest_z = _g1_rest_points()["left_ankle_roll_link"][2] - _sole_z_at_rest()
     for side in ("left", "right"):
-        toe, ankle = kp[f"{side}_toe"], kp[f"{side}_ankle"]
-        in_contact = _contact_mask(toe[:, 2], toe[:, :2], ground_z, dt_s, cfg)
-        for a, b in _segments(in_contact):
-            if b - a < 3:
-                continue
-            for arr in (toe, ankle):
-                arr[a:b] = np.median(arr[a:b], axis=0)
+        ankle = kp[f"{side}_ankle"]
+        planted = _contact_mask(ankle[:, 2], ankle[:, :2], ankle_rest_z, dt_s, cfg)
+        for a, b in _segments(planted):
+            if b - a >= 3:
+                ankle[a:b, :2] = np.median(ankle[a:b, :2], axis=0)
 
 
 def _target_frames(kp: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -213,32 +238,32 @@ def _target_frames(kp: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         "pelvis": _frame_from_up(up_spine, kp["left_hip"] - kp["right_hip"]),
         "torso": _frame_from_up(kp["neck"] - kp["chest"] + up_spine, kp["left_shoulder"] - kp["right_shoulder"]),
     }
+    lateral = kp["left_hip"] - kp["right_hip"]
     for side in ("left", "right"):
-        lateral = kp["left_hip"] - kp["right_hip"]
         foot_dir = kp[f"{side}_toe"] - kp[f"{side}_ankle"]
-        # The toe keypoint sits lower than the ankle: take the sole as the ankle->toe direction with
-        # its pitch removed relative to the shank's lateral axis.
         shank = kp[f"{side}_knee"] - kp[f"{side}_ankle"]
         y = _unit(np.cross(shank, foot_dir))
         y = np.where(np.sum(y * lateral, axis=-1, keepdims=True) < 0, -y, y)
-        frames[f"{side}_foot"] = _frame_from_axes(foot_dir, y)
-        frames[f"{side}_foot"] = _level_sole(frames[f"{side}_foot"], foot_dir, shank)
+        foot = _frame_from_axes(foot_dir, y)
+        frames[f"{side}_foot"] = _sole_frame(foot, _flat_foot_pitch_rad(foot))
     return frames
 
 
-def _level_sole(rot: np.ndarray, foot_dir: np.ndarray, shank: np.ndarray) -> np.ndarray:
-    """Rotate the foot frame about its y axis so that its x axis is perpendicular to the shank in a
-    neutral ankle, i.e. pitch the ankle->toe direction up by its angle below the shank normal."""
-    x = rot[..., 0]
-    y = rot[..., 1]
-    shank_u = _unit(shank)
-    # Neutral sole direction: perpendicular to the shank, in the plane spanned by x and the shank.
-    neutral = _unit(x - np.sum(x * shank_u, axis=-1, keepdims=True) * shank_u)
-    # Keep the measured ankle pitch but about the neutral direction: average the two, which removes
-    # the fixed ~25 degree toe drop while keeping plantar/dorsiflexion.
-    x_new = _unit(neutral + (x - neutral) * 0.5)
-    z_new = np.cross(x_new, y)
-    return np.stack([x_new, y, z_new], axis=-1)
+def _flat_foot_pitch_rad(foot: np.ndarray) -> float:
+    """How far the ankle->toe direction points below the sole: the toe keypoint sits lower than the
+    ankle. Taken as the most common downward pitch, the median over the frames with the foot
+    pitched down, which are mostly the flat-foot stance frames."""
+    pitch_down = np.arcsin(np.clip(-foot[:, 2, 0], -1.0, 1.0))
+    down = pitch_down[pitch_down > 0]
+    return float(np.median(down)) if down.size else 0.0
+
+
+def _sole_frame(foot: np.ndarray, pitch_rad: float) -> np.ndarray:
+    """Pitch the foot frame's x (toe direction) up by `pitch_rad` about its own y axis."""
+    c, s = np.cos(pitch_rad), np.sin(pitch_rad)
+    # Rotation about local y by -pitch (right-handed: positive y rotation sends x down).
+    about_y = np.array([[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]])
+    return foot @ about_y
 
 
 def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetConfig, source: str) -> np.ndarray:
@@ -263,11 +288,15 @@ def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetC
             pos = kp[spec.keypoint][t_idx] if spec.keypoint else np.zeros(3)
             rot = frames[spec.frame][t_idx] if spec.frame else identity
             task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
-        iterations = cfg.first_frame_iterations if t_idx == 0 else cfg.iterations_per_frame
+        first = t_idx == 0
         prev_err = np.inf
-        for _ in range(iterations):
+        # The first frame starts from the default pose, far from its target: it gets a fixed
+        # number of iterations, since its error can fall slowly for a while before converging.
+        for _ in range(cfg.first_frame_iterations if first else cfg.iterations_per_frame):
             vel = mink.solve_ik(configuration, tasks, dt, cfg.solver, cfg.damping, limits=limits)
             configuration.integrate_inplace(vel, dt)
+            if first:
+                continue
             err = sum(float(np.linalg.norm(task.compute_error(configuration))) for task in tasks)
             if prev_err - err < cfg.convergence_tol:
                 break

@@ -39,7 +39,7 @@ def difficulty_markdown(records: list[dict], synthetic: bool) -> str:
         "## Per set (mean over motions)",
         "",
         "| set | motions " + head,
-        rule + "---|",
+        rule,
     ]
     means = set_means(records)
     counts = {s: sum(r["set"] == s for r in records) for s in means}
