@@ -34,6 +34,7 @@ retarget:
   convergence_tol: 0.001
   solver: daqp
   damping: 0.1
+  posture_cost: 1.0
   contact_height_m: 0.03
   contact_speed_m_s: 0.4
   max_penetration_m: 0.01

@@ -42,7 +42,8 @@ def _stage(name: str, *args: str, cwd: Path, tmp: Path) -> subprocess.CompletedP
 @pytest.fixture
 def workdir(tmp_path: Path) -> Path:
     """A copy of the project's source files (tracked or not ignored; no results) as a fresh git repo."""
-    files = subprocess.run(["git", "ls-files", "--cached", "--others", "--exclude-standard"], cwd=REPO, capture_output=True, text=True, check=True).stdout.split()
+    listing = ["git", "ls-files", "--cached", "--others", "--exclude-standard"]
+    files = subprocess.run(listing, cwd=REPO, capture_output=True, text=True, check=True).stdout.split()
     work = tmp_path / "work"
     for f in files:
         # Pipeline results are left behind so that every run here starts from source alone.

@@ -85,13 +85,16 @@ def test_unknown_names_are_rejected(name: str) -> None:
         synthetic.generate(name)
 
 
+def test_negative_seed_is_rejected() -> None:
+    with pytest.raises(ValueError, match="seed"):
+        synthetic.generate("unseen_00", seed=-1)
+
+
 def test_generation_is_deterministic(clips: dict[str, bvh.BvhClip]) -> None:
     for name in ("walk", "cartwheel", "unseen_01"):
         again = synthetic.generate(name)
         np.testing.assert_array_equal(again.frames, clips[name].frames)
-    np.testing.assert_array_equal(
-        synthetic.generate("unseen_03", seed=7).frames, synthetic.generate("unseen_03", seed=7).frames
-    )
+    np.testing.assert_array_equal(synthetic.generate("unseen_03", seed=7).frames, synthetic.generate("unseen_03", seed=7).frames)
     # The catalogue motions are fixed; only unseen variants depend on the seed.
     np.testing.assert_array_equal(synthetic.generate("kick", seed=5).frames, clips["kick"].frames)
 
@@ -136,6 +139,21 @@ def test_duration_and_adult_size(name: str, motions: dict[str, HumanMotion]) -> 
         assert 1.55 < height < 1.75  # head joint, not the top of the head
 
 
+# Flexion (Xrotation, deg) limits of a flexible adult: knees bend one way, elbows the other.
+JOINT_RANGES = {"Leg": (-1.0, 150.0), "ForeArm": (-150.0, 1.0), "UpLeg": (-140.0, 30.0), "Foot": (-45.0, 55.0)}
+
+
+@pytest.mark.parametrize("name", [*CATALOGUE, *UNSEEN])
+def test_joint_angles_stay_in_human_range(name: str, clips: dict[str, bvh.BvhClip]) -> None:
+    clip = clips[name]
+    for part, (lo, hi) in JOINT_RANGES.items():
+        for side in ("Left", "Right"):
+            col = 3 + 3 * clip.skeleton.names.index(side + part) + 2
+            flexion = clip.frames[:, col]
+            assert lo <= flexion.min() and flexion.max() <= hi, (side + part, flexion.min(), flexion.max())
+    assert np.abs(np.diff(clip.frames[:, 3:], axis=0)).max() < 90.0  # no wrap-around jumps between frames
+
+
 @pytest.mark.parametrize("name", [*CATALOGUE, *UNSEEN])
 def test_nothing_goes_below_the_ground(name: str, motions: dict[str, HumanMotion]) -> None:
     assert motions[name].keypoint_pos_w[..., 2].min() > -0.01
@@ -143,7 +161,7 @@ def test_nothing_goes_below_the_ground(name: str, motions: dict[str, HumanMotion
 
 @pytest.mark.parametrize("name", ["walk", "turn_in_place", "squat", "side_step", "arm_dance", "kick", *UNSEEN])
 def test_always_supported_motions_touch_the_ground_every_frame(name: str, motions: dict[str, HumanMotion]) -> None:
-    if name in UNSEEN and synthetic._unseen(UNSEEN.index(name), 0)[0] == "jog":
+    if name in UNSEEN and synthetic.STANDARD[UNSEEN.index(name)] == "jog":
         pytest.skip("jogging has flight phases")
     lowest = motions[name].keypoint_pos_w[..., 2].min(axis=1)
     assert lowest.max() < 0.03  # a toe (2 cm above its contact) or a planted ankle is always down
@@ -216,6 +234,18 @@ def test_cartwheel_wheels_over_the_hands(motions: dict[str, HumanMotion]) -> Non
     hands = np.minimum(kp(motion, "left_wrist")[:, 2], kp(motion, "right_wrist")[:, 2])
     assert hands[inverted].max() < 0.06  # upside down means standing on the hands
     assert kp(motion, "pelvis")[-1, 2] > 0.85
+
+
+def test_cartwheel_support_hand_does_not_slide(motions: dict[str, HumanMotion]) -> None:
+    motion = motions["cartwheel"]
+    lowest = np.argmin(motion.keypoint_pos_w[..., 2], axis=1)
+    for side in ("left", "right"):
+        k = KEYPOINTS.index(f"{side}_wrist")
+        on = (lowest == k) & (motion.keypoint_pos_w[:, k, 2] < 0.05)
+        both = on[1:] & on[:-1]
+        step = np.linalg.norm(np.diff(motion.keypoint_pos_w[:, k, :2], axis=0), axis=-1)[both]
+        assert both.sum() >= 5
+        assert step.max() < 0.015  # a planted hand only rolls (4 cm radius), it does not skid
 
 
 def test_forward_roll_rolls_low_over_the_back(motions: dict[str, HumanMotion]) -> None:

@@ -62,6 +62,7 @@ class RetargetConfig:
     convergence_tol: float = 1e-3  # stop iterating a frame once the task error improves less than this
     solver: str = "daqp"
     damping: float = 1e-1
+    posture_cost: float = 1.0  # per-joint cost of moving away from the previous frame's angles
     contact_height_m: float = 0.03  # tolerance band above the ground for a contact
     contact_speed_m_s: float = 0.4
     max_penetration_m: float = 0.01
@@ -273,6 +274,9 @@ def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetC
         mink.FrameTask(t.robot_body, "body", position_cost=t.position_cost, orientation_cost=t.orientation_cost, lm_damping=1.0)
         for t in IK_TARGETS
     ]
+    # A light pull towards the previous frame's joint angles: the arm targets leave the twist about
+    # a straight arm free, and without this it can spin through that null space between frames.
+    posture = mink.PostureTask(model, cost=cfg.posture_cost)
     limits = [mink.ConfigurationLimit(model)]
     n = next(iter(kp.values())).shape[0]
     q0 = model.qpos0.copy()
@@ -288,12 +292,13 @@ def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetC
             pos = kp[spec.keypoint][t_idx] if spec.keypoint else np.zeros(3)
             rot = frames[spec.frame][t_idx] if spec.frame else identity
             task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
+        posture.set_target(configuration.q)
         first = t_idx == 0
         prev_err = np.inf
         # The first frame starts from the default pose, far from its target: it gets a fixed
         # number of iterations, since its error can fall slowly for a while before converging.
         for _ in range(cfg.first_frame_iterations if first else cfg.iterations_per_frame):
-            vel = mink.solve_ik(configuration, tasks, dt, cfg.solver, cfg.damping, limits=limits)
+            vel = mink.solve_ik(configuration, [*tasks, posture], dt, cfg.solver, cfg.damping, limits=limits)
             configuration.integrate_inplace(vel, dt)
             if first:
                 continue

@@ -15,7 +15,8 @@ Two constructions keep the body consistent with the ground:
 - contact-resolved motions (cartwheel, forward_roll, kip_up): every joint angle, the root's
   included, is keyframed; on each frame the lowest contact sphere of the body (feet, hands, back,
   head ...) is put on the ground and rolls there without slipping, which moves the root.
-In both, frames marked as flight move the body's centre of mass on a parabola under gravity.
+In flight (designed for jogging and jumps; emergent for the kip-up, which takes off where its support
+would have to pull it down faster than gravity) the centre of mass follows a parabola under g = 9.81 m/s^2.
 """
 
 from __future__ import annotations
@@ -30,7 +31,7 @@ from omx_lib.motion.bvh import BvhClip, BvhSkeleton, forward_kinematics
 
 STANDARD: tuple[str, ...] = ("walk", "jog", "turn_in_place", "squat", "side_step", "arm_dance")
 EXTREME: tuple[str, ...] = ("jump", "spin_jump", "kick", "cartwheel", "forward_roll", "kip_up")
-UNSEEN_PREFIX = "unseen_"
+_UNSEEN = "unseen_"
 
 FPS = 30.0
 _DT = 1.0 / FPS
@@ -75,7 +76,8 @@ _STAND_M = _ANKLE_R_M + _SHIN_M + _THIGH_M - _HIP_M[1] - 0.002  # pelvis height 
 # Body surface approximated by spheres around joints (radius, m): what can touch the ground.
 _CONTACT_R_M = {
     "Hips": 0.10, "Spine": 0.10, "Spine1": 0.10, "Spine2": 0.10, "Neck": 0.06, "Head": 0.09,
-    "LeftShoulder": 0.07, "RightShoulder": 0.07, "LeftUpLeg": 0.08, "LeftLeg": 0.05, "LeftFoot": 0.08, "LeftToe": 0.02,
+    "LeftShoulder": 0.07, "RightShoulder": 0.07,
+    "LeftUpLeg": 0.08, "LeftLeg": 0.05, "LeftFoot": 0.08, "LeftToe": 0.02,
     "RightUpLeg": 0.08, "RightLeg": 0.05, "RightFoot": 0.08, "RightToe": 0.02,
     "LeftArm": 0.05, "LeftForeArm": 0.04, "LeftHand": 0.04,
     "RightArm": 0.05, "RightForeArm": 0.04, "RightHand": 0.04,
@@ -144,10 +146,7 @@ def _hermite(tk: np.ndarray, yk: np.ndarray, vk: np.ndarray, t: np.ndarray) -> n
     s = ((tc - tk[i]) / (tk[i + 1] - tk[i])).reshape(shape)
     s2, s3 = s * s, s * s * s
     return (
-        (2 * s3 - 3 * s2 + 1) * yk[i]
-        + (s3 - 2 * s2 + s) * h * vk[i]
-        + (3 * s2 - 2 * s3) * yk[i + 1]
-        + (s3 - s2) * h * vk[i + 1]
+        (2 * s3 - 3 * s2 + 1) * yk[i] + (s3 - 2 * s2 + s) * h * vk[i] + (3 * s2 - 2 * s3) * yk[i + 1] + (s3 - s2) * h * vk[i + 1]
     )
 
 
@@ -185,7 +184,9 @@ def _both(part: str, zyx: tuple[float, float, float]) -> dict[str, tuple[float, 
     return {f"Left{part}": (z, y, x), f"Right{part}": (-z, -y, x)}
 
 
-def _sides(part: str, left: tuple[float, float, float], right: tuple[float, float, float]) -> dict:
+def _sides(
+    part: str, left: tuple[float, float, float], right: tuple[float, float, float]
+) -> dict[str, tuple[float, float, float]]:
     """Left angles and right angles given as the mirror images they would have on the left."""
     return {f"Left{part}": left, **{k: v for k, v in _both(part, right).items() if k.startswith("Right")}}
 
@@ -217,6 +218,11 @@ def _rx(deg: np.ndarray) -> np.ndarray:
 def _foot_rot(yaw_deg: np.ndarray, pitch_deg: np.ndarray) -> np.ndarray:
     """Foot orientation: heading yaw, then pitch about its lateral axis (positive: toes down)."""
     return _ry(yaw_deg) @ _rx(pitch_deg)
+
+
+def _soft_clip(x: np.ndarray, lo: float, hi: float, softness: float = 4.0) -> np.ndarray:
+    """x kept within [lo, hi] by smooth saturation: unchanged well inside, C-infinity everywhere."""
+    return lo + softness * (np.logaddexp(0.0, (x - lo) / softness) - np.logaddexp(0.0, (x - hi) / softness))
 
 
 def _matrix_to_zyx(r: np.ndarray) -> np.ndarray:
@@ -366,7 +372,7 @@ class _Foot:
     contact: np.ndarray  # (T,) bool
 
 
-def _on_pivot(pivot: np.ndarray, pivot_local: np.ndarray, yaw: np.ndarray, pitch: np.ndarray) -> tuple:
+def _on_pivot(pivot: np.ndarray, pivot_local: np.ndarray, yaw: np.ndarray, pitch: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Ankle and foot rotation for a foot turning about a ground point fixed in the world."""
     r = _foot_rot(yaw, pitch)
     return pivot - _apply(r, pivot_local), r
@@ -415,7 +421,10 @@ def _foot_driven(
     upper: Track,
     leg_offsets: Track | None = None,
 ) -> _Design:
-    """A design whose legs solve IK to the feet; `leg_offsets` (deg) are added after IK (kicks)."""
+    """A design whose legs solve IK to the feet; `leg_offsets` (deg) are added after IK (kicks).
+
+    Feet in the air keep their ankles within a human range: toes up at most ~30 deg, down ~50 deg.
+    """
     pelvis_rot = _ry(yaw_deg) @ _rx(pitch_deg)
     joints = dict(upper)
     for side, sign in (("Left", 1.0), ("Right", -1.0)):
@@ -423,6 +432,8 @@ def _foot_driven(
         foot = feet[side]
         for part, values in zip(("UpLeg", "Leg", "Foot"), _leg_ik(hip, foot.ankle, foot.rot, pelvis_rot), strict=True):
             joints[side + part] = values
+        free = ~foot.contact
+        joints[side + "Foot"][free, 2] = _soft_clip(joints[side + "Foot"][free, 2], -32.0, 50.0)
     for name, offset in (leg_offsets or {}).items():
         joints[name] = joints[name] + offset
     root_rot = np.stack([np.zeros_like(yaw_deg), yaw_deg, pitch_deg], axis=-1)
@@ -477,9 +488,7 @@ def _stance_pitch(t: np.ndarray, on: float, off: float, strike: float, toe_off: 
     return pitch + (toe_off * np.clip((t - (off - roll_out)) / roll_out, 0.0, 1.0) ** 2 if toe_off else 0.0)
 
 
-def _gait_foot(
-    t: np.ndarray, stances: list[tuple[float, float]], plants: list[np.ndarray], yaws: list[float], g: _Gait
-) -> _Foot:
+def _gait_foot(t: np.ndarray, stances: list[tuple[float, float]], plants: list[np.ndarray], yaws: list[float], g: _Gait) -> _Foot:
     """World track of one foot: planted during each stance, swung between consecutive stances.
 
     The swing starts with the velocity the foot had when it rolled off its ball and ends at rest,
@@ -529,7 +538,7 @@ def _locomotion(
     """Stepping along a path: `velocity` (T, 2) = (leftward, forward) m/s in the heading frame.
 
     Steps (right foot first) start lifting at steps[0] and land until steps[1] (s); `activity`
-    (0..1) fades pelvis bob, sway and lean in and out.
+    (0..1) fades in and out the pelvis height, bob, sway and lean and, when running, the flights.
     """
     heading = _ry(heading_deg)
     step_vel = _apply(heading, np.stack([velocity[:, 0], np.zeros(len(t)), velocity[:, 1]], axis=-1))
@@ -568,9 +577,10 @@ def _locomotion(
 def _running_dips(t: np.ndarray, touchdowns: np.ndarray, duty: np.ndarray, period_s: float) -> np.ndarray:
     """Pelvis lowering (m) in each running stance, matched to the vertical speed of the flight after it."""
     dip = np.zeros(len(t))
-    for k, (on, d) in enumerate(zip(touchdowns[:-1], duty[:-1], strict=True)):
+    # The last two steps are the final stances of both feet: no flight follows them.
+    for on, d in zip(touchdowns[:-2], duty[:-2], strict=True):
         flight_s = period_s / 2 - d * period_s
-        if flight_s <= 0 or k >= len(touchdowns) - 2:
+        if flight_s <= 0:
             continue
         stance_s = d * period_s
         depth = 0.5 * _G * flight_s * stance_s / np.pi  # slope at the stance ends = take-off speed g*T/2
@@ -721,10 +731,7 @@ def _squat(v: _Variation) -> _Design:
     local = np.stack([np.zeros(len(t)), _STAND_M - 0.01 - depth * q, -0.42 * depth * q], axis=-1)
     zero = np.zeros(len(t))
     upper = {
-        **{
-            f"{s}Arm": np.stack([np.full(len(t), k * 5.0), zero, -85.0 * q], axis=-1)
-            for s, k in (("Left", 1), ("Right", -1))
-        },
+        **{f"{s}Arm": np.stack([np.full(len(t), k * 5.0), zero, -85.0 * q], axis=-1) for s, k in (("Left", 1), ("Right", -1))},
         **{f"{s}ForeArm": np.stack([zero, zero, -10.0 * q], axis=-1) for s in ("Left", "Right")},
         "Spine1": np.stack([zero, zero, -6.0 * q], axis=-1),
         "Neck": np.stack([zero, zero, -22.0 * q], axis=-1),
@@ -783,9 +790,7 @@ def _dance_arms(t: np.ndarray, beat: np.ndarray, env: np.ndarray, a: float, dur:
     quarter = dur / 4
     out: Track = {}
     for k, move in enumerate(moves):
-        w = env * _activity(
-            t, (k * quarter - 0.25, k * quarter + 0.25), ((k + 1) * quarter - 0.25, (k + 1) * quarter + 0.25)
-        )
+        w = env * _activity(t, (k * quarter - 0.25, k * quarter + 0.25), ((k + 1) * quarter - 0.25, (k + 1) * quarter + 0.25))
         if k == 0:
             w = env * (1.0 - _ramp((t - (quarter - 0.25)) / 0.5))
         if k == len(moves) - 1:
@@ -817,7 +822,7 @@ class _Jump:
     vy: float = 2.6
     vz: float = 0.0  # forward speed in flight
     land_m: float = 1.0
-    lean_deg: float = 25.0
+    lean_deg: float = 40.0
     spin_deg: float = 0.0  # pelvis yaw added in the air
     crouch_s: float = 0.55
     push_s: float = 0.28
@@ -837,13 +842,17 @@ class _Jump:
         return self.land_s + self.absorb_s + self.rise_s
 
 
-def _jump_pelvis(t: np.ndarray, jumps: list[_Jump], z0: float = 0.0) -> tuple[np.ndarray, np.ndarray, list[float]]:
-    """Pelvis (T, 3) and pitch (deg) through the jumps, and the landing z of the feet for each jump."""
-    ky, kz, kp, feet_z = [(0.0, _STAND_M, 0.0)], [(0.0, z0, 0.0)], [(0.0, 0.0)], []
-    z = z0
+def _jump_pelvis(t: np.ndarray, jumps: list[_Jump]) -> tuple[np.ndarray, np.ndarray, list[float]]:
+    """Pelvis (T, 3) m and pitch (deg) through the jumps, and where (z, m) the feet land after each jump.
+
+    Heights and forward positions are Hermite knots with the take-off velocity at take-off and the
+    ballistic velocity at touchdown, so push-off, flight and landing join with continuous speed.
+    """
+    ky, kz, kp, feet_z = [(0.0, _STAND_M, 0.0)], [(0.0, 0.0, 0.0)], [(0.0, 0.0)], []
+    z = 0.0
     for j in jumps:
         fly = j.land_s - j.takeoff_s
-        back = 0.05 + 0.1 * j.vz
+        back = 0.2 + 0.025 * j.vz  # hips behind the feet in the crouch keep the shins near upright
         z_to = z + 0.06 * j.vz
         z_ld = z_to + j.vz * fly
         land_feet = z_ld + 0.14 * j.vz  # feet reach forward of the pelvis when landing a long jump
@@ -854,7 +863,8 @@ def _jump_pelvis(t: np.ndarray, jumps: list[_Jump], z0: float = 0.0) -> tuple[np
             (j.end_s, _STAND_M, 0.0),
         ]
         kz += [(j.start_s, z, 0.0), (j.start_s + j.crouch_s, z - back, 0.0), (j.takeoff_s, z_to, j.vz)]
-        kz += [(j.land_s, z_ld, j.vz), (j.land_s + j.absorb_s, z_ld + 0.11 * j.vz, 0.0), (j.end_s, land_feet, 0.0)]
+        absorbed = land_feet - 0.18 + 0.06 * j.vz
+        kz += [(j.land_s, z_ld, j.vz), (j.land_s + j.absorb_s, absorbed, 0.0), (j.end_s, land_feet, 0.0)]
         kp += [(j.start_s, 0.0), (j.start_s + j.crouch_s, j.lean_deg), (j.takeoff_s, 5.0), (j.land_s, 8.0 + 8 * j.vz)]
         kp += [(j.land_s + j.absorb_s, j.lean_deg + 5 * j.vz), (j.end_s, 0.0)]
         z = land_feet
@@ -899,9 +909,8 @@ def _jumping_feet(
             s = _minjerk(u)[:, None]
             rel = rel0 + (rel1 - rel0) * s + np.outer(0.12 * _bump(u), [0.0, 1.0, 0.0])
             ankle[first : last + 1] = pelvis[first : last + 1] + _apply(_ry(pelvis_yaw[first : last + 1]), rel)
-            turn = (foot_yaw[i0] - pelvis_yaw[i0]) + (
-                (foot_yaw[i1] - pelvis_yaw[i1]) - (foot_yaw[i0] - pelvis_yaw[i0])
-            ) * s[:, 0]
+            turn0, turn1 = foot_yaw[i0] - pelvis_yaw[i0], foot_yaw[i1] - pelvis_yaw[i1]  # feet relative to the pelvis
+            turn = turn0 + (turn1 - turn0) * s[:, 0]
             pitch = foot_pitch[i0] + (foot_pitch[i1] - foot_pitch[i0]) * s[:, 0] + 15.0 * _bump(u)
             rot[first : last + 1] = _foot_rot(pelvis_yaw[first : last + 1] + turn, pitch)
         feet[side] = _Foot(ankle, rot, contact)
@@ -1019,7 +1028,7 @@ def _kick_keys(start: float, high: bool) -> list[Key]:
 
 
 def _kick(_: _Variation) -> _Design:
-    """Fighting stance, a right and a left front snap kick, then a right straight-leg high kick."""
+    """Guard up, a right and a left front snap kick, then a right straight-leg high kick."""
     kicks = [(1.0, "Right", False), (3.0, "Left", False), (5.0, "Right", True)]
     t = _times(6.8)
     zero = np.zeros(len(t))
@@ -1183,7 +1192,7 @@ def library(num_unseen: int) -> dict[str, str]:
     if num_unseen < 0:
         raise ValueError(f"num_unseen must be >= 0, got {num_unseen}")
     names = {n: "standard" for n in STANDARD} | {n: "extreme" for n in EXTREME}
-    return names | {f"{UNSEEN_PREFIX}{i:02d}": "unseen" for i in range(num_unseen)}
+    return names | {f"{_UNSEEN}{i:02d}": "unseen" for i in range(num_unseen)}
 
 
 def _unseen(index: int, seed: int) -> tuple[str, _Variation]:
@@ -1200,8 +1209,8 @@ def _unseen(index: int, seed: int) -> tuple[str, _Variation]:
 
 
 def _parse_unseen(name: str) -> int | None:
-    digits = name[len(UNSEEN_PREFIX) :]
-    if not name.startswith(UNSEEN_PREFIX) or not digits.isdigit() or name != f"{UNSEEN_PREFIX}{int(digits):02d}":
+    digits = name[len(_UNSEEN) :]
+    if not name.startswith(_UNSEEN) or not digits.isdigit() or name != f"{_UNSEEN}{int(digits):02d}":
         return None
     return int(digits)
 
@@ -1209,13 +1218,18 @@ def _parse_unseen(name: str) -> int | None:
 def generate(name: str, seed: int = 0) -> BvhClip:
     """The synthetic clip `name` (a catalogue or `unseen_NN` name): LAFAN1 skeleton, cm, degrees, 30 f/s.
 
-    Deterministic: the same name and seed give identical frames. `seed` (>= 0) only changes unseen
-    variants; the standard and extreme motions are fixed. Raises ValueError for an unknown name.
+    Root position in cm (Y up, starting at the origin facing +Z), rotations in degrees, frame time 1/30 s;
+    clips last 4-10 s. `unseen_NN` is a variant of STANDARD[NN % 6] whose speed (x0.85-1.15), range of
+    motion (x0.75-1.2), duration (5-9 s), initial heading and turning rate (+-20 deg/s) are drawn from
+    `seed` (>= 0): the same name and seed give identical frames, another seed another clip. The standard
+    and extreme motions do not depend on the seed. Raises ValueError for an unknown name or a negative seed.
     """
+    if seed < 0:
+        raise ValueError(f"seed must be >= 0, got {seed}")
     if name in _BUILDERS:
         return _finish(_BUILDERS[name](_Variation()))
     index = _parse_unseen(name)
     if index is None:
-        raise ValueError(f"unknown synthetic motion {name!r}; known: {', '.join(_BUILDERS)}, {UNSEEN_PREFIX}NN")
+        raise ValueError(f"unknown synthetic motion {name!r}; known: {', '.join(_BUILDERS)}, {_UNSEEN}NN")
     base, variation = _unseen(index, seed)
     return _finish(_BUILDERS[base](variation))
