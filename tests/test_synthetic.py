@@ -159,10 +159,12 @@ def test_nothing_goes_below_the_ground(name: str, motions: dict[str, HumanMotion
     assert motions[name].keypoint_pos_w[..., 2].min() > -0.01
 
 
-@pytest.mark.parametrize("name", ["walk", "turn_in_place", "squat", "side_step", "arm_dance", "kick", *UNSEEN])
+_SUPPORTED_UNSEEN = [u for i, u in enumerate(UNSEEN) if synthetic.STANDARD[i % len(synthetic.STANDARD)] != "jog"]
+
+
+@pytest.mark.parametrize("name", ["walk", "turn_in_place", "squat", "side_step", "arm_dance", "kick", *_SUPPORTED_UNSEEN])
 def test_always_supported_motions_touch_the_ground_every_frame(name: str, motions: dict[str, HumanMotion]) -> None:
-    if name in UNSEEN and synthetic.STANDARD[UNSEEN.index(name)] == "jog":
-        pytest.skip("jogging has flight phases")
+    """Jogs (and unseen jog variants) have flight phases, so they are not in this list."""
     lowest = motions[name].keypoint_pos_w[..., 2].min(axis=1)
     assert lowest.max() < 0.03  # a toe (2 cm above its contact) or a planted ankle is always down
 
