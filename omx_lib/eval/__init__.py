@@ -1,0 +1,1 @@
+"""Tracking evaluation: rollouts over 10 s clips and the appendix's metrics."""

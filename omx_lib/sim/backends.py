@@ -1,0 +1,254 @@
+"""Physics backends of the tracking environment: one interface, torch tensors in and out.
+
+- `BatchBackend`: `mujoco.batch.Batch` on the CPU (threaded, live numpy views of the state rows).
+- `WarpBackend`: `mujoco_warp` on a GPU (or, slowly, Warp's CPU device), the physics substeps of one
+  control step captured in a CUDA graph.
+
+The environment only sees `PhysicsBackend`: it writes PD targets and per-world randomization and
+reads the robot state; which backend runs is a config choice.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import mujoco
+import numpy as np
+import torch
+
+
+@dataclass
+class RobotState:
+    """Robot state of every world, float32 on the backend's device; bodies in MuJoCo order, world excluded."""
+
+    qpos: torch.Tensor  # (N, 7 + 29): root pos (m), root quat (w, x, y, z), joints (rad)
+    qvel: torch.Tensor  # (N, 6 + 29): root lin vel (world, m/s), root ang vel (body frame, rad/s), joints
+    body_pos_w: torch.Tensor  # (N, B, 3) m
+    body_quat_w: torch.Tensor  # (N, B, 4)
+    body_lin_vel_w: torch.Tensor  # (N, B, 3) m/s, of the body origin
+    body_ang_vel_w: torch.Tensor  # (N, B, 3) rad/s
+    contact_force_n: torch.Tensor  # (N, B) magnitude of the external contact force on each body (N)
+
+
+class PhysicsBackend(Protocol):
+    num_envs: int
+    device: torch.device
+
+    def step(
+        self, target_new: torch.Tensor, target_old: torch.Tensor, delay_substeps: torch.Tensor, substeps: int
+    ) -> torch.Tensor:
+        """Advance `substeps` physics steps; world i holds `target_old` for its first delay_substeps[i]
+        substeps, then `target_new` (PD joint targets, rad). Returns the (N,) mask of worlds whose
+        physics diverged (NaN/inf, or MuJoCo's own reset after an unstable step)."""
+
+    def state(self) -> RobotState: ...
+
+    def set_state(self, env_ids: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
+        """Overwrite qpos/qvel of some worlds and recompute their kinematics."""
+
+    def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
+        """Sliding friction coefficient of every geom of the given worlds (one value per world)."""
+
+    def set_body_com(self, env_ids: torch.Tensor, body_id: int, com_local: torch.Tensor) -> None:
+        """Local centre-of-mass position (m) of one body in the given worlds."""
+
+
+def _origin_velocity(cvel: np.ndarray | torch.Tensor, xpos, subtree_com_root):
+    """Linear velocity of each body origin from MuJoCo's com-based cvel = [ang, lin] at the root
+    subtree's centre of mass: v = v_c + w x (x - c)."""
+    ang = cvel[..., :3]
+    lin = cvel[..., 3:]
+    offset = xpos - subtree_com_root[..., None, :]
+    if isinstance(ang, torch.Tensor):
+        return ang, lin + torch.cross(ang, offset, dim=-1)
+    return ang, lin + np.cross(ang, offset)
+
+
+class BatchBackend:
+    """MuJoCo 4.0's threaded `mujoco.batch.Batch`, on the CPU."""
+
+    def __init__(self, model: mujoco.MjModel, num_envs: int, nthread: int = 0) -> None:
+        from mujoco.batch import Batch
+
+        self.model = model
+        self.num_envs = num_envs
+        self.device = torch.device("cpu")
+        self.batch = Batch(model, nsim=num_envs, nthread=nthread or 2, persistent=True)
+        b = self.batch
+        self._qpos, self._qvel, self._ctrl = b.bind("qpos"), b.bind("qvel"), b.bind("ctrl")
+        self._xpos, self._xquat, self._cvel = b.bind("xpos"), b.bind("xquat"), b.bind("cvel")
+        self._subtree_com, self._cfrc_ext = b.bind("subtree_com"), b.bind("cfrc_ext")
+        self._time = b.bind("time")
+        self._friction = b.expand("geom_friction")
+        self._ipos = b.expand("body_ipos")
+        self._qpos[:] = model.qpos0
+        b.forward(stage=mujoco.mjtStage.mjSTAGE_VEL)
+
+    def step(
+        self, target_new: torch.Tensor, target_old: torch.Tensor, delay_substeps: torch.Tensor, substeps: int
+    ) -> torch.Tensor:
+        from mujoco.batch import SimulationError
+
+        new, old = target_new.double().numpy(), target_old.double().numpy()
+        delay = delay_substeps.numpy()
+        expected_time = self._time.copy() + substeps * self.model.opt.timestep
+        failed = np.zeros(self.num_envs, dtype=bool)
+        # Without delays one call runs all substeps; with them, targets switch between substeps.
+        chunks = [(substeps, None)] if not delay.any() else [(1, s) for s in range(substeps)]
+        for i, (nstep, s) in enumerate(chunks):
+            self._ctrl[:] = new if s is None else np.where((delay > s)[:, None], old, new)
+            stage = mujoco.mjtStage.mjSTAGE_VEL if i == len(chunks) - 1 else mujoco.mjtStage.mjSTAGE_POS
+            try:
+                self.batch.step(nstep=nstep, stage=stage)
+            except SimulationError as e:
+                failed[e.ids] = True
+        # MuJoCo resets a world's data (time included) when its state blows up: the clock shows it.
+        reset_by_mujoco = np.abs(self._time - expected_time) > 0.5 * self.model.opt.timestep
+        finite = np.isfinite(self._qpos).all(-1) & np.isfinite(self._qvel).all(-1)
+        return torch.from_numpy(failed | reset_by_mujoco | ~finite)
+
+    def state(self) -> RobotState:
+        ang, lin = _origin_velocity(self._cvel[:, 1:], self._xpos[:, 1:], self._subtree_com[:, 1])
+
+        def f(a: np.ndarray) -> torch.Tensor:
+            return torch.from_numpy(np.asarray(a, dtype=np.float32))
+
+        return RobotState(
+            qpos=f(self._qpos),
+            qvel=f(self._qvel),
+            body_pos_w=f(self._xpos[:, 1:]),
+            body_quat_w=f(self._xquat[:, 1:]),
+            body_lin_vel_w=f(lin),
+            body_ang_vel_w=f(ang),
+            contact_force_n=f(np.linalg.norm(self._cfrc_ext[:, 1:, 3:], axis=-1)),
+        )
+
+    def set_state(self, env_ids: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
+        ids = env_ids.numpy()
+        self._qpos[ids] = qpos.double().numpy()
+        self._qvel[ids] = qvel.double().numpy()
+        self.batch.forward(ids=ids, stage=mujoco.mjtStage.mjSTAGE_VEL)
+
+    def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
+        ids = env_ids.numpy()
+        self._friction[ids, :, 0] = friction.double().numpy()[:, None]
+
+    def set_body_com(self, env_ids: torch.Tensor, body_id: int, com_local: torch.Tensor) -> None:
+        self._ipos[env_ids.numpy(), body_id] = com_local.double().numpy()
+
+
+class WarpBackend:
+    """`mujoco_warp` on a CUDA device (CUDA graph per control step) or Warp's CPU device (a loop).
+
+    Per-world friction and body CoM are batched model fields (mujoco_warp indexes a model field
+    with a leading world axis by world id), allocated before the graph is captured and written in place.
+    """
+
+    def __init__(self, model: mujoco.MjModel, num_envs: int, device: str = "cuda:0", nconmax: int = 64, njmax: int = 256) -> None:
+        import mujoco_warp as mjw
+        import warp as wp
+
+        wp.init()
+        self._wp, self._mjw = wp, mjw
+        self.model = model
+        self.num_envs = num_envs
+        self.device = torch.device(device)
+        self._wp_device = "cpu" if self.device.type == "cpu" else f"cuda:{self.device.index or 0}"
+        data = mujoco.MjData(model)
+        mujoco.mj_forward(model, data)
+        with wp.ScopedDevice(self._wp_device):
+            self.m = mjw.put_model(model)
+            self.d = mjw.put_data(model, data, nworld=num_envs, nconmax=nconmax, njmax=njmax)
+            self.m.geom_friction = wp.array(np.tile(model.geom_friction, (num_envs, 1, 1)), dtype=wp.vec3)
+            self.m.body_ipos = wp.array(np.tile(model.body_ipos, (num_envs, 1, 1)), dtype=wp.vec3)
+            nu = model.nu
+            self._new = wp.zeros((num_envs, nu), dtype=float)
+            self._old = wp.zeros((num_envs, nu), dtype=float)
+            self._delay = wp.zeros(num_envs, dtype=int)
+        t = wp.to_torch
+        self._qpos, self._qvel, self._ctrl = t(self.d.qpos), t(self.d.qvel), t(self.d.ctrl)
+        self._xpos, self._xquat, self._cvel = t(self.d.xpos), t(self.d.xquat), t(self.d.cvel)
+        self._subtree_com, self._cfrc_ext = t(self.d.subtree_com), t(self.d.cfrc_ext)
+        self._friction, self._ipos = t(self.m.geom_friction), t(self.m.body_ipos)
+        self._new_t, self._old_t, self._delay_t = t(self._new), t(self._old), t(self._delay)
+        self._graphs: dict[int, object] = {}
+
+    def _substeps(self, substeps: int) -> None:
+        wp, mjw = self._wp, self._mjw
+        for s in range(substeps):
+            wp.launch(
+                _select_ctrl_kernel(),
+                dim=(self.num_envs, self.model.nu),
+                inputs=[self._new, self._old, self._delay, s, self.d.ctrl],
+            )
+            mjw.step(self.m, self.d)
+
+    def step(
+        self, target_new: torch.Tensor, target_old: torch.Tensor, delay_substeps: torch.Tensor, substeps: int
+    ) -> torch.Tensor:
+        wp = self._wp
+        self._new_t.copy_(target_new)
+        self._old_t.copy_(target_old)
+        self._delay_t.copy_(delay_substeps)
+        with wp.ScopedDevice(self._wp_device):
+            if self.device.type == "cpu":
+                self._substeps(substeps)
+            else:
+                if substeps not in self._graphs:
+                    self._substeps(substeps)  # compiles the kernels outside the capture
+                    with wp.ScopedCapture() as capture:
+                        self._substeps(substeps)
+                    self._graphs[substeps] = capture.graph
+                wp.capture_launch(self._graphs[substeps])
+            self._mjw.forward(self.m, self.d)
+        return ~(torch.isfinite(self._qpos).all(-1) & torch.isfinite(self._qvel).all(-1))
+
+    def state(self) -> RobotState:
+        ang, lin = _origin_velocity(self._cvel[:, 1:], self._xpos[:, 1:], self._subtree_com[:, 1])
+        return RobotState(
+            qpos=self._qpos.clone(),
+            qvel=self._qvel.clone(),
+            body_pos_w=self._xpos[:, 1:].clone(),
+            body_quat_w=self._xquat[:, 1:].clone(),
+            body_lin_vel_w=lin,
+            body_ang_vel_w=ang.clone(),
+            contact_force_n=torch.linalg.norm(self._cfrc_ext[:, 1:, 3:], dim=-1),
+        )
+
+    def set_state(self, env_ids: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
+        ids = env_ids.to(self.device)
+        self._qpos[ids] = qpos.to(self.device, torch.float32)
+        self._qvel[ids] = qvel.to(self.device, torch.float32)
+        with self._wp.ScopedDevice(self._wp_device):
+            self._mjw.forward(self.m, self.d)
+
+    def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
+        self._friction[env_ids.to(self.device), :, 0] = friction.to(self.device, torch.float32)[:, None]
+
+    def set_body_com(self, env_ids: torch.Tensor, body_id: int, com_local: torch.Tensor) -> None:
+        self._ipos[env_ids.to(self.device), body_id] = com_local.to(self.device, torch.float32)
+
+
+_KERNEL = None
+
+
+def _select_ctrl_kernel():
+    """Warp kernel writing ctrl = old while the world's delay lasts, else new (built on first use)."""
+    global _KERNEL
+    if _KERNEL is None:
+        import warp as wp
+
+        @wp.kernel
+        def select_ctrl(
+            target_new: wp.array2d(dtype=float),
+            target_old: wp.array2d(dtype=float),
+            delay: wp.array(dtype=int),
+            substep: int,
+            ctrl: wp.array2d(dtype=float),
+        ):
+            w, j = wp.tid()
+            ctrl[w, j] = wp.where(delay[w] > substep, target_old[w, j], target_new[w, j])
+
+        _KERNEL = select_ctrl
+    return _KERNEL

@@ -1,0 +1,115 @@
+"""Typed configuration of the tracking environment, with the numbers of the paper's appendix tables.
+
+Reward weights and sigmas: "Reward function terms ... for Teacher Policy training". Noise,
+randomization and termination thresholds: the "Moderate" column of "Configurations for noise,
+domain randomization, and termination thresholds". Where the paper gives no number, the value is
+BeyondMimic's and the field's comment says so.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from omx_lib.robot import g1
+
+# BeyondMimic's tracked bodies (its G1 flat tracking task), MuJoCo names.
+TRACKED_BODIES: tuple[str, ...] = (
+    "pelvis", "left_hip_roll_link", "left_knee_link", "left_ankle_roll_link",
+    "right_hip_roll_link", "right_knee_link", "right_ankle_roll_link", "torso_link",
+    "left_shoulder_roll_link", "left_elbow_link", "left_wrist_yaw_link",
+    "right_shoulder_roll_link", "right_elbow_link", "right_wrist_yaw_link",
+)  # fmt: skip
+END_EFFECTORS: tuple[str, ...] = g1.FOOT_BODIES + g1.HAND_BODIES
+# Bodies allowed to touch the ground without the undesired-contact penalty.
+CONTACT_ALLOWED: tuple[str, ...] = g1.FOOT_BODIES + g1.HAND_BODIES
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    anchor_pos_weight: float = 0.5
+    anchor_pos_sigma_m: float = 0.3
+    anchor_ori_weight: float = 0.5
+    anchor_ori_sigma_rad: float = 0.4
+    body_pos_weight: float = 1.0
+    body_pos_sigma_m: float = 0.3
+    body_ori_weight: float = 1.0
+    body_ori_sigma_rad: float = 0.4
+    body_lin_vel_weight: float = 1.0
+    body_lin_vel_sigma_m_s: float = 1.0
+    body_ang_vel_weight: float = 1.0
+    body_ang_vel_sigma_rad_s: float = 3.14
+    action_rate_weight: float = -0.1
+    joint_limit_weight: float = -10.0
+    undesired_contact_weight: float = -0.1
+    undesired_contact_threshold_n: float = 1.0
+
+
+@dataclass(frozen=True)
+class NoiseConfig:
+    """Uniform observation noise half-widths."""
+
+    joint_pos_rad: float = 0.01
+    joint_vel_rad_s: float = 0.5
+    base_ang_vel_rad_s: float = 0.2
+    anchor_rot6d: float = 0.05
+    base_lin_vel_m_s: float = 0.5  # not in the paper; BeyondMimic
+    anchor_pos_m: float = 0.25  # not in the paper; BeyondMimic
+
+
+@dataclass(frozen=True)
+class RandomizationConfig:
+    com_offset_x_m: float = 0.025
+    com_offset_yz_m: float = 0.05
+    # MuJoCo has one Coulomb coefficient per geom, not a static and a dynamic one: it is drawn from
+    # the paper's dynamic-friction range, the one that governs sliding.
+    friction_range: tuple[float, float] = (0.3, 1.2)
+    action_delay_ms: tuple[float, float] = (0.0, 15.0)
+    default_calibration_rad: float = 0.01
+    init_joint_pos_rad: float = 0.1
+    init_lin_vel_xy_m_s: float = 0.5
+    init_lin_vel_z_m_s: float = 0.2
+    init_ang_vel_rp_rad_s: float = 0.52
+    init_ang_vel_y_rad_s: float = 0.78
+    push_interval_s: tuple[float, float] = (1.0, 3.0)
+    push_lin_vel_xy_m_s: float = 0.5
+    push_lin_vel_z_m_s: float = 0.2
+    push_ang_vel_rp_rad_s: float = 0.52
+    push_ang_vel_y_rad_s: float = 0.78
+
+
+@dataclass(frozen=True)
+class TerminationConfig:
+    anchor_z_m: float = 0.25
+    anchor_gravity: float = 0.8  # difference of the z components of the body-frame gravity vectors
+    end_effector_z_m: float = 0.25
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    num_envs: int = 64
+    backend: str = "batch"  # "batch" (CPU, mujoco.batch) or "warp" (mujoco_warp)
+    device: str = "cpu"
+    sim_dt_s: float = 0.005
+    decimation: int = 4
+    episode_length_s: float = 10.0
+    anchor_body: str = g1.ANCHOR_BODY
+    nthread: int = 0  # Batch threads; 0 = all cores
+    action_prior: bool = False  # add the reference joint positions to the PD target (see env.step)
+    adaptive_sampling: bool = True  # start episodes more often in phases that failed
+    adaptive_bins: int = 50
+    adaptive_uniform_ratio: float = 0.1
+    observation_noise: bool = True
+    randomize: bool = True
+    seed: int = 0
+    rewards: RewardConfig = field(default_factory=RewardConfig)
+    noise: NoiseConfig = field(default_factory=NoiseConfig)
+    randomization: RandomizationConfig = field(default_factory=RandomizationConfig)
+    terminations: TerminationConfig = field(default_factory=TerminationConfig)
+
+    @property
+    def control_dt_s(self) -> float:
+        return self.sim_dt_s * self.decimation
+
+    @property
+    def max_episode_steps(self) -> int:
+        return round(self.episode_length_s / self.control_dt_s)

@@ -1,0 +1,361 @@
+"""The batched G1 motion-tracking environment (paper appendix "Teacher Training", BeyondMimic).
+
+sim dt 0.005 s, decimation 4 (50 Hz control), 10 s episodes, anchor `torso_link`, PD targets
+q_tar = q0 + alpha * a. One environment for both physics backends: everything here is torch on the
+backend's device, and only `omx_lib.sim.backends` knows which physics runs.
+
+Actor observation (group "actor"), in this order:
+
+| term | dim | noise (±, uniform) |
+|---|---|---|
+| reference joint positions q_ref | 29 | – |
+| reference joint velocities qd_ref | 29 | – |
+| reference torso position in the robot torso frame | 3 | 0.25 m (BeyondMimic) |
+| reference torso orientation in the robot torso frame, 6D | 6 | 0.05 |
+| base (pelvis) linear velocity, pelvis frame | 3 | 0.5 m/s (BeyondMimic) |
+| base angular velocity, pelvis frame | 3 | 0.2 rad/s |
+| joint positions minus default q - q0 | 29 | 0.01 rad |
+| joint velocities | 29 | 0.5 rad/s |
+| last action | 29 | – |
+
+Critic observation (group "critic"): the same terms without noise, then the 14 tracked bodies'
+positions (42) and 6D orientations (84) in the robot torso frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from omx_lib.motion.canonical import Motion
+from omx_lib.robot import g1
+from omx_lib.robot.model import g1_model
+from omx_lib.sim import mdp
+from omx_lib.sim.backends import BatchBackend, PhysicsBackend, WarpBackend
+from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig
+from omx_lib.sim.tmath import quat_apply_inverse
+
+ACTOR_TERMS: tuple[tuple[str, int], ...] = (
+    ("ref_joint_pos", 29),
+    ("ref_joint_vel", 29),
+    ("anchor_pos_b", 3),
+    ("anchor_ori_b", 6),
+    ("base_lin_vel_b", 3),
+    ("base_ang_vel_b", 3),
+    ("joint_pos_rel", 29),
+    ("joint_vel", 29),
+    ("last_action", 29),
+)
+CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = (
+    ("body_pos_b", 3 * len(TRACKED_BODIES)),
+    ("body_ori_b", 6 * len(TRACKED_BODIES)),
+)
+
+
+def make_backend(cfg: EnvConfig) -> PhysicsBackend:
+    model = g1_model()
+    if cfg.backend == "batch":
+        return BatchBackend(model, cfg.num_envs, nthread=cfg.nthread)
+    if cfg.backend == "warp":
+        return WarpBackend(model, cfg.num_envs, device=cfg.device)
+    raise ValueError(f"unknown physics backend {cfg.backend!r}: use 'batch' or 'warp'")
+
+
+@dataclass
+class MotionLibrary:
+    """Reference motions concatenated along time, on the env's device."""
+
+    joint_pos: torch.Tensor
+    joint_vel: torch.Tensor
+    body_pos_w: torch.Tensor
+    body_quat_w: torch.Tensor
+    body_lin_vel_w: torch.Tensor
+    body_ang_vel_w: torch.Tensor
+    start: torch.Tensor  # (M,) first global frame of each motion
+    length: torch.Tensor  # (M,) frames
+
+    @staticmethod
+    def from_motions(motions: list[Motion], device: torch.device) -> MotionLibrary:
+        for m in motions:
+            if m.joint_names != g1.JOINT_NAMES or m.body_names != g1.BODY_NAMES or abs(m.fps - 50.0) > 1e-6:
+                raise ValueError(f"{m.source}: not a canonical 50 fps G1 motion")
+
+        def cat(key: str) -> torch.Tensor:
+            return torch.from_numpy(np.concatenate([getattr(m, key) for m in motions])).float().to(device)
+
+        lengths = torch.tensor([m.num_frames for m in motions], device=device)
+        return MotionLibrary(
+            cat("joint_pos"),
+            cat("joint_vel"),
+            cat("body_pos_w"),
+            cat("body_quat_w"),
+            cat("body_lin_vel_w"),
+            cat("body_ang_vel_w"),
+            torch.cumsum(lengths, 0) - lengths,
+            lengths,
+        )
+
+    def at(self, frame: torch.Tensor) -> mdp.Reference:
+        return mdp.Reference(
+            self.joint_pos[frame],
+            self.joint_vel[frame],
+            self.body_pos_w[frame],
+            self.body_quat_w[frame],
+            self.body_lin_vel_w[frame],
+            self.body_ang_vel_w[frame],
+        )
+
+
+def _uniform(gen: torch.Generator, n: int, half_width: torch.Tensor | float, device: torch.device) -> torch.Tensor:
+    hw = torch.as_tensor(half_width, dtype=torch.float32, device=device)
+    shape = (n, *hw.shape)
+    return (torch.rand(shape, generator=gen, device=device) * 2.0 - 1.0) * hw
+
+
+class TrackingEnv:
+    """Batched tracking env: `reset()`, then `step(actions)` -> (obs, reward, terminated, time_out, info);
+    worlds that end are reset inside `step`."""
+
+    def __init__(self, cfg: EnvConfig, motions: list[Motion], backend: PhysicsBackend | None = None) -> None:
+        self.cfg = cfg
+        self.backend = backend or make_backend(cfg)
+        self.device = self.backend.device
+        self.num_envs = cfg.num_envs
+        dev = self.device
+        self.gen = torch.Generator(device=dev).manual_seed(cfg.seed)
+        self.lib = MotionLibrary.from_motions(motions, dev)
+        self.num_motions = len(motions)
+        model = g1_model(floor=False, actuators=False)
+        self.joint_lower = torch.tensor(model.jnt_range[1:, 0], dtype=torch.float32, device=dev)
+        self.joint_upper = torch.tensor(model.jnt_range[1:, 1], dtype=torch.float32, device=dev)
+        mid, half = (self.joint_upper + self.joint_lower) / 2, (self.joint_upper - self.joint_lower) / 2
+        # Soft limits at 90 % of the range, as mjlab's G1 (soft_joint_pos_limit_factor = 0.9).
+        self.soft_lower, self.soft_upper = mid - 0.9 * half, mid + 0.9 * half
+        self.q0 = torch.tensor(g1.DEFAULT_JOINT_POS, dtype=torch.float32, device=dev)
+        self.action_scale = torch.tensor(g1.ACTION_SCALE, dtype=torch.float32, device=dev)
+        names = g1.BODY_NAMES
+        self.anchor = names.index(cfg.anchor_body)
+        self.tracked = torch.tensor([names.index(b) for b in TRACKED_BODIES], device=dev)
+        self.end_effectors = torch.tensor([names.index(b) for b in END_EFFECTORS], device=dev)
+        self.penalized_contacts = torch.tensor([i for i, b in enumerate(names) if b not in CONTACT_ALLOWED], device=dev)
+        self.torso_body_id = names.index("torso_link") + 1  # MuJoCo id, world is 0
+        self.torso_com_nominal = torch.tensor(model.body_ipos[self.torso_body_id], dtype=torch.float32, device=dev)
+        n = self.num_envs
+        self.motion_id = torch.zeros(n, dtype=torch.long, device=dev)
+        self.frame = torch.zeros(n, dtype=torch.long, device=dev)  # global frame index into the library
+        self.episode_length_buf = torch.zeros(n, dtype=torch.long, device=dev)
+        self.action = torch.zeros(n, g1.NUM_JOINTS, device=dev)
+        self.prev_action = torch.zeros_like(self.action)
+        self.target = self.q0.expand(n, -1).clone()
+        self.calibration = torch.zeros(n, g1.NUM_JOINTS, device=dev)
+        self.delay_substeps = torch.zeros(n, dtype=torch.int32, device=dev)
+        self.push_timer_s = torch.zeros(n, device=dev)
+        self.failures = torch.zeros(self.num_motions, cfg.adaptive_bins, device=dev)
+        self.starts = torch.ones(self.num_motions, cfg.adaptive_bins, device=dev)
+        self.nan_resets = 0
+        if cfg.randomize:
+            self._randomize_startup()
+
+    # ---- episode start -------------------------------------------------------------------------
+
+    def _randomize_startup(self) -> None:
+        r, dev, n = self.cfg.randomization, self.device, self.num_envs
+        ids = torch.arange(n, device=dev)
+        lo, hi = r.friction_range
+        self.backend.set_friction(ids, lo + (hi - lo) * torch.rand(n, generator=self.gen, device=dev))
+        half = torch.tensor([r.com_offset_x_m, r.com_offset_yz_m, r.com_offset_yz_m], device=dev)
+        self.backend.set_body_com(ids, self.torso_body_id, self.torso_com_nominal + _uniform(self.gen, n, half, dev))
+
+    def _sample_start_frames(self, env_ids: torch.Tensor) -> None:
+        """Motion uniformly; phase bin by past failure rate (BeyondMimic's adaptive sampling) mixed
+        with a uniform share, then a uniform offset inside the bin."""
+        k = env_ids.shape[0]
+        dev, bins = self.device, self.cfg.adaptive_bins
+        motion = torch.randint(0, self.num_motions, (k,), generator=self.gen, device=dev)
+        if self.cfg.adaptive_sampling:
+            rate = self.failures / self.starts
+            u = self.cfg.adaptive_uniform_ratio
+            prob = (1 - u) * rate / rate.sum(-1, keepdim=True).clamp_min(1e-9) + u / bins
+            prob = torch.where(rate.sum(-1, keepdim=True) > 0, prob, torch.full_like(prob, 1.0 / bins))
+            b = torch.multinomial(prob[motion], 1, generator=self.gen).squeeze(-1)
+        else:
+            b = torch.randint(0, bins, (k,), generator=self.gen, device=dev)
+        length = self.lib.length[motion]
+        # The last frame cannot start an episode: it would time out at once.
+        phase = (b.float() + torch.rand(k, generator=self.gen, device=dev)) / bins
+        offset = (phase * (length - 1).float()).long().clamp(max=length - 2)
+        self.motion_id[env_ids] = motion
+        self.frame[env_ids] = self.lib.start[motion] + offset
+        self.starts[motion, b] += 1
+
+    def _bin_of(self, env_ids: torch.Tensor) -> torch.Tensor:
+        motion = self.motion_id[env_ids]
+        local = (self.frame[env_ids] - self.lib.start[motion]).float()
+        return (local / self.lib.length[motion].float() * self.cfg.adaptive_bins).long().clamp(max=self.cfg.adaptive_bins - 1)
+
+    def reset(self, env_ids: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
+        ids = torch.arange(self.num_envs, device=self.device) if env_ids is None else env_ids
+        if ids.numel():
+            self._reset_worlds(ids)
+        return self.observations()
+
+    def _reset_worlds(self, ids: torch.Tensor) -> None:
+        """Reference state initialization at a sampled phase, with the paper's initial noise."""
+        self._sample_start_frames(ids)
+        ref = self.lib.at(self.frame[ids])
+        r, dev, k = self.cfg.randomization, self.device, ids.shape[0]
+        root_pos, root_quat = ref.body_pos_w[:, 0], ref.body_quat_w[:, 0]
+        joint_pos = ref.joint_pos.clone()
+        lin_vel = ref.body_lin_vel_w[:, 0].clone()
+        ang_vel_w = ref.body_ang_vel_w[:, 0].clone()
+        if self.cfg.randomize:
+            joint_pos += _uniform(self.gen, k, [r.init_joint_pos_rad] * g1.NUM_JOINTS, dev)
+            lin_vel += _uniform(self.gen, k, [r.init_lin_vel_xy_m_s] * 2 + [r.init_lin_vel_z_m_s], dev)
+            ang_vel_w += _uniform(self.gen, k, [r.init_ang_vel_rp_rad_s] * 2 + [r.init_ang_vel_y_rad_s], dev)
+            self.calibration[ids] = _uniform(self.gen, k, [r.default_calibration_rad] * g1.NUM_JOINTS, dev)
+            lo, hi = r.action_delay_ms
+            delay_ms = lo + (hi - lo) * torch.rand(k, generator=self.gen, device=dev)
+            self.delay_substeps[ids] = torch.round(delay_ms / (1000.0 * self.cfg.sim_dt_s)).int()
+            self.push_timer_s[ids] = self._next_push_interval(k)
+        joint_pos = torch.clamp(joint_pos, self.joint_lower, self.joint_upper)
+        qpos = torch.cat([root_pos, root_quat, joint_pos], dim=-1)
+        # The free joint's angular velocity is in the body frame.
+        qvel = torch.cat([lin_vel, quat_apply_inverse(root_quat, ang_vel_w), ref.joint_vel], dim=-1)
+        self.backend.set_state(ids, qpos, qvel)
+        self.episode_length_buf[ids] = 0
+        self.action[ids] = 0.0
+        self.prev_action[ids] = 0.0
+        self.target[ids] = self._pd_target(ids, self.action[ids])
+
+    def _next_push_interval(self, k: int) -> torch.Tensor:
+        lo, hi = self.cfg.randomization.push_interval_s
+        return lo + (hi - lo) * torch.rand(k, generator=self.gen, device=self.device)
+
+    def _pd_target(self, ids: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+        """q_tar = q0 + alpha * a (q0 shifted by the world's calibration error). With the action prior
+        the policy's action is a correction around the reference joint positions instead."""
+        base = self.q0 + self.calibration[ids]
+        if self.cfg.action_prior:
+            base = self.lib.joint_pos[self.frame[ids]] + self.calibration[ids]
+        return base + self.action_scale * action
+
+    # ---- stepping ------------------------------------------------------------------------------
+
+    def tracking_frame(self) -> mdp.TrackingFrame:
+        return mdp.TrackingFrame(self.backend.state(), self.lib.at(self.frame), self.anchor, self.tracked, self.end_effectors)
+
+    def step(self, actions: torch.Tensor) -> tuple[dict[str, torch.Tensor], torch.Tensor, torch.Tensor, torch.Tensor, dict]:
+        if not torch.isfinite(actions).all():
+            raise FloatingPointError("the policy produced a NaN or inf action; stopping (check the last update's losses)")
+        all_ids = torch.arange(self.num_envs, device=self.device)
+        self.prev_action = self.action
+        self.action = actions.to(self.device).clone()
+        prev_target = self.target
+        self.target = self._pd_target(all_ids, self.action)
+        diverged = self.backend.step(self.target, prev_target, self.delay_substeps, self.cfg.decimation).to(self.device)
+        self.episode_length_buf += 1
+        self.frame += 1
+        if self.cfg.randomize:
+            self._push()
+        f = self.tracking_frame()
+        reward, terms = self._reward(f)
+        reward = torch.where(diverged, torch.zeros_like(reward), reward)
+        terminated = self._terminated(f) | diverged
+        end_of_motion = self.frame >= self.lib.start[self.motion_id] + self.lib.length[self.motion_id] - 1
+        time_out = ((self.episode_length_buf >= self.cfg.max_episode_steps) | end_of_motion) & ~terminated
+        done = terminated | time_out
+        info = {"log": {f"/reward/{k}": v.mean() for k, v in terms.items()}}
+        done_ids = done.nonzero().squeeze(-1)
+        if done_ids.numel():
+            failed = done_ids[terminated[done_ids]]
+            if failed.numel():
+                self.failures.index_put_(
+                    (self.motion_id[failed], self._bin_of(failed)), torch.ones_like(failed, dtype=torch.float32), accumulate=True
+                )
+            info["log"]["/episode/success"] = time_out[done_ids].float().mean()
+            info["log"]["/episode/length_s"] = self.episode_length_buf[done_ids].float().mean() * self.cfg.control_dt_s
+            self.nan_resets += int(diverged.sum())
+            info["log"]["/episode/nan_resets_total"] = torch.tensor(float(self.nan_resets))
+            self._reset_worlds(done_ids)
+        return self.observations(), reward, terminated, time_out, info
+
+    def _push(self) -> None:
+        """Every 1-3 s (per world) add a random twist to the root velocity."""
+        r = self.cfg.randomization
+        self.push_timer_s -= self.cfg.control_dt_s
+        due = (self.push_timer_s <= 0).nonzero().squeeze(-1)
+        if not due.numel():
+            return
+        k = due.shape[0]
+        state = self.backend.state()
+        qvel = state.qvel[due].to(self.device).clone()
+        qvel[:, :3] += _uniform(self.gen, k, [r.push_lin_vel_xy_m_s] * 2 + [r.push_lin_vel_z_m_s], self.device)
+        qvel[:, 3:6] += _uniform(self.gen, k, [r.push_ang_vel_rp_rad_s] * 2 + [r.push_ang_vel_y_rad_s], self.device)
+        self.backend.set_state(due, state.qpos[due], qvel)
+        self.push_timer_s[due] = self._next_push_interval(k)
+
+    def _reward(self, f: mdp.TrackingFrame) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        w = self.cfg.rewards
+        terms = {
+            "anchor_pos": w.anchor_pos_weight * mdp.anchor_pos_exp(f, w.anchor_pos_sigma_m),
+            "anchor_ori": w.anchor_ori_weight * mdp.anchor_ori_exp(f, w.anchor_ori_sigma_rad),
+            "body_pos": w.body_pos_weight * mdp.body_pos_exp(f, w.body_pos_sigma_m),
+            "body_ori": w.body_ori_weight * mdp.body_ori_exp(f, w.body_ori_sigma_rad),
+            "body_lin_vel": w.body_lin_vel_weight * mdp.body_lin_vel_exp(f, w.body_lin_vel_sigma_m_s),
+            "body_ang_vel": w.body_ang_vel_weight * mdp.body_ang_vel_exp(f, w.body_ang_vel_sigma_rad_s),
+            "action_rate": w.action_rate_weight * mdp.action_rate_l2(self.action, self.prev_action),
+            "joint_limit": w.joint_limit_weight
+            * mdp.joint_limit_violation_rad(f.robot.qpos[:, 7:], self.soft_lower, self.soft_upper),
+            "undesired_contacts": w.undesired_contact_weight
+            * mdp.undesired_contacts(f.robot.contact_force_n, self.penalized_contacts, w.undesired_contact_threshold_n),
+        }
+        # Rewards are per control step, scaled by its duration as in Isaac Lab / mjlab managers.
+        total = torch.stack(list(terms.values())).sum(0) * self.cfg.control_dt_s
+        return torch.nan_to_num(total), terms
+
+    def _terminated(self, f: mdp.TrackingFrame) -> torch.Tensor:
+        t = self.cfg.terminations
+        return (
+            (mdp.anchor_z_error_m(f) > t.anchor_z_m)
+            | (mdp.anchor_gravity_error(f) > t.anchor_gravity)
+            | (mdp.end_effector_z_error_m(f) > t.end_effector_z_m)
+        )
+
+    # ---- observations --------------------------------------------------------------------------
+
+    def observations(self) -> dict[str, torch.Tensor]:
+        f = self.tracking_frame()
+        q = f.robot.qpos[:, 7:]
+        terms = {
+            "ref_joint_pos": f.ref.joint_pos,
+            "ref_joint_vel": f.ref.joint_vel,
+            "anchor_pos_b": mdp.anchor_pos_b(f),
+            "anchor_ori_b": mdp.anchor_ori_b(f),
+            "base_lin_vel_b": mdp.base_lin_vel_b(f),
+            "base_ang_vel_b": mdp.base_ang_vel_b(f),
+            "joint_pos_rel": q - (self.q0 + self.calibration),
+            "joint_vel": f.robot.qvel[:, 6:],
+            "last_action": self.action,
+        }
+        critic = torch.cat([*terms.values(), mdp.body_pos_anchor_b(f), mdp.body_ori_anchor_b(f)], dim=-1)
+        if self.cfg.observation_noise:
+            nz = self.cfg.noise
+            scale = {
+                "anchor_pos_b": nz.anchor_pos_m,
+                "anchor_ori_b": nz.anchor_rot6d,
+                "base_lin_vel_b": nz.base_lin_vel_m_s,
+                "base_ang_vel_b": nz.base_ang_vel_rad_s,
+                "joint_pos_rel": nz.joint_pos_rad,
+                "joint_vel": nz.joint_vel_rad_s,
+            }
+            for k, s in scale.items():
+                terms[k] = terms[k] + _uniform(self.gen, self.num_envs, [s] * terms[k].shape[-1], self.device)
+        actor = torch.cat(list(terms.values()), dim=-1)
+        return {"actor": torch.nan_to_num(actor), "critic": torch.nan_to_num(critic)}
+
+
+def observation_dims() -> tuple[int, int]:
+    actor = sum(d for _, d in ACTOR_TERMS)
+    return actor, actor + sum(d for _, d in CRITIC_EXTRA_TERMS)

@@ -1,0 +1,202 @@
+"""The tracking environment: rewards at their maximum along the reference, terminations at their
+thresholds, the observation layout, randomization ranges, divergence handling."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+import torch
+
+from omx_lib.motion.bvh import human_from_clip
+from omx_lib.motion.retarget import RetargetConfig, retarget_human
+from omx_lib.motion.synthetic import generate
+from omx_lib.robot import g1
+from omx_lib.sim import mdp
+from omx_lib.sim.backends import RobotState
+from omx_lib.sim.config import EnvConfig
+from omx_lib.sim.env import ACTOR_TERMS, CRITIC_EXTRA_TERMS, TrackingEnv, observation_dims
+from omx_lib.sim.tmath import quat_apply_inverse, quat_from_rotvec, quat_mul
+
+QUIET = EnvConfig(num_envs=4, randomize=False, observation_noise=False, adaptive_sampling=False)
+
+
+@pytest.fixture(scope="module")
+def walk():
+    motion, _ = retarget_human(human_from_clip(generate("walk"), "walk"), RetargetConfig(progress=False))
+    return motion
+
+
+def _teleport_to_reference(env: TrackingEnv) -> None:
+    ref = env.lib.at(env.frame)
+    root_quat = ref.body_quat_w[:, 0]
+    qpos = torch.cat([ref.body_pos_w[:, 0], root_quat, ref.joint_pos], dim=-1)
+    qvel = torch.cat([ref.body_lin_vel_w[:, 0], quat_apply_inverse(root_quat, ref.body_ang_vel_w[:, 0]), ref.joint_vel], dim=-1)
+    env.backend.set_state(torch.arange(env.num_envs), qpos, qvel)
+
+
+def test_teleported_robot_gets_maximal_tracking_rewards_and_no_termination(walk):
+    env = TrackingEnv(QUIET, [walk])
+    env.reset()
+    w = env.cfg.rewards
+    for _ in range(20):
+        env.frame += 1
+        _teleport_to_reference(env)
+        f = env.tracking_frame()
+        _, terms = env._reward(f)
+        assert torch.allclose(terms["anchor_pos"], torch.tensor(w.anchor_pos_weight), atol=1e-5)
+        assert torch.allclose(terms["anchor_ori"], torch.tensor(w.anchor_ori_weight), atol=1e-4)
+        assert torch.allclose(terms["body_pos"], torch.tensor(w.body_pos_weight), atol=1e-5)
+        assert torch.allclose(terms["body_ori"], torch.tensor(w.body_ori_weight), atol=1e-4)
+        # Reference velocities are finite differences of positions, the robot's come from qvel:
+        # they agree to the discretization error.
+        assert (terms["body_lin_vel"] > 0.98 * w.body_lin_vel_weight).all()
+        assert (terms["body_ang_vel"] > 0.98 * w.body_ang_vel_weight).all()
+        assert not env._terminated(f).any()
+
+
+def _frame_from_reference(env: TrackingEnv) -> mdp.TrackingFrame:
+    ref = env.lib.at(env.frame)
+    n = env.num_envs
+    robot = RobotState(
+        qpos=torch.cat([ref.body_pos_w[:, 0], ref.body_quat_w[:, 0], ref.joint_pos], -1),
+        qvel=torch.zeros(n, 35),
+        body_pos_w=ref.body_pos_w.clone(),
+        body_quat_w=ref.body_quat_w.clone(),
+        body_lin_vel_w=ref.body_lin_vel_w.clone(),
+        body_ang_vel_w=ref.body_ang_vel_w.clone(),
+        contact_force_n=torch.zeros(n, len(g1.BODY_NAMES)),
+    )
+    return mdp.TrackingFrame(robot, ref, env.anchor, env.tracked, env.end_effectors)
+
+
+@pytest.mark.parametrize("offset_m", [0.24, 0.26])
+def test_anchor_height_termination_threshold(walk, offset_m):
+    env = TrackingEnv(QUIET, [walk])
+    env.reset()
+    f = _frame_from_reference(env)
+    f.robot.body_pos_w[:, :, 2] -= offset_m  # the whole robot sinks: only the anchor z test sees it
+    fired = env._terminated(f)
+    assert fired.all() if offset_m > 0.25 else not fired.any()
+
+
+@pytest.mark.parametrize("tilt_rad", [0.6, 0.7])
+def test_anchor_gravity_termination_threshold(walk, tilt_rad):
+    env = TrackingEnv(QUIET, [walk])
+    env.reset()
+    f = _frame_from_reference(env)
+    tilt = quat_from_rotvec(torch.tensor([tilt_rad, 0.0, 0.0])).expand(env.num_envs, -1)
+    f.robot.body_quat_w[:, env.anchor] = quat_mul(tilt, f.ref.body_quat_w[:, env.anchor])
+    err = mdp.anchor_gravity_error(f)
+    # For an upright reference torso a roll by theta changes g_z by 1 - cos(theta).
+    ref_gz = quat_apply_inverse(f.ref.body_quat_w[:, env.anchor], torch.tensor([0.0, 0.0, -1.0]).expand(env.num_envs, 3))[:, 2]
+    assert torch.all((err > 0.8) == env._terminated(f))
+    assert err.max() < 2.0 and ref_gz.abs().min() > 0.9
+    big = quat_from_rotvec(torch.tensor([2.0, 0.0, 0.0])).expand(env.num_envs, -1)
+    f.robot.body_quat_w[:, env.anchor] = quat_mul(big, f.ref.body_quat_w[:, env.anchor])
+    assert env._terminated(f).all()  # 1 - cos(2) = 1.42 > 0.8
+
+
+@pytest.mark.parametrize(
+    ("body", "offset_m"), [("left_ankle_roll_link", 0.24), ("left_ankle_roll_link", 0.26), ("right_wrist_yaw_link", 0.26)]
+)
+def test_end_effector_termination_threshold(walk, body, offset_m):
+    env = TrackingEnv(QUIET, [walk])
+    env.reset()
+    f = _frame_from_reference(env)
+    f.robot.body_pos_w[:, g1.BODY_NAMES.index(body), 2] += offset_m
+    fired = env._terminated(f)
+    assert fired.all() if offset_m > 0.25 else not fired.any()
+
+
+def test_observation_layout_matches_the_documented_table(walk):
+    env = TrackingEnv(QUIET, [walk])
+    obs = env.reset()
+    action = torch.linspace(-0.5, 0.5, 29).expand(env.num_envs, -1)
+    obs, *_ = env.step(action)
+    actor_dim, critic_dim = observation_dims()
+    assert obs["actor"].shape == (env.num_envs, actor_dim) == (env.num_envs, 160)
+    assert obs["critic"].shape == (env.num_envs, critic_dim) == (env.num_envs, 160 + 14 * 9)
+    offsets = dict(zip([n for n, _ in ACTOR_TERMS], np.cumsum([0] + [d for _, d in ACTOR_TERMS]), strict=False))
+    ref = env.lib.at(env.frame)
+    state = env.backend.state()
+
+    def term(name: str) -> torch.Tensor:
+        start = int(offsets[name])
+        return obs["actor"][:, start : start + dict(ACTOR_TERMS)[name]]
+
+    assert torch.allclose(term("ref_joint_pos"), ref.joint_pos)
+    assert torch.allclose(term("ref_joint_vel"), ref.joint_vel)
+    assert torch.allclose(term("joint_pos_rel"), state.qpos[:, 7:] - env.q0, atol=1e-6)
+    assert torch.allclose(term("joint_vel"), state.qvel[:, 6:], atol=1e-5)
+    assert torch.allclose(term("last_action"), action)
+    assert torch.allclose(obs["critic"][:, :160], obs["actor"])  # noise off: the same terms
+    assert sum(d for _, d in CRITIC_EXTRA_TERMS) == 126
+
+
+def test_observation_noise_is_uniform_within_the_paper_bounds(walk):
+    cfg = replace(QUIET, num_envs=64, observation_noise=True)
+    env = TrackingEnv(cfg, [walk])
+    env.reset()
+    noisy = env.observations()["actor"]
+    env.cfg = replace(cfg, observation_noise=False)
+    clean = env.observations()["actor"]
+    start = int(sum(d for n, d in ACTOR_TERMS[: [n for n, _ in ACTOR_TERMS].index("joint_pos_rel")]))
+    diff = (noisy - clean)[:, start : start + 29]
+    assert diff.abs().max() <= 0.01 + 1e-6 and diff.abs().max() > 0.008
+    assert torch.equal(noisy[:, :58], clean[:, :58])  # the reference command is not noised
+
+
+def test_randomization_samples_stay_in_the_paper_ranges(walk):
+    cfg = EnvConfig(num_envs=256, seed=3)
+    env = TrackingEnv(cfg, [walk])
+    env.reset()
+    r = cfg.randomization
+    friction = env.backend._friction[:, :, 0]
+    assert friction.min() >= 0.3 and friction.max() <= 1.2 and friction.std() > 0.1
+    com = env.backend._ipos[:, env.torso_body_id] - env.torso_com_nominal.numpy()
+    assert np.abs(com[:, 0]).max() <= r.com_offset_x_m + 1e-9 and np.abs(com[:, 1:]).max() <= r.com_offset_yz_m + 1e-9
+    assert set(env.delay_substeps.tolist()) == {0, 1, 2, 3}  # 0-15 ms at 5 ms substeps
+    assert env.calibration.abs().max() <= r.default_calibration_rad
+    joint_noise = env.backend.state().qpos[:, 7:] - env.lib.at(env.frame).joint_pos
+    inside = (env.backend.state().qpos[:, 7:] > env.joint_lower + 1e-4) & (
+        env.backend.state().qpos[:, 7:] < env.joint_upper - 1e-4
+    )
+    assert joint_noise[inside].abs().max() <= r.init_joint_pos_rad + 1e-5
+    assert (env.push_timer_s >= 1.0).all() and (env.push_timer_s <= 3.0).all()
+
+
+def test_diverged_world_is_reset_and_counted_and_nan_action_stops(walk):
+    env = TrackingEnv(QUIET, [walk])
+    env.reset()
+    env.step(torch.zeros(env.num_envs, 29))
+    state = env.backend.state()
+    qvel = state.qvel.clone()
+    qvel[1, 6:] = 1e9  # joint speeds the integrator cannot survive: MuJoCo flags and resets world 1
+    env.backend.set_state(torch.arange(env.num_envs), state.qpos, qvel)
+    obs, reward, terminated, _, _ = env.step(torch.zeros(env.num_envs, 29))
+    assert terminated[1] and not terminated[[0, 2, 3]].any()
+    assert env.nan_resets == 1
+    assert torch.isfinite(obs["actor"]).all() and torch.isfinite(env.backend.state().qvel).all()
+    assert torch.isfinite(reward).all()
+    bad = torch.zeros(env.num_envs, 29)
+    bad[0, 0] = float("nan")
+    with pytest.raises(FloatingPointError, match="NaN"):
+        env.step(bad)
+
+
+def test_action_delay_holds_the_previous_target(walk):
+    env = TrackingEnv(QUIET, [walk])
+    env.reset()
+    b = env.backend
+    ids = torch.arange(env.num_envs)
+    start = b.state()
+    old = env.q0.expand(env.num_envs, -1)
+    new = old + 0.3
+    b.step(new, old, torch.tensor([4, 4, 0, 0], dtype=torch.int32), 4)
+    held = b.state().qpos[:, 7:]
+    b.set_state(ids, start.qpos, start.qvel)
+    b.step(old, old, torch.zeros(4, dtype=torch.int32), 4)
+    assert torch.allclose(held[:2], b.state().qpos[:2, 7:], atol=1e-6)  # fully delayed: only the old target acted
+    assert not torch.allclose(held[2:], b.state().qpos[2:, 7:], atol=1e-3)

@@ -1,0 +1,68 @@
+"""Tracking metrics on constructed trajectories with hand-computed values."""
+
+import math
+
+import pytest
+import torch
+
+from omx_lib.eval.metrics import dacc_mm_per_frame2, dvel_mm_per_frame, episode_metrics
+from omx_lib.sim.tmath import quat_from_rotvec
+
+T, N, DT = 50, 13, 0.02
+
+
+def _torso(yaw_rate: float = 0.0):
+    t = torch.arange(T, dtype=torch.float32) * DT
+    pos = torch.stack([t * 0.5, torch.zeros(T), torch.full((T,), 1.0)], -1)
+    quat = quat_from_rotvec(torch.stack([torch.zeros(T), torch.zeros(T), yaw_rate * t], -1))
+    return pos, quat
+
+
+def _bodies(torso_pos, torso_quat, local):
+    from omx_lib.sim.tmath import quat_apply
+
+    return torso_pos[:, None] + quat_apply(torso_quat[:, None].expand(-1, N, -1), local.expand(T, -1, -1))
+
+
+def test_constant_10mm_offset_gives_mpjpe_10():
+    local = torch.randn(N, 3) * 0.3
+    ref_torso, rob_torso = _torso(), _torso(yaw_rate=1.0)  # robot turned and elsewhere: alignment removes it
+    rob_torso = (rob_torso[0] + torch.tensor([0.3, -0.2, 0.05]), rob_torso[1])
+    offset = torch.tensor([0.0, 0.0, 0.010])  # 10 mm in the torso frame, every body
+    ref = _bodies(*ref_torso, local)
+    rob = _bodies(*rob_torso, local + offset)
+    vel = torch.zeros(T, N, 3)
+    m = episode_metrics(rob, ref, rob_torso, ref_torso, vel, vel, DT, timed_out=True)
+    assert m.mpjpe_mm == pytest.approx(10.0, abs=1e-3)
+    assert m.dvel_mm_per_frame == 0.0 and m.dacc_mm_per_frame2 == 0.0
+    assert m.success and m.steps == T
+
+
+def test_velocity_error_in_mm_per_frame():
+    ref = torch.zeros(T, N, 3)
+    rob = torch.zeros(T, N, 3)
+    rob[..., 0] = 0.5  # 0.5 m/s off -> 0.5 * 0.02 s = 10 mm per frame
+    assert dvel_mm_per_frame(rob, ref, DT) == pytest.approx(10.0)
+
+
+def test_acceleration_error_skips_the_step_after_a_reset():
+    t = torch.arange(T, dtype=torch.float32) * DT
+    ref = torch.zeros(T, N, 3)
+    rob = torch.zeros(T, N, 3)
+    rob[..., 2] = (2.0 * t)[:, None]  # constant 2 m/s^2 -> 2 * 0.02^2 * 1000 = 0.8 mm/frame^2
+    reset = torch.zeros(T, dtype=torch.bool)
+    reset[0] = True
+    assert dacc_mm_per_frame2(rob, ref, DT, reset) == pytest.approx(0.8, rel=1e-4)
+    rob[25:] += 5.0  # a velocity jump at a reset (step 25) must not count
+    reset[25] = True
+    assert dacc_mm_per_frame2(rob, ref, DT, reset) == pytest.approx(0.8, rel=1e-4)
+    reset[25] = False
+    # Counted, the 8.7 m/s jump adds 1000 * 0.02^2 * 433 m/s^2 / 49 steps = 3.5 mm/frame^2.
+    assert dacc_mm_per_frame2(rob, ref, DT, reset) == pytest.approx(0.8 * 48 / 49 + 0.4 * 5 * math.sqrt(3) / 0.02 / 49, rel=5e-3)
+
+
+def test_failed_episode_is_not_a_success():
+    z = torch.zeros(T, N, 3)
+    torso = _torso()
+    m = episode_metrics(z, z, torso, torso, z, z, DT, timed_out=False)
+    assert not m.success and math.isclose(m.mpjpe_mm, 0.0, abs_tol=1e-6)
