@@ -57,3 +57,41 @@ stages:
     plots:
       - reports/figures/difficulty_radar.png:
           cache: false
+
+  train_expert:
+    foreach: ${expert_motions}
+    do:
+      cmd: python -m pipeline.train_expert ${item}
+      deps:
+        - data/retargeted/${item}.npz
+        - pipeline/train_expert.py
+        - omx_lib/sim
+        - omx_lib/train
+        - omx_lib/eval
+        - omx_lib/robot
+      params:
+        - expert
+      outs:
+        - models/experts/${item}/checkpoint.pt:
+            persist: true
+        - models/experts/${item}/policy.onnx
+        - models/experts/${item}/config.json:
+            cache: false
+        - models/experts/${item}/curve.csv:
+            cache: false
+      metrics:
+        - models/experts/${item}/metrics.json:
+            cache: false
+
+  experts_report:
+    cmd: python -m pipeline.experts_report
+    deps:
+      - models/experts
+      - pipeline/experts_report.py
+      - omx_lib/report/experts.py
+    params:
+      - expert_motions
+      - motions
+    outs:
+      - reports/experts.md:
+          cache: false

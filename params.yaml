@@ -39,3 +39,22 @@ retarget:
   contact_speed_m_s: 0.4
   max_penetration_m: 0.01
   progress: true
+
+# Motions that get a PPO tracking expert. The default is a small subset sized for 2 CPU cores;
+# list more (any key of 'motions') to scale up.
+expert_motions: [walk, squat]
+
+# PPO tracking experts (pipeline/train_expert.py ExpertStageConfig); the GPU profile (README)
+# raises num_envs and iterations and switches the backend to mujoco_warp.
+expert:
+  num_envs: 64
+  iterations: 200
+  backend: batch
+  device: cpu
+  action_prior: true
+  adaptive_sampling: true
+  seed: 0
+  eval_rollouts: 10
+  log_every: 10
+  checkpoint_every: 25
+  torch_threads: 1

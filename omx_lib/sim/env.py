@@ -145,6 +145,7 @@ class TrackingEnv:
         n = self.num_envs
         self.motion_id = torch.zeros(n, dtype=torch.long, device=dev)
         self.frame = torch.zeros(n, dtype=torch.long, device=dev)  # global frame index into the library
+        self.stop_frame = torch.zeros(n, dtype=torch.long, device=dev)  # the episode times out on reaching it
         self.episode_length_buf = torch.zeros(n, dtype=torch.long, device=dev)
         self.action = torch.zeros(n, g1.NUM_JOINTS, device=dev)
         self.prev_action = torch.zeros_like(self.action)
@@ -188,6 +189,7 @@ class TrackingEnv:
         offset = (phase * (length - 1).float()).long().clamp(max=length - 2)
         self.motion_id[env_ids] = motion
         self.frame[env_ids] = self.lib.start[motion] + offset
+        self.stop_frame[env_ids] = self.lib.start[motion] + length - 1
         self.starts[motion, b] += 1
 
     def _bin_of(self, env_ids: torch.Tensor) -> torch.Tensor:
@@ -201,9 +203,21 @@ class TrackingEnv:
             self._reset_worlds(ids)
         return self.observations()
 
+    def start_episodes(self, ids: torch.Tensor, motion: torch.Tensor, start: torch.Tensor, stop: torch.Tensor) -> dict:
+        """Start the given worlds at frame `start` of `motion`, timing out at frame `stop` (local
+        indices): the evaluation protocol's fixed clips. Returns the observations."""
+        self.motion_id[ids] = motion
+        self.frame[ids] = self.lib.start[motion] + start
+        self.stop_frame[ids] = self.lib.start[motion] + torch.minimum(stop, self.lib.length[motion] - 1)
+        self._init_worlds(ids)
+        return self.observations()
+
     def _reset_worlds(self, ids: torch.Tensor) -> None:
-        """Reference state initialization at a sampled phase, with the paper's initial noise."""
         self._sample_start_frames(ids)
+        self._init_worlds(ids)
+
+    def _init_worlds(self, ids: torch.Tensor) -> None:
+        """Reference state initialization at each world's current frame, with the paper's initial noise."""
         ref = self.lib.at(self.frame[ids])
         r, dev, k = self.cfg.randomization, self.device, ids.shape[0]
         root_pos, root_quat = ref.body_pos_w[:, 0], ref.body_quat_w[:, 0]
@@ -260,11 +274,11 @@ class TrackingEnv:
         if self.cfg.randomize:
             self._push()
         f = self.tracking_frame()
+        self.last_step_state = (f.robot, f.ref)
         reward, terms = self._reward(f)
         reward = torch.where(diverged, torch.zeros_like(reward), reward)
         terminated = self._terminated(f) | diverged
-        end_of_motion = self.frame >= self.lib.start[self.motion_id] + self.lib.length[self.motion_id] - 1
-        time_out = ((self.episode_length_buf >= self.cfg.max_episode_steps) | end_of_motion) & ~terminated
+        time_out = ((self.episode_length_buf >= self.cfg.max_episode_steps) | (self.frame >= self.stop_frame)) & ~terminated
         done = terminated | time_out
         info = {"log": {f"/reward/{k}": v.mean() for k, v in terms.items()}}
         done_ids = done.nonzero().squeeze(-1)

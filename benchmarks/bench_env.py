@@ -1,0 +1,86 @@
+"""Environment throughput against raw physics, side by side in one run (control steps/s).
+
+    .venv/bin/python benchmarks/bench_env.py --backend batch --envs 64 256 --steps 200
+    python3 benchmarks/bench_env.py --backend warp --device cuda:0 --envs 4096 --steps 500   # on the GPU
+
+'raw' steps the backend alone with constant PD targets (decimation 4 substeps per control step);
+'env' runs TrackingEnv.step with an actor MLP [512, 256, 128] choosing the actions (observations,
+rewards, terminations, resets, randomization and pushes included). Overhead = 1 - env / raw.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import time
+
+import torch
+
+from omx_lib.motion.canonical import load_canonical
+from omx_lib.sim.config import EnvConfig
+from omx_lib.sim.env import TrackingEnv, observation_dims
+
+
+def _sync(device: torch.device) -> None:
+    if device.type == "cuda":
+        torch.cuda.synchronize(device)
+
+
+def bench(cfg: EnvConfig, motion, steps: int) -> dict:
+    env = TrackingEnv(cfg, [motion])
+    obs = env.reset()
+    actor_dim, _ = observation_dims()
+    layers, width = [], actor_dim
+    for h in (512, 256, 128):
+        layers += [torch.nn.Linear(width, h), torch.nn.ELU()]
+        width = h
+    policy = torch.nn.Sequential(*layers, torch.nn.Linear(width, 29)).to(env.device)
+    b = env.backend
+    target = env.target.clone()
+    delay = torch.zeros(cfg.num_envs, dtype=torch.int32, device=env.device)
+    with torch.inference_mode():
+        for _ in range(5):  # warm-up: kernel compilation, graph capture
+            b.step(target, target, delay, cfg.decimation)
+            obs, *_ = env.step(policy(obs["actor"]))
+        _sync(env.device)
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            b.step(target, target, delay, cfg.decimation)
+        _sync(env.device)
+        raw = steps * cfg.num_envs / (time.perf_counter() - t0)
+        env.reset()
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            obs, *_ = env.step(policy(obs["actor"]))
+        _sync(env.device)
+        full = steps * cfg.num_envs / (time.perf_counter() - t0)
+    return {
+        "envs": cfg.num_envs,
+        "raw_control_steps_s": round(raw),
+        "env_control_steps_s": round(full),
+        "overhead": round(1 - full / raw, 3),
+    }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--backend", default="batch")
+    ap.add_argument("--device", default="cpu")
+    ap.add_argument("--envs", type=int, nargs="+", default=[64, 256])
+    ap.add_argument("--steps", type=int, default=200)
+    ap.add_argument("--threads", type=int, default=1, help="torch threads (the physics has its own)")
+    ap.add_argument("--motion", default="data/retargeted/walk.npz", help="canonical motion (run dvc repro first)")
+    args = ap.parse_args()
+    torch.set_num_threads(args.threads)
+    motion = load_canonical(args.motion)
+    gpu = torch.cuda.get_device_name(0) if torch.cuda.is_available() else "none"
+    print(f"# {platform.node()}, {os.cpu_count()} cores, GPU {gpu}, {time.strftime('%Y-%m-%d %H:%M')}, backend {args.backend}")
+    for n in args.envs:
+        cfg = EnvConfig(num_envs=n, backend=args.backend, device=args.device)
+        print(json.dumps(bench(cfg, motion, args.steps)), flush=True)
+
+
+if __name__ == "__main__":
+    main()

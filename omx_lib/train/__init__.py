@@ -1,0 +1,1 @@
+"""Training glue: PPO experts (rsl-rl), later DAgger, distillation and post-training."""

@@ -1,0 +1,162 @@
+"""PPO tracking experts with rsl-rl-lib's OnPolicyRunner (paper's PPO table, BeyondMimic's setup)."""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import torch
+from rsl_rl.env import VecEnv
+from rsl_rl.runners import OnPolicyRunner
+from tensordict import TensorDict
+
+from omx_lib.sim.env import TrackingEnv
+
+
+@dataclass(frozen=True)
+class PpoConfig:
+    """The paper's "Motion tracking hyperparameters" table; learning rate, std and grad norm are BeyondMimic's."""
+
+    hidden_dims: tuple[int, ...] = (512, 256, 128)
+    activation: str = "elu"
+    num_steps_per_env: int = 24
+    clip_param: float = 0.2
+    entropy_coef: float = 0.005
+    value_loss_coef: float = 1.0
+    gamma: float = 0.99
+    lam: float = 0.95
+    desired_kl: float = 0.01
+    num_learning_epochs: int = 5
+    num_mini_batches: int = 4
+    learning_rate: float = 1e-3
+    max_grad_norm: float = 1.0
+    init_noise_std: float = 1.0
+
+    def rsl_rl_cfg(self) -> dict:
+        model = {"class_name": "MLPModel", "hidden_dims": list(self.hidden_dims), "activation": self.activation}
+        actor = model | {
+            "obs_normalization": True,
+            "distribution_cfg": {"class_name": "GaussianDistribution", "init_std": self.init_noise_std},
+        }
+        return {
+            "num_steps_per_env": self.num_steps_per_env,
+            "save_interval": 10**9,
+            "obs_groups": {"actor": ["actor"], "critic": ["critic"]},
+            "multi_gpu": None,
+            "algorithm": {
+                "class_name": "PPO",
+                "clip_param": self.clip_param,
+                "entropy_coef": self.entropy_coef,
+                "value_loss_coef": self.value_loss_coef,
+                "gamma": self.gamma,
+                "lam": self.lam,
+                "desired_kl": self.desired_kl,
+                "num_learning_epochs": self.num_learning_epochs,
+                "num_mini_batches": self.num_mini_batches,
+                "learning_rate": self.learning_rate,
+                "max_grad_norm": self.max_grad_norm,
+                "schedule": "adaptive",
+                "use_clipped_value_loss": True,
+            },
+            "actor": actor,
+            "critic": copy.deepcopy(model) | {"obs_normalization": True},
+        }
+
+
+@dataclass
+class EpisodeStats:
+    """Per-iteration episode statistics gathered by the adapter."""
+
+    returns: list[float] = field(default_factory=list)
+    lengths_s: list[float] = field(default_factory=list)
+    successes: list[float] = field(default_factory=list)
+
+    def summary(self) -> dict[str, float]:
+        def mean(xs: list[float]) -> float:
+            return float(sum(xs) / len(xs)) if xs else float("nan")
+
+        return {
+            "episodes": len(self.returns),
+            "return": mean(self.returns),
+            "length_s": mean(self.lengths_s),
+            "success": mean(self.successes),
+        }
+
+
+class RslRlEnv(VecEnv):
+    """rsl-rl's VecEnv over the tracking env: observation groups as a TensorDict, auto-reset."""
+
+    def __init__(self, env: TrackingEnv) -> None:
+        self.env = env
+        self.num_envs = env.num_envs
+        self.num_actions = 29
+        self.max_episode_length = env.cfg.max_episode_steps
+        self.device = env.device
+        self.cfg = asdict(env.cfg)
+        self._obs = env.reset()
+        self._return = torch.zeros(env.num_envs, device=env.device)
+        self.stats = EpisodeStats()
+
+    @property
+    def episode_length_buf(self) -> torch.Tensor:  # type: ignore[override]
+        return self.env.episode_length_buf
+
+    @episode_length_buf.setter
+    def episode_length_buf(self, value: torch.Tensor) -> None:
+        self.env.episode_length_buf[:] = value
+
+    def _tensordict(self) -> TensorDict:
+        return TensorDict(self._obs, batch_size=[self.num_envs])
+
+    def get_observations(self) -> TensorDict:
+        return self._tensordict()
+
+    def step(self, actions: torch.Tensor) -> tuple[TensorDict, torch.Tensor, torch.Tensor, dict]:
+        length_s = self.env.episode_length_buf.float() * self.env.cfg.control_dt_s + self.env.cfg.control_dt_s
+        self._obs, reward, terminated, time_out, info = self.env.step(actions)
+        done = terminated | time_out
+        self._return += reward
+        ids = done.nonzero().squeeze(-1)
+        if ids.numel():
+            self.stats.returns += self._return[ids].tolist()
+            self.stats.lengths_s += length_s[ids].tolist()
+            self.stats.successes += time_out[ids].float().tolist()
+            self._return[ids] = 0.0
+        extras = {"time_outs": time_out, "log": info["log"]}
+        return self._tensordict(), reward, done, extras
+
+
+def make_runner(env: TrackingEnv, cfg: PpoConfig) -> tuple[OnPolicyRunner, RslRlEnv]:
+    vec = RslRlEnv(env)
+    runner = OnPolicyRunner(vec, cfg.rsl_rl_cfg(), log_dir=None, device=str(env.device))
+    return runner, vec
+
+
+def save_checkpoint(runner: OnPolicyRunner, path: Path, extra: dict) -> None:
+    from omx_lib.io import write_atomic
+
+    state = runner.alg.save() | {"iter": runner.current_learning_iteration, "extra": extra}
+    write_atomic(path, lambda p: torch.save(state, p))
+
+
+def load_checkpoint(runner: OnPolicyRunner, path: Path) -> dict:
+    state = torch.load(path, weights_only=False)
+    runner.alg.load(state, load_cfg=None, strict=True)
+    runner.current_learning_iteration = state["iter"]
+    return state["extra"]
+
+
+def export_onnx(runner: OnPolicyRunner, dest: Path) -> None:
+    """The actor's deterministic policy as one self-contained ONNX file (rsl-rl's exporter writes
+    the weights beside it as external data; they are folded back in)."""
+    import tempfile
+
+    import onnx
+
+    from omx_lib.io import write_atomic
+
+    with tempfile.TemporaryDirectory() as tmp:
+        runner.export_policy_to_onnx(tmp, "policy.onnx")
+        model = onnx.load(str(Path(tmp) / "policy.onnx"))
+    write_atomic(dest, lambda p: onnx.save_model(model, str(p), save_as_external_data=False))

@@ -1,0 +1,92 @@
+"""PPO expert stage: paper hyperparameters, outputs, ONNX export, resume after interruption."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+import yaml
+
+from omx_lib.motion.bvh import human_from_clip
+from omx_lib.motion.retarget import RetargetConfig, retarget_human
+from omx_lib.motion.synthetic import generate
+from omx_lib.train.ppo import PpoConfig
+from tests.test_pipeline import _env, workdir  # noqa: F401  (fixture)
+
+
+def test_ppo_config_is_the_papers_table():
+    cfg = PpoConfig().rsl_rl_cfg()
+    alg = cfg["algorithm"]
+    assert cfg["num_steps_per_env"] == 24
+    assert (alg["clip_param"], alg["entropy_coef"], alg["value_loss_coef"]) == (0.2, 0.005, 1.0)
+    assert (alg["gamma"], alg["lam"], alg["desired_kl"]) == (0.99, 0.95, 0.01)
+    assert (alg["num_learning_epochs"], alg["num_mini_batches"]) == (5, 4)
+    assert cfg["actor"]["hidden_dims"] == cfg["critic"]["hidden_dims"] == [512, 256, 128]
+    assert cfg["actor"]["activation"] == "elu"
+
+
+def _train(work: Path, tmp: Path, iterations: int) -> subprocess.CompletedProcess:
+    params = yaml.safe_load((work / "params.yaml").read_text())
+    params["expert"] |= {"num_envs": 8, "iterations": iterations, "eval_rollouts": 2, "log_every": 1, "checkpoint_every": 1}
+    (work / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    proc = subprocess.run(
+        [sys.executable, "-m", "pipeline.train_expert", "squat"],
+        cwd=work,
+        env=_env(tmp),
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return proc
+
+
+def test_train_expert_writes_outputs_exports_onnx_and_resumes(workdir, tmp_path):  # noqa: F811
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    motion.save(workdir / "data" / "retargeted" / "squat.npz")
+    first = _train(workdir, tmp_path, 2)
+    assert "squat it     2" in first.stdout
+    out = workdir / "models" / "experts" / "squat"
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["episodes"] == 2 and 0.0 <= metrics["success_rate"] <= 1.0 and metrics["mpjpe_mm"] > 0
+    assert len((out / "curve.csv").read_text().splitlines()) == 3  # header + 2 iterations
+
+    import onnxruntime as ort
+
+    session = ort.InferenceSession(str(out / "policy.onnx"))
+    obs = np.random.default_rng(0).normal(size=(1, 160)).astype(np.float32)
+    onnx_action = session.run(None, {session.get_inputs()[0].name: obs})[0]
+    state = torch.load(out / "checkpoint.pt", weights_only=False)
+    assert state["iter"] == 2
+
+    # An interrupted run is simulated by a larger budget: the stage resumes at iteration 2.
+    second = _train(workdir, tmp_path, 3)
+    assert "resuming at iteration 2" in second.stdout
+    assert "squat it     3" in second.stdout and "squat it     1" not in second.stdout
+    assert len((out / "curve.csv").read_text().splitlines()) == 4
+    assert onnx_action.shape == (1, 29) and np.isfinite(onnx_action).all()
+
+
+def test_onnx_policy_matches_the_torch_policy(tmp_path):
+    from omx_lib.sim.config import EnvConfig
+    from omx_lib.sim.env import TrackingEnv
+    from omx_lib.train.ppo import export_onnx, make_runner
+
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    runner, vec = make_runner(TrackingEnv(EnvConfig(num_envs=4), [motion]), PpoConfig())
+    runner.learn(1)
+    export_onnx(runner, tmp_path / "p.onnx")
+    import onnxruntime as ort
+
+    obs = vec.get_observations()
+    policy = runner.get_inference_policy()
+    with torch.inference_mode():
+        expected = policy(obs).numpy()
+    session = ort.InferenceSession(str(tmp_path / "p.onnx"))
+    got = np.concatenate([session.run(None, {"obs": obs["actor"][i : i + 1].numpy()})[0] for i in range(4)])
+    assert got == pytest.approx(expected, abs=1e-4)
