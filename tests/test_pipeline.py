@@ -47,7 +47,7 @@ def workdir(tmp_path: Path) -> Path:
     work = tmp_path / "work"
     for f in files:
         # Pipeline results are left behind so that every run here starts from source alone.
-        if f.startswith(("data/", "reports/")) or f == "dvc.lock":
+        if f.startswith(("data/", "reports/", "models/")) or f == "dvc.lock":
             continue
         if (REPO / f).is_file():
             (work / f).parent.mkdir(parents=True, exist_ok=True)
@@ -101,6 +101,8 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     """Two motions end to end; a second repro is a no-op; editing one motion reruns only its stages."""
     params = yaml.safe_load((workdir / "params.yaml").read_text())
     params["motions"] = {k: params["motions"][k] for k in ("walk", "jump")}
+    params["expert_motions"] = ["walk"]
+    params["expert"] |= {"num_envs": 8, "iterations": 2, "eval_rollouts": 2, "log_every": 1}
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     _run(["git", "add", "-A"], workdir, tmp_path)
     _run(["git", "commit", "-qm", "init"], workdir, tmp_path)
@@ -113,7 +115,10 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
         "score@walk",
         "score@jump",
         "difficulty_report",
+        "train_expert@walk",
+        "experts_report",
     }
+    assert "| walk | 2 |" in (workdir / "reports" / "experts.md").read_text()
     report = (workdir / "reports" / "difficulty.md").read_text()
     assert "synthetic" in report and "| walk | standard |" in report and "| jump | extreme |" in report
     assert (workdir / "reports" / "figures" / "difficulty_radar.png").stat().st_size > 10_000
@@ -125,8 +130,15 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     params["motions"]["jump"]["set"] = "hard"
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     third = _run(["dvc", "repro"], workdir, tmp_path)
-    assert _stages_run(third.stdout) == {"retarget@jump", "score@jump", "difficulty_report"}
+    # experts_report reads the motion table (for the synthetic caption) but walk's expert stays cached.
+    assert _stages_run(third.stdout) == {"retarget@jump", "score@jump", "difficulty_report", "experts_report"}
     assert "| jump | hard |" in (workdir / "reports" / "difficulty.md").read_text()
+
+    params["expert"]["iterations"] = 3
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    fourth = _run(["dvc", "repro"], workdir, tmp_path)
+    assert _stages_run(fourth.stdout) == {"train_expert@walk", "experts_report"}
+    assert "resuming at iteration 2" in fourth.stdout
 
 
 @pytest.mark.slow
