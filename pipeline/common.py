@@ -11,7 +11,6 @@ from typing import Any
 import yaml
 
 from omx_lib.errors import InputError
-from omx_lib.motion.retarget import RetargetConfig
 
 PARAMS_FILE = Path("params.yaml")
 
@@ -40,10 +39,6 @@ def typed_config(cls: type, values: dict[str, Any], where: str, path: Path = PAR
     if unknown:
         raise InputError(path, f"{where}: unknown keys {unknown} (known: {sorted(known)})")
     return cls(**values)
-
-
-def retarget_config(values: dict[str, Any]) -> RetargetConfig:
-    return typed_config(RetargetConfig, values, "retarget")
 
 
 def main_guard(main: Callable[[], None]) -> None:

@@ -7,7 +7,8 @@ from pathlib import Path
 
 from omx_lib.io import write_json
 from omx_lib.motion.loading import load_motion_input
-from pipeline.common import load_params, main_guard, retarget_config, section
+from omx_lib.motion.retarget import RetargetConfig
+from pipeline.common import load_params, main_guard, section, typed_config
 
 OUT_DIR = Path("data/retargeted")
 
@@ -21,7 +22,7 @@ def main() -> None:
     ap.add_argument("--set", default="custom", help="label for the reports: standard, extreme, unseen, ...")
     ap.add_argument("--out-dir", type=Path, default=OUT_DIR)
     args = ap.parse_args()
-    cfg = retarget_config(section(load_params(), "retarget"))
+    cfg = typed_config(RetargetConfig, section(load_params(), "retarget"), "retarget")
     motion, quality = load_motion_input(args.source, args.format, args.fps, cfg)
     motion.source = str(args.source)
     record = {"motion": args.name, "source": str(args.source), "format": args.format, "set": args.set}

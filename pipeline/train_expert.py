@@ -43,11 +43,12 @@ class ExpertStageConfig:
     checkpoint_every: int = 25
     torch_threads: int = 1
     init_noise_std: float = 1.0  # BeyondMimic's; smaller starts with less action-rate penalty
+    max_train_minutes: float = 0.0  # stop training early after this wall time (0: run all iterations)
 
 
 def _fingerprint(cfg: ExpertStageConfig, motion_file: Path) -> str:
     """What a checkpoint must match to be resumed: the stage config (minus the budget) and the motion."""
-    keyed = asdict(cfg) | {"iterations": None, "eval_rollouts": None}
+    keyed = asdict(cfg) | {"iterations": None, "eval_rollouts": None, "max_train_minutes": None}
     h = hashlib.sha256(json.dumps(keyed, sort_keys=True).encode())
     h.update(motion_file.read_bytes())
     return h.hexdigest()[:16]
@@ -101,6 +102,9 @@ def main() -> None:
             )
         if (it + 1) % cfg.checkpoint_every == 0:
             save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve})
+        if cfg.max_train_minutes and time.time() - start > 60.0 * cfg.max_train_minutes:
+            print(f"{args.name}: stopping at iteration {it + 1}, the {cfg.max_train_minutes} min budget is spent")
+            break
     save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve})
 
     policy = runner.get_inference_policy(device=str(env_cfg.device))

@@ -14,7 +14,8 @@ def experts_markdown(records: list[dict], synthetic: bool) -> str:
         "its motion with 10 rollouts under the training noise and base randomization; success = the episode",
         "ran to its time-out under the training terminations. MPJPE is root-relative after torso alignment.",
         "",
-        "| motion | iterations | env steps | train wall (s) | success | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | episodes |",
+        "| motion | iterations | env steps | train wall (s) | success | MPJPE (mm) | Δvel (mm/frame) "
+        "| Δacc (mm/frame²) | episodes |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in records:

@@ -98,7 +98,8 @@ class BatchBackend:
         chunks = [(substeps, None)] if not delay.any() else [(1, s) for s in range(substeps)]
         for i, (nstep, s) in enumerate(chunks):
             self._ctrl[:] = new if s is None else np.where((delay > s)[:, None], old, new)
-            stage = mujoco.mjtStage.mjSTAGE_VEL if i == len(chunks) - 1 else mujoco.mjtStage.mjSTAGE_POS
+            # Only the last call computes the derived fields that state() reads.
+            stage = mujoco.mjtStage.mjSTAGE_VEL if i == len(chunks) - 1 else mujoco.mjtStage.mjSTAGE_NONE
             try:
                 self.batch.step(nstep=nstep, stage=stage)
             except SimulationError as e:
@@ -172,7 +173,7 @@ class WarpBackend:
         self._subtree_com, self._cfrc_ext = t(self.d.subtree_com), t(self.d.cfrc_ext)
         self._friction, self._ipos = t(self.m.geom_friction), t(self.m.body_ipos)
         self._new_t, self._old_t, self._delay_t = t(self._new), t(self._old), t(self._delay)
-        self._graphs: dict[int, object] = {}
+        self._graphs: dict[str, object] = {}
 
     def _substeps(self, substeps: int) -> None:
         wp, mjw = self._wp, self._mjw
@@ -183,25 +184,29 @@ class WarpBackend:
                 inputs=[self._new, self._old, self._delay, s, self.d.ctrl],
             )
             mjw.step(self.m, self.d)
+        mjw.forward(self.m, self.d)
+
+    def _launch(self, key: str, fn) -> None:
+        """Run `fn` directly on the CPU device; on a GPU, capture it once as a CUDA graph and replay it."""
+        wp = self._wp
+        with wp.ScopedDevice(self._wp_device):
+            if self.device.type == "cpu":
+                fn()
+                return
+            if key not in self._graphs:
+                fn()  # compiles the kernels outside the capture
+                with wp.ScopedCapture() as capture:
+                    fn()
+                self._graphs[key] = capture.graph
+            wp.capture_launch(self._graphs[key])
 
     def step(
         self, target_new: torch.Tensor, target_old: torch.Tensor, delay_substeps: torch.Tensor, substeps: int
     ) -> torch.Tensor:
-        wp = self._wp
         self._new_t.copy_(target_new)
         self._old_t.copy_(target_old)
         self._delay_t.copy_(delay_substeps)
-        with wp.ScopedDevice(self._wp_device):
-            if self.device.type == "cpu":
-                self._substeps(substeps)
-            else:
-                if substeps not in self._graphs:
-                    self._substeps(substeps)  # compiles the kernels outside the capture
-                    with wp.ScopedCapture() as capture:
-                        self._substeps(substeps)
-                    self._graphs[substeps] = capture.graph
-                wp.capture_launch(self._graphs[substeps])
-            self._mjw.forward(self.m, self.d)
+        self._launch(f"step{substeps}", lambda: self._substeps(substeps))
         return ~(torch.isfinite(self._qpos).all(-1) & torch.isfinite(self._qvel).all(-1))
 
     def state(self) -> RobotState:
@@ -220,8 +225,7 @@ class WarpBackend:
         ids = env_ids.to(self.device)
         self._qpos[ids] = qpos.to(self.device, torch.float32)
         self._qvel[ids] = qvel.to(self.device, torch.float32)
-        with self._wp.ScopedDevice(self._wp_device):
-            self._mjw.forward(self.m, self.d)
+        self._launch("forward", lambda: self._mjw.forward(self.m, self.d))
 
     def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
         self._friction[env_ids.to(self.device), :, 0] = friction.to(self.device, torch.float32)[:, None]

@@ -33,7 +33,7 @@ from omx_lib.motion.canonical import Motion
 from omx_lib.robot import g1
 from omx_lib.robot.model import g1_model
 from omx_lib.sim import mdp
-from omx_lib.sim.backends import BatchBackend, PhysicsBackend, WarpBackend
+from omx_lib.sim.backends import BatchBackend, PhysicsBackend, RobotState, WarpBackend
 from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig
 from omx_lib.sim.tmath import quat_apply_inverse
 
@@ -271,10 +271,10 @@ class TrackingEnv:
         diverged = self.backend.step(self.target, prev_target, self.delay_substeps, self.cfg.decimation).to(self.device)
         self.episode_length_buf += 1
         self.frame += 1
-        if self.cfg.randomize:
-            self._push()
         f = self.tracking_frame()
         self.last_step_state = (f.robot, f.ref)
+        if self.cfg.randomize:
+            self._push(f.robot)
         reward, terms = self._reward(f)
         reward = torch.where(diverged, torch.zeros_like(reward), reward)
         terminated = self._terminated(f) | diverged
@@ -295,16 +295,15 @@ class TrackingEnv:
             self._reset_worlds(done_ids)
         return self.observations(), reward, terminated, time_out, info
 
-    def _push(self) -> None:
-        """Every 1-3 s (per world) add a random twist to the root velocity."""
+    def _push(self, state: RobotState) -> None:
+        """Every 1-3 s (per world) add a random twist to the root velocity; acts from the next step."""
         r = self.cfg.randomization
         self.push_timer_s -= self.cfg.control_dt_s
         due = (self.push_timer_s <= 0).nonzero().squeeze(-1)
         if not due.numel():
             return
         k = due.shape[0]
-        state = self.backend.state()
-        qvel = state.qvel[due].to(self.device).clone()
+        qvel = state.qvel[due].clone()
         qvel[:, :3] += _uniform(self.gen, k, [r.push_lin_vel_xy_m_s] * 2 + [r.push_lin_vel_z_m_s], self.device)
         qvel[:, 3:6] += _uniform(self.gen, k, [r.push_ang_vel_rp_rad_s] * 2 + [r.push_ang_vel_y_rad_s], self.device)
         self.backend.set_state(due, state.qpos[due], qvel)

@@ -3,7 +3,7 @@ paper's weights). Each term is a small function of a `TrackingFrame`; units are 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import torch
 
@@ -32,6 +32,7 @@ class TrackingFrame:
     anchor: int  # body index of the anchor (torso)
     tracked: torch.Tensor  # body indices of the tracked bodies
     end_effectors: torch.Tensor  # body indices of feet and hands
+    _relative: tuple[torch.Tensor, torch.Tensor] | None = field(default=None, repr=False)
 
     def robot_anchor(self) -> tuple[torch.Tensor, torch.Tensor]:
         return self.robot.body_pos_w[:, self.anchor], self.robot.body_quat_w[:, self.anchor]
@@ -41,7 +42,12 @@ class TrackingFrame:
 
     def ref_bodies_relative(self) -> tuple[torch.Tensor, torch.Tensor]:
         """Reference body poses moved so that the reference anchor sits on the robot anchor in x, y
-        and heading (z and tilt stay the reference's), as BeyondMimic aligns them."""
+        and heading (z and tilt stay the reference's), as BeyondMimic aligns them. Computed once."""
+        if self._relative is None:
+            self._relative = self._align_reference()
+        return self._relative
+
+    def _align_reference(self) -> tuple[torch.Tensor, torch.Tensor]:
         robot_pos, robot_quat = self.robot_anchor()
         ref_pos, ref_quat = self.ref_anchor()
         delta_pos = torch.cat([robot_pos[:, :2], ref_pos[:, 2:]], dim=-1)
