@@ -58,3 +58,8 @@ expert:
   log_every: 10
   checkpoint_every: 25
   torch_threads: 1
+  # BeyondMimic starts at 1.0; on the CPU budget that exploration noise makes the action-rate
+  # penalty outweigh the tracking reward and episodes shrink (benchmarks/RESULTS.md), so the
+  # CPU default starts quieter. The GPU profile uses 1.0.
+  init_noise_std: 0.3
+  max_train_minutes: 0.0

@@ -119,11 +119,9 @@ def main() -> None:
     write_json(
         out / "config.json", {"stage": asdict(cfg), "env": asdict(env_cfg), "ppo": asdict(ppo), "motion": str(motion_file)}
     )
-    record = {
-        "motion": args.name,
-        "iterations": cfg.iterations,
-        "env_steps": cfg.iterations * cfg.num_envs * ppo.num_steps_per_env,
-    }
+    # The iterations actually run: fewer than configured when max_train_minutes stopped training.
+    iterations = runner.current_learning_iteration
+    record = {"motion": args.name, "iterations": iterations, "env_steps": iterations * cfg.num_envs * ppo.num_steps_per_env}
     write_json(out / "metrics.json", record | metrics.as_dict() | {"train_wall_s": round(time.time() - start, 1)})
     print(f"{args.name}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm over {metrics.episodes} episodes")
 
