@@ -5,7 +5,10 @@
 
 'raw' steps the backend alone with constant PD targets (decimation 4 substeps per control step);
 'env' runs TrackingEnv.step with an actor MLP [512, 256, 128] choosing the actions (observations,
-rewards, terminations, resets, randomization and pushes included). Overhead = 1 - env / raw.
+rewards, terminations, resets, randomization and pushes included). Two overheads:
+'overhead' = 1 - env / raw, against physics of a robot that holds constant targets (it falls and
+lies still, which is cheaper to simulate than tracking); 'overhead_own_physics' = the share of the
+env step spent outside `backend.step`, i.e. against the physics of the same steps.
 """
 
 from __future__ import annotations
@@ -51,16 +54,30 @@ def bench(cfg: EnvConfig, motion, steps: int) -> dict:
         _sync(env.device)
         raw = steps * cfg.num_envs / (time.perf_counter() - t0)
         env.reset()
+        physics_s = [0.0]
+        step = b.step
+
+        def timed_step(*args):
+            t = time.perf_counter()
+            out = step(*args)
+            _sync(env.device)
+            physics_s[0] += time.perf_counter() - t
+            return out
+
+        b.step = timed_step
         t0 = time.perf_counter()
         for _ in range(steps):
             obs, *_ = env.step(policy(obs["actor"]))
         _sync(env.device)
-        full = steps * cfg.num_envs / (time.perf_counter() - t0)
+        total_s = time.perf_counter() - t0
+        b.step = step
+        full = steps * cfg.num_envs / total_s
     return {
         "envs": cfg.num_envs,
         "raw_control_steps_s": round(raw),
         "env_control_steps_s": round(full),
         "overhead": round(1 - full / raw, 3),
+        "overhead_own_physics": round(1 - physics_s[0] / total_s, 3),
     }
 
 
