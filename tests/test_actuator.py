@@ -1,0 +1,96 @@
+"""Actuator envelope and friction at hand-computed points, for every motor and all four quadrants."""
+
+import math
+
+import pytest
+import torch
+
+from omx_lib.robot import g1
+from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, joint_torque_nm, torque_limit_nm
+
+# One single-motor joint per motor type, and one two-motor linkage joint (5020 x 2).
+JOINT_OF_MOTOR = {
+    "5020-16": "left_elbow_joint",
+    "7520-14.3": "left_hip_yaw_joint",
+    "7520-22.5": "left_knee_joint",
+    "4010-25": "left_wrist_pitch_joint",
+}
+P = ActuatorParams.g1_nominal()
+
+
+def _limit(joint: str, qdot: float, tau_c: float) -> float:
+    j = g1.JOINT_NAMES.index(joint)
+    full = torch.zeros(29)
+    qd = full.clone()
+    qd[j] = qdot
+    tc = full.clone()
+    tc[j] = tau_c
+    return float(torque_limit_nm(qd, tc, P)[j])
+
+
+@pytest.mark.parametrize("motor", list(JOINT_OF_MOTOR))
+@pytest.mark.parametrize(("qdot_sign", "tau_sign"), [(1, 1), (-1, -1), (1, -1), (-1, 1)])
+def test_envelope_in_every_quadrant(motor, qdot_sign, tau_sign):
+    m = g1.MOTORS[motor]
+    joint = JOINT_OF_MOTOR[motor]
+    motoring = qdot_sign * tau_sign > 0
+    y = m.tau_y1_nm if motoring else m.tau_y2_nm
+    x1, x2 = m.v_x1_rad_s, m.v_x2_rad_s
+    mid = 0.5 * (x1 + x2)
+    cases = [
+        (0.5 * x1, y),  # flat part
+        (x1, y),  # at the knee
+        (mid, y * (x2 - mid) / (x2 - x1)),  # between X1 and X2: half the ceiling
+        (x1 + 0.25 * (x2 - x1), 0.75 * y),
+        (x2, 0.0),  # at X2
+        (1.5 * x2, 0.0),  # beyond X2
+    ]
+    for speed, expected in cases:
+        got = _limit(joint, qdot_sign * speed, tau_sign * 10.0)
+        assert got == pytest.approx(expected, abs=1e-4), (motor, speed, got, expected)
+
+
+@pytest.mark.parametrize("motor", list(JOINT_OF_MOTOR))
+def test_braking_ceiling_at_rest(motor):
+    m = g1.MOTORS[motor]
+    assert _limit(JOINT_OF_MOTOR[motor], 0.0, 5.0) == pytest.approx(m.tau_y2_nm)
+    assert _limit(JOINT_OF_MOTOR[motor], 0.0, -5.0) == pytest.approx(m.tau_y2_nm)
+
+
+def test_linkage_joints_see_two_motors():
+    m = g1.MOTORS["5020-16"]
+    assert _limit("left_ankle_pitch_joint", 1.0, 1.0) == pytest.approx(2 * m.tau_y1_nm)
+    assert _limit("waist_roll_joint", 1.0, -1.0) == pytest.approx(2 * m.tau_y2_nm)
+    assert _limit("waist_roll_joint", m.v_x2_rad_s, 1.0) == pytest.approx(0.0, abs=1e-4)
+
+
+@pytest.mark.parametrize("motor", list(JOINT_OF_MOTOR))
+def test_friction_values(motor):
+    m = g1.MOTORS[motor]
+    j = g1.JOINT_NAMES.index(JOINT_OF_MOTOR[motor])
+    for qdot in (-3.0, -0.01, 0.0, 0.005, 2.0):
+        qd = torch.zeros(29)
+        qd[j] = qdot
+        expected = m.mu_s_nm * math.tanh(qdot / m.v_act_rad_s) + m.mu_d_nm_s_rad * qdot
+        assert float(friction_torque_nm(qd, P)[j]) == pytest.approx(expected, abs=1e-5)
+
+
+def test_joint_torque_clips_then_subtracts_friction():
+    kp = torch.tensor(g1.KP, dtype=torch.float32)
+    kd = torch.tensor(g1.KD, dtype=torch.float32)
+    j = g1.JOINT_NAMES.index("left_knee_joint")
+    m = g1.MOTORS["7520-22.5"]
+    q = torch.zeros(29)
+    qdot = torch.zeros(29)
+    qdot[j] = 16.0  # between X1 = 14.5 and X2 = 22.7
+    target = torch.zeros(29)
+    target[j] = 3.0  # a huge PD demand in the direction of motion: motoring, clipped
+    tau = joint_torque_nm(target, q, qdot, kp, kd, P)
+    ceiling = m.tau_y1_nm * (m.v_x2_rad_s - 16.0) / (m.v_x2_rad_s - m.v_x1_rad_s)
+    friction = m.mu_s_nm * math.tanh(16.0 / m.v_act_rad_s) + m.mu_d_nm_s_rad * 16.0
+    assert float(tau[j]) == pytest.approx(ceiling - friction, rel=1e-5)
+    # Inside the envelope the PD torque passes unchanged (minus friction): a small error at rest.
+    target[j] = 0.01
+    qdot[j] = 0.0
+    tau = joint_torque_nm(target, q, qdot, kp, kd, P)
+    assert float(tau[j]) == pytest.approx(float(kp[j]) * 0.01, rel=1e-5)
