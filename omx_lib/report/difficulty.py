@@ -63,6 +63,7 @@ def radar_figure(records: list[dict], path: Path, title: str) -> None:
         ax.fill(np.r_[angles, angles[:1]], np.r_[v, v[:1]], alpha=0.15)
     ax.set_xticks(angles, [SCORE_LABELS[k] for k in SCORE_AXES], fontsize=8)
     ax.set_ylim(0, 1)
+    ax.set_rlabel_position(30)  # between the first two axes, clear of their labels
     ax.set_title(title, fontsize=10)
     ax.legend(loc="lower left", bbox_to_anchor=(-0.15, -0.15), fontsize=8)
     fig.tight_layout()
