@@ -63,3 +63,5 @@ expert:
   # CPU default starts quieter. The GPU profile uses 1.0.
   init_noise_std: 0.3
   max_train_minutes: 0.0
+  termination_curriculum_iterations: 0  # >0: thresholds relax to start_scale x the paper's, then tighten
+  termination_curriculum_start_scale: 1.5

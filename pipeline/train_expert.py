@@ -44,6 +44,10 @@ class ExpertStageConfig:
     torch_threads: int = 1
     init_noise_std: float = 1.0  # BeyondMimic's; smaller starts with less action-rate penalty
     max_train_minutes: float = 0.0  # stop training early after this wall time (0: run all iterations)
+    # Termination curriculum: thresholds start at this multiple of the paper's and reach them
+    # linearly after `termination_curriculum_iterations` (0: off). Evaluation always uses the paper's.
+    termination_curriculum_iterations: int = 0
+    termination_curriculum_start_scale: float = 1.5
 
 
 def _fingerprint(cfg: ExpertStageConfig, motion_file: Path) -> str:
@@ -52,6 +56,13 @@ def _fingerprint(cfg: ExpertStageConfig, motion_file: Path) -> str:
     h = hashlib.sha256(json.dumps(keyed, sort_keys=True).encode())
     h.update(motion_file.read_bytes())
     return h.hexdigest()[:16]
+
+
+def termination_scale(cfg: ExpertStageConfig, iteration: int) -> float:
+    if cfg.termination_curriculum_iterations <= 0:
+        return 1.0
+    progress = min(1.0, iteration / cfg.termination_curriculum_iterations)
+    return cfg.termination_curriculum_start_scale + (1.0 - cfg.termination_curriculum_start_scale) * progress
 
 
 def main() -> None:
@@ -87,7 +98,9 @@ def main() -> None:
             runner, vec = make_runner(TrackingEnv(env_cfg, [motion]), ppo)
     start = time.time()
     done_steps = runner.current_learning_iteration
+    env = vec.env
     for it in range(done_steps, cfg.iterations):
+        env.termination_scale = termination_scale(cfg, it)
         runner.learn(1)
         runner.current_learning_iteration = it + 1
         if (it + 1) % cfg.log_every == 0 or it + 1 == cfg.iterations:

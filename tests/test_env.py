@@ -200,3 +200,37 @@ def test_action_delay_holds_the_previous_target(walk):
     b.step(old, old, torch.zeros(4, dtype=torch.int32), 4)
     assert torch.allclose(held[:2], b.state().qpos[:2, 7:], atol=1e-6)  # fully delayed: only the old target acted
     assert not torch.allclose(held[2:], b.state().qpos[2:, 7:], atol=1e-3)
+
+
+def test_same_seed_same_trajectory_on_the_cpu_backend(walk):
+    """Randomization, noise and resets all draw from the env's seeded generator."""
+
+    def run(seed: int) -> torch.Tensor:
+        env = TrackingEnv(EnvConfig(num_envs=8, seed=seed), [walk])
+        obs = env.reset()
+        out = []
+        for i in range(30):
+            obs, *_ = env.step(0.2 * torch.sin(torch.arange(29) + 0.3 * i).expand(8, -1))
+            out.append(obs["actor"])
+        return torch.stack(out)
+
+    first, again, other = run(7), run(7), run(8)
+    assert torch.equal(first, again)
+    assert not torch.allclose(first, other)
+
+
+def test_termination_scale_relaxes_every_threshold(walk):
+    from pipeline.train_expert import ExpertStageConfig, termination_scale
+
+    env = TrackingEnv(QUIET, [walk])
+    env.reset()
+    f = _frame_from_reference(env)
+    f.robot.body_pos_w[:, :, 2] -= 0.30
+    assert env._terminated(f).all()
+    env.termination_scale = 1.5  # 0.375 m: the paper's relaxed (aggressive-column) anchor threshold
+    assert not env._terminated(f).any()
+    f.robot.body_pos_w[:, :, 2] -= 0.10
+    assert env._terminated(f).all()
+    cfg = ExpertStageConfig(termination_curriculum_iterations=100, termination_curriculum_start_scale=1.5)
+    assert [termination_scale(cfg, i) for i in (0, 50, 100, 200)] == [1.5, 1.25, 1.0, 1.0]
+    assert termination_scale(ExpertStageConfig(), 0) == 1.0

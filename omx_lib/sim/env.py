@@ -156,6 +156,7 @@ class TrackingEnv:
         self.failures = torch.zeros(self.num_motions, cfg.adaptive_bins, device=dev)
         self.starts = torch.ones(self.num_motions, cfg.adaptive_bins, device=dev)
         self.nan_resets = 0
+        self.termination_scale = 1.0  # > 1 relaxes the thresholds (termination curriculum)
         if cfg.randomize:
             self._randomize_startup()
 
@@ -329,11 +330,11 @@ class TrackingEnv:
         return torch.nan_to_num(total), terms
 
     def _terminated(self, f: mdp.TrackingFrame) -> torch.Tensor:
-        t = self.cfg.terminations
+        t, s = self.cfg.terminations, self.termination_scale
         return (
-            (mdp.anchor_z_error_m(f) > t.anchor_z_m)
-            | (mdp.anchor_gravity_error(f) > t.anchor_gravity)
-            | (mdp.end_effector_z_error_m(f) > t.end_effector_z_m)
+            (mdp.anchor_z_error_m(f) > s * t.anchor_z_m)
+            | (mdp.anchor_gravity_error(f) > s * t.anchor_gravity)
+            | (mdp.end_effector_z_error_m(f) > s * t.end_effector_z_m)
         )
 
     # ---- observations --------------------------------------------------------------------------
