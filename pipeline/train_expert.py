@@ -89,10 +89,12 @@ def main() -> None:
     fingerprint = _fingerprint(cfg, motion_file)
     checkpoint = out / "checkpoint.pt"
     curve: list[dict] = []
+    earlier_wall_s = 0.0  # training time of the runs this one resumes
     if checkpoint.exists():
         extra = load_checkpoint(runner, checkpoint)
         if extra.get("fingerprint") == fingerprint:
             curve = extra["curve"]
+            earlier_wall_s = extra.get("train_wall_s", 0.0)
             print(f"{args.name}: resuming at iteration {runner.current_learning_iteration}")
         else:
             runner, vec = make_runner(TrackingEnv(env_cfg, [motion]), ppo)
@@ -105,7 +107,7 @@ def main() -> None:
         runner.current_learning_iteration = it + 1
         if (it + 1) % cfg.log_every == 0 or it + 1 == cfg.iterations:
             row = {"iteration": it + 1, "env_steps": (it + 1) * cfg.num_envs * ppo.num_steps_per_env} | vec.stats.summary()
-            row["wall_s"] = round(time.time() - start, 1)
+            row["wall_s"] = round(earlier_wall_s + time.time() - start, 1)
             curve.append(row)
             vec.stats.returns.clear(), vec.stats.lengths_s.clear(), vec.stats.successes.clear()
             print(
@@ -114,11 +116,13 @@ def main() -> None:
                 flush=True,
             )
         if (it + 1) % cfg.checkpoint_every == 0:
-            save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve})
+            wall_s = earlier_wall_s + time.time() - start
+            save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve, "train_wall_s": wall_s})
         if cfg.max_train_minutes and time.time() - start > 60.0 * cfg.max_train_minutes:
             print(f"{args.name}: stopping at iteration {it + 1}, the {cfg.max_train_minutes} min budget is spent")
             break
-    save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve})
+    train_wall_s = earlier_wall_s + time.time() - start
+    save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve, "train_wall_s": train_wall_s})
 
     policy = runner.get_inference_policy(device=str(env_cfg.device))
     metrics = evaluate_motion(motion, lambda obs: policy(obs_td(obs)), env_cfg, rollouts=cfg.eval_rollouts, seed=cfg.seed + 1)
@@ -135,7 +139,7 @@ def main() -> None:
     # The iterations actually run: fewer than configured when max_train_minutes stopped training.
     iterations = runner.current_learning_iteration
     record = {"motion": args.name, "iterations": iterations, "env_steps": iterations * cfg.num_envs * ppo.num_steps_per_env}
-    write_json(out / "metrics.json", record | metrics.as_dict() | {"train_wall_s": round(time.time() - start, 1)})
+    write_json(out / "metrics.json", record | metrics.as_dict() | {"train_wall_s": round(train_wall_s, 1)})
     print(f"{args.name}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm over {metrics.episodes} episodes")
 
 
