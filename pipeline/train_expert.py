@@ -82,6 +82,7 @@ def main() -> None:
         action_prior=cfg.action_prior,
         adaptive_sampling=cfg.adaptive_sampling,
         seed=cfg.seed,
+        action_check_every=PpoConfig.num_steps_per_env,
     )
     torch.manual_seed(cfg.seed)
     ppo = PpoConfig(init_noise_std=cfg.init_noise_std)
@@ -107,9 +108,10 @@ def main() -> None:
         runner.current_learning_iteration = it + 1
         if (it + 1) % cfg.log_every == 0 or it + 1 == cfg.iterations:
             row = {"iteration": it + 1, "env_steps": (it + 1) * cfg.num_envs * ppo.num_steps_per_env} | vec.stats.summary()
+            row["nan_resets"] = int(env.nan_resets)
             row["wall_s"] = round(earlier_wall_s + time.time() - start, 1)
             curve.append(row)
-            vec.stats.returns.clear(), vec.stats.lengths_s.clear(), vec.stats.successes.clear()
+            vec.stats.clear()
             print(
                 f"{args.name} it {row['iteration']:5d}  return {row['return']:8.3f}  "
                 f"episode {row['length_s']:5.2f} s  success {row['success']:.2f}  ({row['wall_s']:.0f} s)",

@@ -10,31 +10,34 @@ from omx_lib.motion.synthetic import generate
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.env import TrackingEnv
 
-# Contact forces are read at different points of the step (MuJoCo C: the last substep's constraint
-# solve; MuJoCo Warp: the forward pass after it), so the contact-count penalty is not compared.
 COMPARED_TERMS = ("anchor_pos", "anchor_ori", "body_pos", "body_ori", "body_lin_vel", "body_ang_vel", "joint_limit")
 
 
-def _rollout(cfg: EnvConfig, motion, steps: int) -> tuple[torch.Tensor, torch.Tensor]:
+def _rollout(cfg: EnvConfig, motion, steps: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     env = TrackingEnv(cfg, [motion])
     env.reset()
-    positions, rewards = [], []
+    positions, rewards, contact_n = [], [], []
     for i in range(steps):
         action = 0.3 * torch.sin(torch.arange(29) * 0.7 + 0.4 * i).expand(cfg.num_envs, -1)
         _, _, terminated, time_out, _ = env.step(action)
         assert not (terminated | time_out).any()
         positions.append(env.backend.state().body_pos_w.cpu())
+        contact_n.append(env.backend.state().contact_force_n.sum(-1).cpu())
         _, terms = env._reward(env.tracking_frame())
         rewards.append(torch.stack([terms[k].cpu() for k in COMPARED_TERMS]))
-    return torch.stack(positions), torch.stack(rewards)
+    return torch.stack(positions), torch.stack(rewards), torch.stack(contact_n)
 
 
 def test_batch_and_warp_backends_agree_for_a_fixed_action_sequence():
     motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
     cfg = EnvConfig(num_envs=2, randomize=False, observation_noise=False, adaptive_sampling=False, seed=1)
-    batch_pos, batch_rew = _rollout(cfg, motion, 15)
-    warp_pos, warp_rew = _rollout(replace(cfg, backend="warp", device="cpu"), motion, 15)
+    batch_pos, batch_rew, batch_contact_n = _rollout(cfg, motion, 15)
+    warp_pos, warp_rew, warp_contact_n = _rollout(replace(cfg, backend="warp", device="cpu"), motion, 15)
     # Warp runs in float32, MuJoCo in float64: 0.3 s of contact-rich motion stays within a millimetre.
     assert (batch_pos - warp_pos).norm(dim=-1).max() < 1e-3
     assert torch.allclose(batch_rew, warp_rew, atol=1e-4)
     assert (batch_pos[-1] - batch_pos[0]).norm(dim=-1).max() > 0.01  # the robot did move
+    # Both report the contact forces of the last substep's constraint solve; after the first steps
+    # from the reset the feet carry the robot.
+    assert (batch_contact_n[5:] > 150.0).all()
+    assert torch.allclose(batch_contact_n, warp_contact_n, rtol=0.01)

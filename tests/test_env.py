@@ -33,7 +33,7 @@ def _teleport_to_reference(env: TrackingEnv) -> None:
     root_quat = ref.body_quat_w[:, 0]
     qpos = torch.cat([ref.body_pos_w[:, 0], root_quat, ref.joint_pos], dim=-1)
     qvel = torch.cat([ref.body_lin_vel_w[:, 0], quat_apply_inverse(root_quat, ref.body_ang_vel_w[:, 0]), ref.joint_vel], dim=-1)
-    env.backend.set_state(torch.arange(env.num_envs), qpos, qvel)
+    env.backend.set_state(torch.ones(env.num_envs, dtype=torch.bool), qpos, qvel)
 
 
 def test_teleported_robot_gets_maximal_tracking_rewards_and_no_termination(walk):
@@ -174,7 +174,7 @@ def test_diverged_world_is_reset_and_counted_and_nan_action_stops(walk):
     state = env.backend.state()
     qvel = state.qvel.clone()
     qvel[1, 6:] = 1e9  # joint speeds the integrator cannot survive: MuJoCo flags and resets world 1
-    env.backend.set_state(torch.arange(env.num_envs), state.qpos, qvel)
+    env.backend.set_state(torch.ones(env.num_envs, dtype=torch.bool), state.qpos, qvel)
     obs, reward, terminated, _, _ = env.step(torch.zeros(env.num_envs, 29))
     assert terminated[1] and not terminated[[0, 2, 3]].any()
     assert env.nan_resets == 1
@@ -190,13 +190,12 @@ def test_action_delay_holds_the_previous_target(walk):
     env = TrackingEnv(QUIET, [walk])
     env.reset()
     b = env.backend
-    ids = torch.arange(env.num_envs)
     start = b.state()
     old = env.q0.expand(env.num_envs, -1)
     new = old + 0.3
     b.step(new, old, torch.tensor([4, 4, 0, 0], dtype=torch.int32), 4)
     held = b.state().qpos[:, 7:]
-    b.set_state(ids, start.qpos, start.qvel)
+    b.set_state(torch.ones(env.num_envs, dtype=torch.bool), start.qpos, start.qvel)
     b.step(old, old, torch.zeros(4, dtype=torch.int32), 4)
     assert torch.allclose(held[:2], b.state().qpos[:2, 7:], atol=1e-6)  # fully delayed: only the old target acted
     assert not torch.allclose(held[2:], b.state().qpos[2:, 7:], atol=1e-3)

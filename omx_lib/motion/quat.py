@@ -18,21 +18,37 @@ def conj(q: np.ndarray) -> np.ndarray:
     return q * np.array([1.0, -1.0, -1.0, -1.0])
 
 
-def mul(a: np.ndarray | torch.Tensor, b: np.ndarray | torch.Tensor) -> np.ndarray | torch.Tensor:
-    """Hamilton product a ⊗ b of numpy arrays or torch tensors (the sim's torch helpers use it too)."""
-    aw, ax, ay, az = (a[..., i] for i in range(4))
-    bw, bx, by, bz = (b[..., i] for i in range(4))
-    parts = [
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ]
-    if isinstance(a, np.ndarray):
-        return np.stack(parts, axis=-1)
-    import torch  # only reached with tensors, so torch is already loaded
+def _hamilton_table() -> np.ndarray:
+    """(16, 4) table T with (a ⊗ b)_k = sum_ij a_i b_j T[4 i + j, k]."""
+    t = np.zeros((4, 4, 4))
+    w, x, y, z = range(4)
+    for i, j, k, sign in [
+        (w, w, w, 1), (x, x, w, -1), (y, y, w, -1), (z, z, w, -1),
+        (w, x, x, 1), (x, w, x, 1), (y, z, x, 1), (z, y, x, -1),
+        (w, y, y, 1), (x, z, y, -1), (y, w, y, 1), (z, x, y, 1),
+        (w, z, z, 1), (x, y, z, 1), (y, x, z, -1), (z, w, z, 1),
+    ]:  # fmt: skip
+        t[i, j, k] = sign
+    return t.reshape(16, 4)
 
-    return torch.stack(parts, dim=-1)
+
+_HAMILTON = _hamilton_table()
+_HAMILTON_TORCH: dict = {}
+
+
+def mul(a: np.ndarray | torch.Tensor, b: np.ndarray | torch.Tensor) -> np.ndarray | torch.Tensor:
+    """Hamilton product a ⊗ b of numpy arrays or torch tensors (the sim's torch helpers use it too),
+    as one outer product and one matrix product: a few large ops rather than dozens of small ones."""
+    outer = a[..., :, None] * b[..., None, :]
+    flat = outer.reshape(*outer.shape[:-2], 16)
+    if isinstance(flat, np.ndarray):
+        return flat @ _HAMILTON
+    key = (flat.device, flat.dtype)
+    if key not in _HAMILTON_TORCH:
+        import torch  # only reached with tensors, so torch is already loaded
+
+        _HAMILTON_TORCH[key] = torch.as_tensor(_HAMILTON, dtype=flat.dtype, device=flat.device)
+    return flat @ _HAMILTON_TORCH[key]
 
 
 def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:

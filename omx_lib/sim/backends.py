@@ -44,8 +44,9 @@ class PhysicsBackend(Protocol):
 
     def state(self) -> RobotState: ...
 
-    def set_state(self, env_ids: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
-        """Overwrite qpos/qvel of some worlds and recompute their kinematics."""
+    def set_state(self, mask: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
+        """Worlds where the (N,) mask is set take rows of the (N, nq) qpos and (N, nv) qvel; their
+        kinematics and body velocities are recomputed (contact forces are left to the next step)."""
 
     def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
         """Sliding friction coefficient of every geom of the given worlds (one value per world)."""
@@ -125,10 +126,12 @@ class BatchBackend:
             contact_force_n=f(np.linalg.norm(self._cfrc_ext[:, 1:, 3:], axis=-1)),
         )
 
-    def set_state(self, env_ids: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
-        ids = env_ids.numpy()
-        self._qpos[ids] = qpos.double().numpy()
-        self._qvel[ids] = qvel.double().numpy()
+    def set_state(self, mask: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
+        ids = mask.numpy().nonzero()[0]
+        if not ids.size:
+            return
+        self._qpos[ids] = qpos[ids].double().numpy()
+        self._qvel[ids] = qvel[ids].double().numpy()
         self.batch.forward(ids=ids, stage=mujoco.mjtStage.mjSTAGE_VEL)
 
     def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
@@ -160,6 +163,8 @@ class WarpBackend:
         mujoco.mj_forward(model, data)
         with wp.ScopedDevice(self._wp_device):
             self.m = mjw.put_model(model)
+            # cfrc_ext (the contact-force reward term) is only computed on request.
+            self.m.opt.run_rne_postconstraint = True
             self.d = mjw.put_data(model, data, nworld=num_envs, nconmax=nconmax, njmax=njmax)
             self.m.geom_friction = wp.array(np.tile(model.geom_friction, (num_envs, 1, 1)), dtype=wp.vec3)
             self.m.body_ipos = wp.array(np.tile(model.body_ipos, (num_envs, 1, 1)), dtype=wp.vec3)
@@ -184,7 +189,15 @@ class WarpBackend:
                 inputs=[self._new, self._old, self._delay, s, self.d.ctrl],
             )
             mjw.step(self.m, self.d)
-        mjw.forward(self.m, self.d)
+        self._kinematics()
+
+    def _kinematics(self) -> None:
+        """Body poses, subtree CoMs and body velocities at the current qpos/qvel (what MuJoCo's
+        forward computes up to the velocity stage, without collision or the constraint solve)."""
+        mjw = self._mjw
+        mjw.kinematics(self.m, self.d)
+        mjw.com_pos(self.m, self.d)
+        mjw.com_vel(self.m, self.d)
 
     def _launch(self, key: str, fn) -> None:
         """Run `fn` directly on the CPU device; on a GPU, capture it once as a CUDA graph and replay it."""
@@ -221,11 +234,12 @@ class WarpBackend:
             contact_force_n=torch.linalg.norm(self._cfrc_ext[:, 1:, 3:], dim=-1),
         )
 
-    def set_state(self, env_ids: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
-        ids = env_ids.to(self.device)
-        self._qpos[ids] = qpos.to(self.device, torch.float32)
-        self._qvel[ids] = qvel.to(self.device, torch.float32)
-        self._launch("forward", lambda: self._mjw.forward(self.m, self.d))
+    def set_state(self, mask: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
+        # Masked writes and a kinematics pass over all worlds: no host sync, no index lists.
+        m = mask.to(self.device)[:, None]
+        self._qpos.copy_(torch.where(m, qpos.to(self.device, torch.float32), self._qpos))
+        self._qvel.copy_(torch.where(m, qvel.to(self.device, torch.float32), self._qvel))
+        self._launch("kinematics", self._kinematics)
 
     def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
         self._friction[env_ids.to(self.device), :, 0] = friction.to(self.device, torch.float32)[:, None]

@@ -101,6 +101,8 @@ class EnvConfig:
     observation_noise: bool = True
     randomize: bool = True
     seed: int = 0
+    # Check actions for NaN/inf every this many steps: each check waits for the GPU (a host sync).
+    action_check_every: int = 1
     rewards: RewardConfig = field(default_factory=RewardConfig)
     noise: NoiseConfig = field(default_factory=NoiseConfig)
     randomization: RandomizationConfig = field(default_factory=RandomizationConfig)

@@ -33,8 +33,8 @@ from omx_lib.motion.canonical import Motion
 from omx_lib.robot import g1
 from omx_lib.robot.model import g1_model
 from omx_lib.sim import mdp
-from omx_lib.sim.backends import BatchBackend, PhysicsBackend, RobotState, WarpBackend
-from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig
+from omx_lib.sim.backends import BatchBackend, PhysicsBackend, WarpBackend
+from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig, NoiseConfig
 from omx_lib.sim.tmath import quat_apply_inverse
 
 ACTOR_TERMS: tuple[tuple[str, int], ...] = (
@@ -135,6 +135,7 @@ class TrackingEnv:
         self.soft_lower, self.soft_upper = mid - 0.9 * half, mid + 0.9 * half
         self.q0 = torch.tensor(g1.DEFAULT_JOINT_POS, dtype=torch.float32, device=dev)
         self.action_scale = torch.tensor(g1.ACTION_SCALE, dtype=torch.float32, device=dev)
+        self.noise_half_width = torch.tensor(noise_half_widths(cfg.noise), device=dev)
         names = g1.BODY_NAMES
         self.anchor = names.index(cfg.anchor_body)
         self.tracked = torch.tensor([names.index(b) for b in TRACKED_BODIES], device=dev)
@@ -155,7 +156,9 @@ class TrackingEnv:
         self.push_timer_s = torch.zeros(n, device=dev)
         self.failures = torch.zeros(self.num_motions, cfg.adaptive_bins, device=dev)
         self.starts = torch.ones(self.num_motions, cfg.adaptive_bins, device=dev)
-        self.nan_resets = 0
+        self.nan_resets = torch.zeros((), dtype=torch.long, device=dev)  # worlds reset after a divergence
+        self._bad_actions = torch.zeros((), dtype=torch.bool, device=dev)
+        self._steps_since_check = 0
         self.termination_scale = 1.0  # > 1 relaxes the thresholds (termination curriculum)
         if cfg.randomize:
             self._randomize_startup()
@@ -170,12 +173,14 @@ class TrackingEnv:
         half = torch.tensor([r.com_offset_x_m, r.com_offset_yz_m, r.com_offset_yz_m], device=dev)
         self.backend.set_body_com(ids, self.torso_body_id, self.torso_com_nominal + _uniform(self.gen, n, half, dev))
 
-    def _sample_start_frames(self, env_ids: torch.Tensor) -> None:
+    # Episode starts work on (N,) masks over all worlds rather than index lists, so that a GPU step
+    # never waits for the host to learn how many worlds ended.
+
+    def _sample_start_frames(self, mask: torch.Tensor) -> None:
         """Motion uniformly; phase bin by past failure rate (BeyondMimic's adaptive sampling) mixed
         with a uniform share, then a uniform offset inside the bin."""
-        k = env_ids.shape[0]
-        dev, bins = self.device, self.cfg.adaptive_bins
-        motion = torch.randint(0, self.num_motions, (k,), generator=self.gen, device=dev)
+        n, dev, bins = self.num_envs, self.device, self.cfg.adaptive_bins
+        motion = torch.randint(0, self.num_motions, (n,), generator=self.gen, device=dev)
         if self.cfg.adaptive_sampling:
             rate = self.failures / self.starts
             u = self.cfg.adaptive_uniform_ratio
@@ -183,26 +188,33 @@ class TrackingEnv:
             prob = torch.where(rate.sum(-1, keepdim=True) > 0, prob, torch.full_like(prob, 1.0 / bins))
             b = torch.multinomial(prob[motion], 1, generator=self.gen).squeeze(-1)
         else:
-            b = torch.randint(0, bins, (k,), generator=self.gen, device=dev)
+            b = torch.randint(0, bins, (n,), generator=self.gen, device=dev)
         length = self.lib.length[motion]
         # The last frame cannot start an episode: it would time out at once.
-        phase = (b.float() + torch.rand(k, generator=self.gen, device=dev)) / bins
+        phase = (b.float() + torch.rand(n, generator=self.gen, device=dev)) / bins
         offset = (phase * (length - 1).float()).long().clamp(max=length - 2)
-        self.motion_id[env_ids] = motion
-        self.frame[env_ids] = self.lib.start[motion] + offset
-        self.stop_frame[env_ids] = self.lib.start[motion] + length - 1
-        self.starts[motion, b] += 1
+        self.motion_id = torch.where(mask, motion, self.motion_id)
+        self.frame = torch.where(mask, self.lib.start[motion] + offset, self.frame)
+        self.stop_frame = torch.where(mask, self.lib.start[motion] + length - 1, self.stop_frame)
+        self.starts.index_put_((motion, b), mask.float(), accumulate=True)
 
-    def _bin_of(self, env_ids: torch.Tensor) -> torch.Tensor:
-        motion = self.motion_id[env_ids]
-        local = (self.frame[env_ids] - self.lib.start[motion]).float()
-        return (local / self.lib.length[motion].float() * self.cfg.adaptive_bins).long().clamp(max=self.cfg.adaptive_bins - 1)
+    def _bin(self) -> torch.Tensor:
+        """(N,) adaptive-sampling bin of every world's current frame."""
+        local = (self.frame - self.lib.start[self.motion_id]).float()
+        bins = self.cfg.adaptive_bins
+        return (local / self.lib.length[self.motion_id].float() * bins).long().clamp(max=bins - 1)
 
     def reset(self, env_ids: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
-        ids = torch.arange(self.num_envs, device=self.device) if env_ids is None else env_ids
-        if ids.numel():
-            self._reset_worlds(ids)
+        mask = torch.ones(self.num_envs, dtype=torch.bool, device=self.device)
+        if env_ids is not None:
+            mask = self._mask(env_ids)
+        self._reset_worlds(mask)
         return self.observations()
+
+    def _mask(self, env_ids: torch.Tensor) -> torch.Tensor:
+        mask = torch.zeros(self.num_envs, dtype=torch.bool, device=self.device)
+        mask[env_ids.to(self.device)] = True
+        return mask
 
     def start_episodes(self, ids: torch.Tensor, motion: torch.Tensor, start: torch.Tensor, stop: torch.Tensor) -> dict:
         """Start the given worlds at frame `start` of `motion`, timing out at frame `stop` (local
@@ -210,105 +222,122 @@ class TrackingEnv:
         self.motion_id[ids] = motion
         self.frame[ids] = self.lib.start[motion] + start
         self.stop_frame[ids] = self.lib.start[motion] + torch.minimum(stop, self.lib.length[motion] - 1)
-        self._init_worlds(ids)
+        self._init_worlds(self._mask(ids))
         return self.observations()
 
-    def _reset_worlds(self, ids: torch.Tensor) -> None:
-        self._sample_start_frames(ids)
-        self._init_worlds(ids)
+    def _reset_worlds(self, mask: torch.Tensor) -> None:
+        self._sample_start_frames(mask)
+        self._init_worlds(mask)
 
-    def _init_worlds(self, ids: torch.Tensor) -> None:
-        """Reference state initialization at each world's current frame, with the paper's initial noise."""
-        ref = self.lib.at(self.frame[ids])
-        r, dev, k = self.cfg.randomization, self.device, ids.shape[0]
+    def _init_worlds(self, mask: torch.Tensor) -> None:
+        self.backend.set_state(mask, *self._start_state(mask))
+
+    def _start_state(self, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Reference state initialization at each world's current frame, with the paper's initial
+        noise: (qpos, qvel) of all worlds; the per-episode buffers of the masked worlds restart."""
+        ref = self.lib.at(self.frame)
+        r, dev, n = self.cfg.randomization, self.device, self.num_envs
         root_pos, root_quat = ref.body_pos_w[:, 0], ref.body_quat_w[:, 0]
-        joint_pos = ref.joint_pos.clone()
-        lin_vel = ref.body_lin_vel_w[:, 0].clone()
-        ang_vel_w = ref.body_ang_vel_w[:, 0].clone()
+        joint_pos = ref.joint_pos
+        lin_vel = ref.body_lin_vel_w[:, 0]
+        ang_vel_w = ref.body_ang_vel_w[:, 0]
+        col = mask[:, None]
         if self.cfg.randomize:
-            joint_pos += _uniform(self.gen, k, [r.init_joint_pos_rad] * g1.NUM_JOINTS, dev)
-            lin_vel += _uniform(self.gen, k, [r.init_lin_vel_xy_m_s] * 2 + [r.init_lin_vel_z_m_s], dev)
-            ang_vel_w += _uniform(self.gen, k, [r.init_ang_vel_rp_rad_s] * 2 + [r.init_ang_vel_y_rad_s], dev)
-            self.calibration[ids] = _uniform(self.gen, k, [r.default_calibration_rad] * g1.NUM_JOINTS, dev)
+            joint_pos = joint_pos + _uniform(self.gen, n, [r.init_joint_pos_rad] * g1.NUM_JOINTS, dev)
+            lin_vel = lin_vel + _uniform(self.gen, n, [r.init_lin_vel_xy_m_s] * 2 + [r.init_lin_vel_z_m_s], dev)
+            ang_vel_w = ang_vel_w + _uniform(self.gen, n, [r.init_ang_vel_rp_rad_s] * 2 + [r.init_ang_vel_y_rad_s], dev)
+            calibration = _uniform(self.gen, n, [r.default_calibration_rad] * g1.NUM_JOINTS, dev)
+            self.calibration = torch.where(col, calibration, self.calibration)
             lo, hi = r.action_delay_ms
-            delay_ms = lo + (hi - lo) * torch.rand(k, generator=self.gen, device=dev)
-            self.delay_substeps[ids] = torch.round(delay_ms / (1000.0 * self.cfg.sim_dt_s)).int()
-            self.push_timer_s[ids] = self._next_push_interval(k)
+            delay_ms = lo + (hi - lo) * torch.rand(n, generator=self.gen, device=dev)
+            delay = torch.round(delay_ms / (1000.0 * self.cfg.sim_dt_s)).int()
+            self.delay_substeps = torch.where(mask, delay, self.delay_substeps)
+            self.push_timer_s = torch.where(mask, self._next_push_interval(), self.push_timer_s)
         joint_pos = torch.clamp(joint_pos, self.joint_lower, self.joint_upper)
         qpos = torch.cat([root_pos, root_quat, joint_pos], dim=-1)
         # The free joint's angular velocity is in the body frame.
         qvel = torch.cat([lin_vel, quat_apply_inverse(root_quat, ang_vel_w), ref.joint_vel], dim=-1)
-        self.backend.set_state(ids, qpos, qvel)
-        self.episode_length_buf[ids] = 0
-        self.action[ids] = 0.0
-        self.prev_action[ids] = 0.0
-        self.target[ids] = self._pd_target(ids, self.action[ids])
+        self.episode_length_buf = torch.where(mask, 0, self.episode_length_buf)
+        self.action = torch.where(col, 0.0, self.action)
+        self.prev_action = torch.where(col, 0.0, self.prev_action)
+        self.target = torch.where(col, self._pd_target(self.action), self.target)
+        return qpos, qvel
 
-    def _next_push_interval(self, k: int) -> torch.Tensor:
+    def _next_push_interval(self) -> torch.Tensor:
         lo, hi = self.cfg.randomization.push_interval_s
-        return lo + (hi - lo) * torch.rand(k, generator=self.gen, device=self.device)
+        return lo + (hi - lo) * torch.rand(self.num_envs, generator=self.gen, device=self.device)
 
-    def _pd_target(self, ids: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+    def _pd_target(self, action: torch.Tensor) -> torch.Tensor:
         """q_tar = q0 + alpha * a (q0 shifted by the world's calibration error). With the action prior
         the policy's action is a correction around the reference joint positions instead."""
-        base = self.q0 + self.calibration[ids]
-        if self.cfg.action_prior:
-            base = self.lib.joint_pos[self.frame[ids]] + self.calibration[ids]
-        return base + self.action_scale * action
+        base = self.lib.joint_pos[self.frame] if self.cfg.action_prior else self.q0
+        return base + self.calibration + self.action_scale * action
 
     # ---- stepping ------------------------------------------------------------------------------
 
     def tracking_frame(self) -> mdp.TrackingFrame:
         return mdp.TrackingFrame(self.backend.state(), self.lib.at(self.frame), self.anchor, self.tracked, self.end_effectors)
 
+    def _check_actions(self, actions: torch.Tensor) -> None:
+        self._bad_actions |= ~torch.isfinite(actions).all()
+        self._steps_since_check += 1
+        if self._steps_since_check >= self.cfg.action_check_every:
+            self._steps_since_check = 0
+            if self._bad_actions.item():
+                raise FloatingPointError("the policy produced a NaN or inf action; stopping (check the last update's losses)")
+
     def step(self, actions: torch.Tensor) -> tuple[dict[str, torch.Tensor], torch.Tensor, torch.Tensor, torch.Tensor, dict]:
-        if not torch.isfinite(actions).all():
-            raise FloatingPointError("the policy produced a NaN or inf action; stopping (check the last update's losses)")
-        all_ids = torch.arange(self.num_envs, device=self.device)
+        actions = actions.to(self.device)
+        self._check_actions(actions)
         self.prev_action = self.action
-        self.action = actions.to(self.device).clone()
+        self.action = actions.clone()
         prev_target = self.target
-        self.target = self._pd_target(all_ids, self.action)
+        self.target = self._pd_target(self.action)
         diverged = self.backend.step(self.target, prev_target, self.delay_substeps, self.cfg.decimation).to(self.device)
         self.episode_length_buf += 1
         self.frame += 1
         f = self.tracking_frame()
         self.last_step_state = (f.robot, f.ref)
-        if self.cfg.randomize:
-            self._push(f.robot)
         reward, terms = self._reward(f)
         reward = torch.where(diverged, torch.zeros_like(reward), reward)
         terminated = self._terminated(f) | diverged
         time_out = ((self.episode_length_buf >= self.cfg.max_episode_steps) | (self.frame >= self.stop_frame)) & ~terminated
         done = terminated | time_out
+        self.failures.index_put_((self.motion_id, self._bin()), terminated.float(), accumulate=True)
+        self.nan_resets += diverged.sum()
+        qvel = f.robot.qvel
+        pushed = torch.zeros_like(done)
+        if self.cfg.randomize:
+            pushed, qvel = self._push(qvel)
+        # A host sync is free on the CPU, and skipping the reset work there when nothing ended pays;
+        # then the step's frame is still the current state.
+        unchanged = self.device.type == "cpu" and not (done | pushed).any()
+        if not unchanged:
+            self._sample_start_frames(done)
+            start_qpos, start_qvel = self._start_state(done)
+            col = done[:, None]
+            qpos = torch.where(col, start_qpos, f.robot.qpos)
+            self.backend.set_state(done | pushed, qpos, torch.where(col, start_qvel, qvel))
         info = {"log": {f"/reward/{k}": v.mean() for k, v in terms.items()}}
-        done_ids = done.nonzero().squeeze(-1)
-        if done_ids.numel():
-            failed = done_ids[terminated[done_ids]]
-            if failed.numel():
-                self.failures.index_put_(
-                    (self.motion_id[failed], self._bin_of(failed)), torch.ones_like(failed, dtype=torch.float32), accumulate=True
-                )
-            info["log"]["/episode/success"] = time_out[done_ids].float().mean()
-            info["log"]["/episode/length_s"] = self.episode_length_buf[done_ids].float().mean() * self.cfg.control_dt_s
-            self.nan_resets += int(diverged.sum())
-            info["log"]["/episode/nan_resets_total"] = torch.tensor(float(self.nan_resets))
-            self._reset_worlds(done_ids)
-        return self.observations(), reward, terminated, time_out, info
+        return self.observations(f if unchanged else None), reward, terminated, time_out, info
 
-    def _push(self, state: RobotState) -> None:
-        """Every 1-3 s (per world) add a random twist to the root velocity; acts from the next step."""
+    def _push(self, qvel: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Every 1-3 s (per world) a random twist added to the root velocity: the (N,) mask of
+        pushed worlds and qvel with their pushes."""
         r = self.cfg.randomization
-        self.push_timer_s -= self.cfg.control_dt_s
-        due = (self.push_timer_s <= 0).nonzero().squeeze(-1)
-        if not due.numel():
-            return
-        k = due.shape[0]
-        qvel = state.qvel[due].clone()
-        qvel[:, :3] += _uniform(self.gen, k, [r.push_lin_vel_xy_m_s] * 2 + [r.push_lin_vel_z_m_s], self.device)
-        qvel[:, 3:6] += _uniform(self.gen, k, [r.push_ang_vel_rp_rad_s] * 2 + [r.push_ang_vel_y_rad_s], self.device)
-        self.backend.set_state(due, state.qpos[due], qvel)
-        self.push_timer_s[due] = self._next_push_interval(k)
+        self.push_timer_s = self.push_timer_s - self.cfg.control_dt_s
+        due = self.push_timer_s <= 0
+        n, dev = self.num_envs, self.device
+        twist = torch.cat(
+            [
+                _uniform(self.gen, n, [r.push_lin_vel_xy_m_s] * 2 + [r.push_lin_vel_z_m_s], dev),
+                _uniform(self.gen, n, [r.push_ang_vel_rp_rad_s] * 2 + [r.push_ang_vel_y_rad_s], dev),
+                torch.zeros(n, qvel.shape[1] - 6, device=dev),
+            ],
+            dim=-1,
+        )
+        self.push_timer_s = torch.where(due, self._next_push_interval(), self.push_timer_s)
+        return due, qvel + twist * due[:, None]
 
     def _reward(self, f: mdp.TrackingFrame) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
         w = self.cfg.rewards
@@ -339,35 +368,41 @@ class TrackingEnv:
 
     # ---- observations --------------------------------------------------------------------------
 
-    def observations(self) -> dict[str, torch.Tensor]:
-        f = self.tracking_frame()
+    def observations(self, frame: mdp.TrackingFrame | None = None) -> dict[str, torch.Tensor]:
+        """Actor and critic observations of the current state (`frame`, when given, is that state)."""
+        f = frame or self.tracking_frame()
         q = f.robot.qpos[:, 7:]
-        terms = {
-            "ref_joint_pos": f.ref.joint_pos,
-            "ref_joint_vel": f.ref.joint_vel,
-            "anchor_pos_b": mdp.anchor_pos_b(f),
-            "anchor_ori_b": mdp.anchor_ori_b(f),
-            "base_lin_vel_b": mdp.base_lin_vel_b(f),
-            "base_ang_vel_b": mdp.base_ang_vel_b(f),
-            "joint_pos_rel": q - (self.q0 + self.calibration),
-            "joint_vel": f.robot.qvel[:, 6:],
-            "last_action": self.action,
-        }
-        critic = torch.cat([*terms.values(), mdp.body_pos_anchor_b(f), mdp.body_ori_anchor_b(f)], dim=-1)
+        actor = torch.cat(
+            [
+                f.ref.joint_pos,
+                f.ref.joint_vel,
+                mdp.anchor_pos_b(f),
+                mdp.anchor_ori_b(f),
+                mdp.base_lin_vel_b(f),
+                mdp.base_ang_vel_b(f),
+                q - (self.q0 + self.calibration),
+                f.robot.qvel[:, 6:],
+                self.action,
+            ],
+            dim=-1,
+        )
+        critic = torch.cat([actor, mdp.body_pos_anchor_b(f), mdp.body_ori_anchor_b(f)], dim=-1)
         if self.cfg.observation_noise:
-            nz = self.cfg.noise
-            scale = {
-                "anchor_pos_b": nz.anchor_pos_m,
-                "anchor_ori_b": nz.anchor_rot6d,
-                "base_lin_vel_b": nz.base_lin_vel_m_s,
-                "base_ang_vel_b": nz.base_ang_vel_rad_s,
-                "joint_pos_rel": nz.joint_pos_rad,
-                "joint_vel": nz.joint_vel_rad_s,
-            }
-            for k, s in scale.items():
-                terms[k] = terms[k] + _uniform(self.gen, self.num_envs, [s] * terms[k].shape[-1], self.device)
-        actor = torch.cat(list(terms.values()), dim=-1)
+            actor = actor + _uniform(self.gen, self.num_envs, self.noise_half_width, self.device)
         return {"actor": torch.nan_to_num(actor), "critic": torch.nan_to_num(critic)}
+
+
+def noise_half_widths(cfg: NoiseConfig) -> list[float]:
+    """Per-entry uniform noise half-width of the actor observation, in ACTOR_TERMS order."""
+    per_term = {
+        "anchor_pos_b": cfg.anchor_pos_m,
+        "anchor_ori_b": cfg.anchor_rot6d,
+        "base_lin_vel_b": cfg.base_lin_vel_m_s,
+        "base_ang_vel_b": cfg.base_ang_vel_rad_s,
+        "joint_pos_rel": cfg.joint_pos_rad,
+        "joint_vel": cfg.joint_vel_rad_s,
+    }
+    return [w for name, dim in ACTOR_TERMS for w in [per_term.get(name, 0.0)] * dim]
 
 
 def observation_dims() -> tuple[int, int]:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import copy
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import torch
@@ -64,24 +64,26 @@ class PpoConfig:
         }
 
 
-@dataclass
 class EpisodeStats:
-    """Per-iteration episode statistics gathered by the adapter."""
+    """Sums over the episodes that ended since the last `clear()`, kept on the env's device so that
+    gathering them never waits for the GPU; `summary()` reads them once."""
 
-    returns: list[float] = field(default_factory=list)
-    lengths_s: list[float] = field(default_factory=list)
-    successes: list[float] = field(default_factory=list)
+    def __init__(self, device: torch.device) -> None:
+        self._sums = torch.zeros(4, device=device)  # episodes, return, length (s), successes
+
+    def add(self, done: torch.Tensor, returns: torch.Tensor, lengths_s: torch.Tensor, success: torch.Tensor) -> None:
+        d = done.float()
+        self._sums += torch.stack([d.sum(), (returns * d).sum(), (lengths_s * d).sum(), (success.float() * d).sum()])
+
+    def clear(self) -> None:
+        self._sums.zero_()
 
     def summary(self) -> dict[str, float]:
-        def mean(xs: list[float]) -> float:
-            return float(sum(xs) / len(xs)) if xs else float("nan")
-
-        return {
-            "episodes": len(self.returns),
-            "return": mean(self.returns),
-            "length_s": mean(self.lengths_s),
-            "success": mean(self.successes),
-        }
+        episodes, ret, length_s, success = self._sums.tolist()
+        if episodes == 0:
+            return {"episodes": 0, "return": float("nan"), "length_s": float("nan"), "success": float("nan")}
+        n = episodes
+        return {"episodes": int(n), "return": ret / n, "length_s": length_s / n, "success": success / n}
 
 
 class RslRlEnv(VecEnv):
@@ -96,7 +98,7 @@ class RslRlEnv(VecEnv):
         self.cfg = asdict(env.cfg)
         self._obs = env.reset()
         self._return = torch.zeros(env.num_envs, device=env.device)
-        self.stats = EpisodeStats()
+        self.stats = EpisodeStats(env.device)
 
     @property
     def episode_length_buf(self) -> torch.Tensor:  # type: ignore[override]
@@ -117,12 +119,8 @@ class RslRlEnv(VecEnv):
         self._obs, reward, terminated, time_out, info = self.env.step(actions)
         done = terminated | time_out
         self._return += reward
-        ids = done.nonzero().squeeze(-1)
-        if ids.numel():
-            self.stats.returns += self._return[ids].tolist()
-            self.stats.lengths_s += length_s[ids].tolist()
-            self.stats.successes += time_out[ids].float().tolist()
-            self._return[ids] = 0.0
+        self.stats.add(done, self._return, length_s, time_out)
+        self._return = torch.where(done, 0.0, self._return)
         extras = {"time_outs": time_out, "log": info["log"]}
         return self._tensordict(), reward, done, extras
 
