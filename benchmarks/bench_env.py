@@ -54,6 +54,12 @@ def bench(cfg: EnvConfig, motion, steps: int) -> dict:
         _sync(env.device)
         raw = steps * cfg.num_envs / (time.perf_counter() - t0)
         env.reset()
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            obs, *_ = env.step(policy(obs["actor"]))
+        _sync(env.device)
+        full = steps * cfg.num_envs / (time.perf_counter() - t0)
+        # A second pass times backend.step alone; its syncs would stall the first pass's GPU queue.
         physics_s = [0.0]
         step = b.step
 
@@ -71,7 +77,6 @@ def bench(cfg: EnvConfig, motion, steps: int) -> dict:
         _sync(env.device)
         total_s = time.perf_counter() - t0
         b.step = step
-        full = steps * cfg.num_envs / total_s
     return {
         "envs": cfg.num_envs,
         "raw_control_steps_s": round(raw),
