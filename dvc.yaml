@@ -66,7 +66,7 @@ stages:
         - data/retargeted/${item}.npz
         - pipeline/train_expert.py
         - omx_lib/sim
-        - omx_lib/train
+        - omx_lib/train/ppo.py
         - omx_lib/eval
         - omx_lib/robot
       params:
@@ -94,4 +94,55 @@ stages:
       - motions
     outs:
       - reports/experts.md:
+          cache: false
+
+  distill:
+    foreach:
+      - flow
+      - mlp_unified
+    do:
+      cmd: python -m pipeline.distill ${item}
+      deps:
+        - models/experts
+        - pipeline/distill.py
+        - omx_lib/policy
+        - omx_lib/train/dagger.py
+        - omx_lib/train/dagger_data.py
+        - omx_lib/sim
+        - omx_lib/eval
+      params:
+        - dagger
+        - flow
+        - mlp_unified
+        - expert_motions
+      outs:
+        - data/dagger/${item}:
+            persist: true
+        - models/${item}/checkpoint.pt:
+            persist: true
+        - models/${item}/policy.onnx
+        - models/${item}/config.json:
+            cache: false
+        - models/${item}/curve.csv:
+            cache: false
+      metrics:
+        - models/${item}/metrics.json:
+            cache: false
+
+  distill_report:
+    cmd: python -m pipeline.distill_report
+    deps:
+      - models/flow/metrics.json
+      - models/mlp_unified/metrics.json
+      - models/experts
+      - pipeline/distill_report.py
+      - omx_lib/report/distill.py
+    params:
+      - expert_motions
+      - motions
+    outs:
+      - reports/distill.md:
+          cache: false
+    plots:
+      - reports/figures/distill_curves.png:
           cache: false

@@ -65,3 +65,33 @@ expert:
   max_train_minutes: 0.0
   termination_curriculum_iterations: 0  # >0: thresholds relax to start_scale x the paper's, then tighten
   termination_curriculum_start_scale: 1.5
+
+# DAgger distillation (stages distill@flow, distill@mlp_unified): rollouts of the student over
+# the expert motions, labelled by each motion's expert (paper Alg. 1).
+dagger:
+  num_envs: 64
+  backend: batch
+  device: cpu
+  torch_threads: 2  # the physics is idle while the student trains
+  eval_rollouts: 10
+  rounds: 12
+  steps_per_round: 250  # control steps per world and round (5 s)
+  keep_rounds: 1  # 1 = Alg. 1's buffer reset; K = train on the last K rounds
+  beta_start: 0.0  # probability that the expert acts in round 0 (Alg. 1: 0) ...
+  beta_decay: 0.5  # ... times decay**round afterwards
+  epochs: 5  # passes over the kept rounds after each round
+  batch_size: 1024
+  learning_rate: 3.0e-4
+  seed: 0
+
+# Flow-matching policy: preset small (CPU default) or paper (1024-wide embeddings, MLP
+# [2048, 2048, 2048]); any field of omx_lib.policy.flow.FlowPolicyConfig can be overridden.
+flow:
+  preset: small
+  euler_steps: 5
+  time_beta_alpha: 1.5
+  time_beta_beta: 1.0
+
+# The MSE MLP baseline: `depth` equal hidden layers, widths matched to the flow policy's parameter count.
+mlp_unified:
+  depth: 3

@@ -103,6 +103,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     params["motions"] = {k: params["motions"][k] for k in ("walk", "jump")}
     params["expert_motions"] = ["walk"]
     params["expert"] |= {"num_envs": 8, "iterations": 2, "eval_rollouts": 2, "log_every": 1}
+    params["dagger"] |= {"num_envs": 4, "rounds": 2, "steps_per_round": 20, "epochs": 1, "batch_size": 32, "eval_rollouts": 2}
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     _run(["git", "add", "-A"], workdir, tmp_path)
     _run(["git", "commit", "-qm", "init"], workdir, tmp_path)
@@ -117,8 +118,14 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
         "difficulty_report",
         "train_expert@walk",
         "experts_report",
+        "distill@flow",
+        "distill@mlp_unified",
+        "distill_report",
     }
     assert "| walk | 2 |" in (workdir / "reports" / "experts.md").read_text()
+    distill = (workdir / "reports" / "distill.md").read_text()
+    assert "| walk | expert |" in distill and "| walk | flow |" in distill and "| walk | mlp_unified |" in distill
+    assert len(list((workdir / "data" / "dagger" / "flow").glob("round=*/motion=walk/part-0.parquet"))) == 2
     report = (workdir / "reports" / "difficulty.md").read_text()
     assert "synthetic" in report and "| walk | standard |" in report and "| jump | extreme |" in report
     assert (workdir / "reports" / "figures" / "difficulty_radar.png").stat().st_size > 10_000
@@ -131,14 +138,22 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     third = _run(["dvc", "repro"], workdir, tmp_path)
     # experts_report reads the motion table (for the synthetic caption) but walk's expert stays cached.
-    assert _stages_run(third.stdout) == {"retarget@jump", "score@jump", "difficulty_report", "experts_report"}
+    assert _stages_run(third.stdout) == {"retarget@jump", "score@jump", "difficulty_report", "experts_report", "distill_report"}
     assert "| jump | hard |" in (workdir / "reports" / "difficulty.md").read_text()
 
     params["expert"]["iterations"] = 3
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     fourth = _run(["dvc", "repro"], workdir, tmp_path)
-    assert _stages_run(fourth.stdout) == {"train_expert@walk", "experts_report"}
+    assert _stages_run(fourth.stdout) == {
+        "train_expert@walk", "experts_report", "distill@flow", "distill@mlp_unified", "distill_report",
+    }  # fmt: skip
     assert "resuming at iteration 2" in fourth.stdout
+
+    params["dagger"]["rounds"] = 3
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    fifth = _run(["dvc", "repro", "distill@flow"], workdir, tmp_path)
+    # The experts are unchanged since the fourth run: only the extra round runs.
+    assert "flow: resuming after round 2" in fifth.stdout and "flow round   3" in fifth.stdout
 
 
 @pytest.mark.slow

@@ -103,6 +103,7 @@ class EnvConfig:
     seed: int = 0
     # Check actions for NaN/inf every this many steps: each check waits for the GPU (a host sync).
     action_check_every: int = 1
+    history_steps: int = 0  # > 0: observation group "history" for the distilled student (15 in the paper)
     rewards: RewardConfig = field(default_factory=RewardConfig)
     noise: NoiseConfig = field(default_factory=NoiseConfig)
     randomization: RandomizationConfig = field(default_factory=RandomizationConfig)

@@ -20,6 +20,9 @@ Actor observation (group "actor"), in this order:
 
 Critic observation (group "critic"): the same terms without noise, then the 14 tracked bodies'
 positions (42) and 6D orientations (84) in the robot torso frame.
+
+With `history_steps` > 0, group "history" (N, history_steps, 90): the student's proprioception
+(`omx_lib.sim.obs_layout`) of the previous steps, oldest first, as the actor group carried it.
 """
 
 from __future__ import annotations
@@ -35,19 +38,9 @@ from omx_lib.robot.model import g1_model
 from omx_lib.sim import mdp
 from omx_lib.sim.backends import BatchBackend, PhysicsBackend, WarpBackend
 from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig, NoiseConfig
+from omx_lib.sim.obs_layout import ACTOR_TERMS, PROPRIO_DIM, proprio
 from omx_lib.sim.tmath import quat_apply_inverse
 
-ACTOR_TERMS: tuple[tuple[str, int], ...] = (
-    ("ref_joint_pos", 29),
-    ("ref_joint_vel", 29),
-    ("anchor_pos_b", 3),
-    ("anchor_ori_b", 6),
-    ("base_lin_vel_b", 3),
-    ("base_ang_vel_b", 3),
-    ("joint_pos_rel", 29),
-    ("joint_vel", 29),
-    ("last_action", 29),
-)
 CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = (
     ("body_pos_b", 3 * len(TRACKED_BODIES)),
     ("body_ori_b", 6 * len(TRACKED_BODIES)),
@@ -154,6 +147,7 @@ class TrackingEnv:
         self.calibration = torch.zeros(n, g1.NUM_JOINTS, device=dev)
         self.delay_substeps = torch.zeros(n, dtype=torch.int32, device=dev)
         self.push_timer_s = torch.zeros(n, device=dev)
+        self.history = torch.zeros(n, cfg.history_steps, PROPRIO_DIM, device=dev)
         self.failures = torch.zeros(self.num_motions, cfg.adaptive_bins, device=dev)
         self.starts = torch.ones(self.num_motions, cfg.adaptive_bins, device=dev)
         self.nan_resets = torch.zeros((), dtype=torch.long, device=dev)  # worlds reset after a divergence
@@ -389,7 +383,18 @@ class TrackingEnv:
         critic = torch.cat([actor, mdp.body_pos_anchor_b(f), mdp.body_ori_anchor_b(f)], dim=-1)
         if self.cfg.observation_noise:
             actor = actor + _uniform(self.gen, self.num_envs, self.noise_half_width, self.device)
-        return {"actor": torch.nan_to_num(actor), "critic": torch.nan_to_num(critic)}
+        obs = {"actor": torch.nan_to_num(actor), "critic": torch.nan_to_num(critic)}
+        if self.cfg.history_steps:
+            obs["history"] = self._advance_history(proprio(obs["actor"]))
+        return obs
+
+    def _advance_history(self, current: torch.Tensor) -> torch.Tensor:
+        """The previous steps' proprioception (a new episode's first one stands in for the steps
+        before it); then `current` joins the buffer. Called once per observation."""
+        fresh = (self.episode_length_buf == 0)[:, None, None]
+        past = torch.where(fresh, current[:, None].expand_as(self.history), self.history)
+        self.history = torch.cat([past[:, 1:], current[:, None]], dim=1)
+        return past
 
 
 def noise_half_widths(cfg: NoiseConfig) -> list[float]:

@@ -1,0 +1,178 @@
+"""DAgger distillation of per-motion experts into one student (paper Alg. 1).
+
+Each round: roll out the current student over the motion library in the env (moderate
+randomization), label every visited state with its motion's expert, write the round as Parquet,
+then train the student on the last `keep_rounds` rounds (1 = Alg. 1's buffer reset). In early
+rounds the expert may act instead of the student with probability beta (a beta mixture).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Protocol
+
+import numpy as np
+import torch
+from tensordict import TensorDict
+from torch import nn
+
+from omx_lib.motion.clips import CLIP_LENGTH_S
+from omx_lib.sim.env import TrackingEnv
+from omx_lib.sim.obs_layout import student_inputs
+from omx_lib.train.dagger_data import Rows, iter_batches, round_files
+
+
+@dataclass(frozen=True)
+class DaggerConfig:
+    rounds: int = 10
+    steps_per_round: int = 250  # control steps per world per round
+    keep_rounds: int = 1  # train on the last K rounds; 1 = Alg. 1 (the buffer is reset each round)
+    beta_start: float = 0.0  # probability that the expert acts in round 0 ...
+    beta_decay: float = 0.5  # ... times decay**round afterwards
+    epochs: int = 2  # passes over the kept rounds after each round
+    batch_size: int = 1024
+    learning_rate: float = 3e-4
+    seed: int = 0
+
+    def beta(self, round_index: int) -> float:
+        return self.beta_start * self.beta_decay**round_index
+
+
+class Student(Protocol):
+    def act(self, proprio: torch.Tensor, command: torch.Tensor, history: torch.Tensor) -> torch.Tensor: ...
+
+    def loss(
+        self, proprio: torch.Tensor, command: torch.Tensor, history: torch.Tensor, expert_action: torch.Tensor
+    ) -> torch.Tensor: ...
+
+
+def load_expert(checkpoint: Path, hidden_dims: list[int], activation: str, obs_dim: int) -> nn.Module:
+    """The deterministic actor of an rsl-rl expert checkpoint (normalizer + MLP), as rsl-rl builds it."""
+    from rsl_rl.models import MLPModel
+
+    obs = TensorDict({"actor": torch.zeros(1, obs_dim)}, batch_size=[1])
+    model = MLPModel(
+        obs, {"actor": ["actor"]}, "actor", 29, hidden_dims, activation, obs_normalization=True,
+        distribution_cfg={"class_name": "GaussianDistribution", "init_std": 1.0},
+    )  # fmt: skip
+    state = torch.load(checkpoint, map_location="cpu", weights_only=False)
+    model.load_state_dict(state["actor_state_dict"])
+    return model.as_jit().eval()
+
+
+class ExpertPanel:
+    """One expert per motion of the env's library; labels each world with its own motion's expert."""
+
+    def __init__(self, experts: list[nn.Module]) -> None:
+        self.experts = experts
+
+    @torch.no_grad()
+    def __call__(self, actor_obs: torch.Tensor, motion_id: torch.Tensor) -> torch.Tensor:
+        out = torch.zeros(actor_obs.shape[0], 29, device=actor_obs.device)
+        for m, expert in enumerate(self.experts):
+            mask = motion_id == m
+            if mask.any():
+                out[mask] = expert(actor_obs[mask])
+        return out
+
+
+def collect_round(
+    env: TrackingEnv, student: Student, experts: ExpertPanel, steps: int, beta: float, seed: int
+) -> tuple[Rows, np.ndarray]:
+    """Roll out `steps` control steps in every world from a full reset; rows in world-major order
+    (each world's episodes one after another, so every episode's rows are contiguous and start at
+    step 0). Returns the rows and each row's motion index."""
+    gen = torch.Generator(device=env.device).manual_seed(seed)
+    obs = env.reset()
+    n = env.num_envs
+    clip_frames = round(CLIP_LENGTH_S * 50)
+    episode = torch.arange(n, device=env.device)
+    log: dict[str, list[torch.Tensor]] = {
+        k: []
+        for k in (
+            "actor",
+            "expert_action",
+            "student_action",
+            "expert_acted",
+            "episode",
+            "step",
+            "frame",
+            "motion",
+            "terminated",
+            "time_out",
+        )
+    }
+    with torch.no_grad():
+        for _ in range(steps):
+            student_action = student.act(*student_inputs(obs))
+            expert_action = experts(obs["actor"], env.motion_id)
+            expert_acted = torch.rand(n, generator=gen, device=env.device) < beta
+            local_frame = env.frame - env.lib.start[env.motion_id]
+            for k, v in (
+                ("actor", obs["actor"]), ("expert_action", expert_action), ("student_action", student_action),
+                ("expert_acted", expert_acted), ("episode", episode), ("step", env.episode_length_buf.clone()),
+                ("frame", local_frame), ("motion", env.motion_id.clone()),
+            ):  # fmt: skip
+                log[k].append(v)
+            obs, _, terminated, time_out, _ = env.step(torch.where(expert_acted[:, None], expert_action, student_action))
+            log["terminated"].append(terminated)
+            log["time_out"].append(time_out)
+            episode = torch.where(terminated | time_out, episode + n, episode)
+
+    def world_major(key: str, dtype) -> np.ndarray:
+        x = torch.stack(log[key]).cpu().numpy()  # (T, N, ...)
+        return np.ascontiguousarray(np.swapaxes(x, 0, 1)).reshape(n * steps, *x.shape[2:]).astype(dtype)
+
+    frame = world_major("frame", np.int32)
+    rows = Rows(
+        actor=world_major("actor", np.float32),
+        expert_action=world_major("expert_action", np.float32),
+        student_action=world_major("student_action", np.float32),
+        expert_acted=world_major("expert_acted", bool),
+        episode=world_major("episode", np.int64),
+        step=world_major("step", np.int32),
+        clip=(frame // clip_frames).astype(np.int32),
+        frame=frame,
+        terminated=world_major("terminated", bool),
+        time_out=world_major("time_out", bool),
+    )
+    return rows, world_major("motion", np.int64)
+
+
+def train_on_rounds(
+    student: nn.Module, optimizer: torch.optim.Optimizer, root: Path, rounds: list[int], cfg: DaggerConfig, seed: int
+) -> float:
+    """`cfg.epochs` passes over the given rounds' Parquet files; returns the mean loss of the last pass."""
+    files = round_files(root, rounds)
+    device = next(student.parameters()).device
+    student.train()
+    mean = float("nan")
+    for epoch in range(cfg.epochs):
+        total, count = 0.0, 0
+        for b in iter_batches(files, cfg.batch_size, seed=seed * 1000 + epoch):
+            loss = student.loss(b.proprio.to(device), b.command.to(device), b.history.to(device), b.expert_action.to(device))
+            if not torch.isfinite(loss):
+                raise FloatingPointError(f"distillation loss is {loss.item()} in epoch {epoch}; stopping")
+            optimizer.zero_grad()
+            loss.backward()
+            nn.utils.clip_grad_norm_(student.parameters(), 1.0)
+            optimizer.step()
+            total += loss.item() * b.proprio.shape[0]
+            count += b.proprio.shape[0]
+        mean = total / max(count, 1)
+    student.eval()
+    return mean
+
+
+def round_summary(rows: Rows) -> dict[str, float]:
+    """Episode statistics of a round's rollout and the student-expert action gap."""
+    ended = rows.terminated | rows.time_out
+    gap = np.sqrt(np.mean((rows.student_action - rows.expert_action) ** 2))
+    return {
+        "rows": int(rows.step.shape[0]),
+        "episodes_ended": int(ended.sum()),
+        "terminations": int(rows.terminated.sum()),
+        "mean_episode_steps": float(rows.step[ended].mean() + 1) if ended.any() else float("nan"),
+        "student_expert_rmse": float(gap),
+    }

@@ -1,0 +1,222 @@
+"""DAgger data as a Parquet dataset: one row per visited state, hive-partitioned by round and motion
+(`<root>/round=0003/motion=walk/part-0.parquet`).
+
+Schema (version in the file metadata, key `omx.schema_version`):
+
+| column | type | meaning |
+|---|---|---|
+| actor | fixed_size_list<float32>[160] | the env's actor observation as the policies saw it (noise included) |
+| expert_action | fixed_size_list<float32>[29] | the motion's expert on `actor` (deterministic mean) |
+| student_action | fixed_size_list<float32>[29] | the student's action on the same state |
+| expert_acted | bool | the expert's action was executed (beta mixture) |
+| episode | int64 | episode id, unique within the round |
+| step | int32 | control step within the episode (0 = the reset state) |
+| clip | int32 | 10 s clip of the motion the frame falls in |
+| frame | int32 | frame of the motion |
+| terminated, time_out | bool | how the step that followed ended the episode (both false: it goes on) |
+
+The student's history is not stored: an episode's rows are contiguous and complete from step 0,
+so the reader rebuilds it from the proprioception of the previous rows (`omx_lib.sim.obs_layout`).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
+import torch
+
+from omx_lib.io import write_atomic
+from omx_lib.sim.obs_layout import ACTOR_TERMS, COMMAND_COLUMNS, HISTORY_STEPS, PROPRIO_COLUMNS
+
+SCHEMA_VERSION = 1
+ACTOR_DIM = sum(d for _, d in ACTOR_TERMS)
+ACTION_DIM = 29
+
+
+def schema() -> pa.Schema:
+    # Required (non-null) fields: Parquet then stores no definition levels, ~20 % faster to write.
+    item = pa.field("item", pa.float32(), nullable=False)
+    columns = [
+        ("actor", pa.list_(item, ACTOR_DIM)),
+        ("expert_action", pa.list_(item, ACTION_DIM)),
+        ("student_action", pa.list_(item, ACTION_DIM)),
+        ("expert_acted", pa.bool_()),
+        ("episode", pa.int64()),
+        ("step", pa.int32()),
+        ("clip", pa.int32()),
+        ("frame", pa.int32()),
+        ("terminated", pa.bool_()),
+        ("time_out", pa.bool_()),
+    ]
+    fields = [pa.field(name, t, nullable=False) for name, t in columns]
+    meta = {
+        "omx.schema_version": str(SCHEMA_VERSION),
+        "omx.actor_terms": json.dumps(ACTOR_TERMS),
+        "omx.history_steps": str(HISTORY_STEPS),
+    }
+    return pa.schema(fields, metadata=meta)
+
+
+@dataclass
+class Rows:
+    """Columns of some rows as numpy arrays, in the schema's order and dtypes."""
+
+    actor: np.ndarray  # (R, 160) float32
+    expert_action: np.ndarray  # (R, 29) float32
+    student_action: np.ndarray  # (R, 29) float32
+    expert_acted: np.ndarray  # (R,) bool
+    episode: np.ndarray  # (R,) int64
+    step: np.ndarray  # (R,) int32
+    clip: np.ndarray
+    frame: np.ndarray
+    terminated: np.ndarray
+    time_out: np.ndarray
+
+    def take(self, index: np.ndarray) -> Rows:
+        return Rows(**{k: v[index] for k, v in vars(self).items()})
+
+    def table(self) -> pa.Table:
+        cols = []
+        for f in schema():
+            v = getattr(self, f.name)
+            if pa.types.is_fixed_size_list(f.type):
+                flat = pa.array(np.ascontiguousarray(v, dtype=np.float32).reshape(-1))
+                cols.append(pa.FixedSizeListArray.from_arrays(flat, f.type.list_size))
+            else:
+                cols.append(pa.array(v, type=f.type))
+        return pa.Table.from_arrays(cols, schema=schema())
+
+    @staticmethod
+    def from_table(t: pa.Table | pa.RecordBatch) -> Rows:
+        out = {}
+        for f in schema():
+            col = t.column(f.name)
+            if isinstance(col, pa.ChunkedArray):
+                col = col.combine_chunks()
+            if pa.types.is_fixed_size_list(f.type):
+                out[f.name] = col.values.to_numpy(zero_copy_only=False).reshape(-1, f.type.list_size)
+            else:
+                out[f.name] = col.to_numpy(zero_copy_only=False)
+        return Rows(**out)
+
+
+def partition_path(root: Path, round_index: int, motion: str) -> Path:
+    return Path(root) / f"round={round_index:04d}" / f"motion={motion}" / "part-0.parquet"
+
+
+def write_table(table: pa.Table, path: Path) -> None:
+    """Uncompressed PLAIN pages without statistics: float observations barely compress, and
+    encoding is what bounds the write rate."""
+    write_atomic(
+        path,
+        lambda p: pq.write_table(
+            table,
+            p,
+            compression="none",
+            use_dictionary=False,
+            write_statistics=False,
+            data_page_version="2.0",
+            row_group_size=1 << 16,
+        ),
+    )
+
+
+def write_round(root: Path, round_index: int, motion_names: list[str], motion_of_row: np.ndarray, rows: Rows) -> list[Path]:
+    """Write one round, one file per motion (in parallel threads: pyarrow releases the GIL); each
+    motion's rows keep their order, so episodes stay contiguous. Files are written atomically."""
+    jobs = []
+    for m, name in enumerate(motion_names):
+        index = np.flatnonzero(motion_of_row == m)
+        if index.size:
+            jobs.append((partition_path(root, round_index, name), index))
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        list(pool.map(lambda job: write_table(rows.take(job[1]).table(), job[0]), jobs))
+    return [path for path, _ in jobs]
+
+
+def read_partition(path: Path) -> Rows:
+    t = pq.read_table(path)
+    version = (t.schema.metadata or {}).get(b"omx.schema_version", b"?").decode()
+    if version != str(SCHEMA_VERSION):
+        raise ValueError(f"{path}: DAgger schema version {version}, this code reads {SCHEMA_VERSION}")
+    return Rows.from_table(t)
+
+
+def history_from_rows(proprio: np.ndarray, step: np.ndarray, carry: int) -> np.ndarray:
+    """(R - carry, HISTORY_STEPS, P) history of rows carry..R-1 from the proprioception of the rows
+    before them (an episode's rows are contiguous; before its step 0 the first row stands in)."""
+    i = np.arange(carry, proprio.shape[0])
+    k = np.arange(HISTORY_STEPS, 0, -1)  # oldest first
+    back = np.minimum(k[None, :], step[carry:, None])
+    return proprio[i[:, None] - back]
+
+
+@dataclass
+class Batch:
+    proprio: torch.Tensor
+    command: torch.Tensor
+    history: torch.Tensor
+    expert_action: torch.Tensor
+
+
+def iter_batches(
+    files: list[Path], batch_size: int, shuffle_rows: int = 1 << 16, seed: int = 0, read_rows: int = 1 << 15
+) -> Iterator[Batch]:
+    """Stream training batches from the given partition files: record batches are read one at a
+    time, histories rebuilt across their boundaries, and rows shuffled within a buffer of about
+    `shuffle_rows` rows (files in random order), so memory stays bounded by the buffer."""
+    rng = random.Random(seed)
+    order = list(files)
+    rng.shuffle(order)
+    buffer: list[tuple[np.ndarray, ...]] = []
+    buffered = 0
+    nprng = np.random.default_rng(seed)
+
+    def drain(final: bool) -> Iterator[Batch]:
+        nonlocal buffer, buffered
+        if not buffer:
+            return
+        p, c, h, a = (np.concatenate(x) for x in zip(*buffer, strict=True))
+        perm = nprng.permutation(p.shape[0])
+        n_full = (p.shape[0] // batch_size) * batch_size
+        for s in range(0, n_full, batch_size):
+            j = perm[s : s + batch_size]
+            yield Batch(*(torch.from_numpy(x[j]) for x in (p, c, h, a)))
+        rest = perm[n_full:]
+        buffer = [(p[rest], c[rest], h[rest], a[rest])] if rest.size else []
+        buffered = rest.size
+        if final and rest.size:
+            yield Batch(*(torch.from_numpy(x[rest]) for x in (p, c, h, a)))
+            buffer, buffered = [], 0
+
+    for path in order:
+        pf = pq.ParquetFile(path)
+        prev_p = np.zeros((0, len(PROPRIO_COLUMNS)), np.float32)
+        prev_step = np.zeros(0, np.int32)
+        for rb in pf.iter_batches(batch_size=read_rows, columns=["actor", "expert_action", "step"]):
+            actor = rb.column("actor").values.to_numpy(zero_copy_only=False).reshape(-1, ACTOR_DIM)
+            expert = rb.column("expert_action").values.to_numpy(zero_copy_only=False).reshape(-1, ACTION_DIM)
+            step = rb.column("step").to_numpy(zero_copy_only=False)
+            p = actor[:, PROPRIO_COLUMNS]
+            all_p = np.concatenate([prev_p, p])
+            all_step = np.concatenate([prev_step, step])
+            history = history_from_rows(all_p, all_step, prev_p.shape[0])
+            buffer.append((p, actor[:, COMMAND_COLUMNS], history, expert))
+            buffered += p.shape[0]
+            prev_p, prev_step = all_p[-HISTORY_STEPS:], all_step[-HISTORY_STEPS:]
+            if buffered >= shuffle_rows:
+                yield from drain(final=False)
+    yield from drain(final=True)
+
+
+def round_files(root: Path, rounds: list[int]) -> list[Path]:
+    return sorted(p for r in rounds for p in (Path(root) / f"round={r:04d}").glob("motion=*/part-0.parquet"))

@@ -1,0 +1,37 @@
+"""Stage distill_report: experts' and students' metrics -> reports/distill.md (+ figure)."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+from omx_lib.io import write_text
+from omx_lib.report.distill import distill_figure, distill_markdown
+from pipeline.common import load_params, main_guard, section
+from pipeline.distill import STUDENTS
+
+REPORT = Path("reports/distill.md")
+FIGURE = Path("reports/figures/distill_curves.png")
+
+
+def main() -> None:
+    params = load_params()
+    names = params.get("expert_motions") or []
+    motions = section(params, "motions")
+    experts = {n: json.loads((Path("models/experts") / n / "metrics.json").read_text()) for n in names}
+    students, curves = {}, {}
+    for name, folder in STUDENTS.items():
+        record = json.loads((folder / "metrics.json").read_text())
+        record["parameters"] = json.loads((folder / "config.json").read_text())["parameters"]
+        students[name] = record
+        with open(folder / "curve.csv") as f:
+            curves[name] = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+    synthetic = any("synthetic" in str(motions[n]["source"]) for n in names)
+    write_text(REPORT, distill_markdown(experts, students, curves, synthetic))
+    distill_figure(curves, FIGURE)
+    print(f"wrote {REPORT}")
+
+
+if __name__ == "__main__":
+    main_guard(main)
