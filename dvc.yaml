@@ -146,3 +146,27 @@ stages:
     plots:
       - reports/figures/distill_curves.png:
           cache: false
+
+  posttrain:
+    cmd: python -m pipeline.posttrain
+    deps:
+      - models/flow/checkpoint.pt
+      - models/flow/config.json
+      - pipeline/posttrain.py
+      - omx_lib/train/posttrain.py
+      - omx_lib/train/ppo.py
+      - omx_lib/policy
+      - omx_lib/sim
+      - omx_lib/eval
+    params:
+      - posttrain
+      - expert_motions
+    outs:
+      - models/residual/checkpoint.pt
+      - models/residual/config.json:
+          cache: false
+      - models/residual/curve.csv:
+          cache: false
+    metrics:
+      - models/residual/metrics.json:
+          cache: false

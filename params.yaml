@@ -95,3 +95,20 @@ flow:
 # The MSE MLP baseline: `depth` equal hidden layers, widths matched to the flow policy's parameter count.
 mlp_unified:
   depth: 3
+
+# Residual post-training (stage posttrain). The ablation grid of the paper's Table 4 runs as DVC
+# experiments: `bash tools/ablation.sh` (-> reports/ablation.md).
+posttrain:
+  mc: true  # the paper's actuator model (torque-speed envelope, friction) in the loop
+  adr: true  # "Aggressive" randomization column and relaxed (1.5x) terminations
+  ps: true  # knee negative-power penalty
+  actuator: nominal  # the actuator model's parameters: nominal (paper's table)
+  num_envs: 64
+  iterations: 100
+  backend: batch
+  device: cpu
+  init_noise_std: 0.1  # the residual explores around the base policy's action
+  knee_power_weight: -10.0
+  eval_rollouts: 10
+  seed: 0
+  torch_threads: 1

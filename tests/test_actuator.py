@@ -1,5 +1,6 @@
 """Actuator envelope and friction at hand-computed points, for every motor and all four quadrants."""
 
+import itertools
 import math
 
 import pytest
@@ -94,3 +95,55 @@ def test_joint_torque_clips_then_subtracts_friction():
     qdot[j] = 0.0
     tau = joint_torque_nm(target, q, qdot, kp, kd, P)
     assert float(tau[j]) == pytest.approx(float(kp[j]) * 0.01, rel=1e-5)
+
+
+def test_knee_negative_power_penalty_on_constructed_torques():
+    from omx_lib.sim.mdp import negative_power_penalty
+
+    torque = torch.tensor([[-100.0, 100.0], [-50.0, -300.0], [0.0, 0.0]])
+    qdot = torch.tensor([[2.0, 2.0], [2.0, 3.0], [5.0, 5.0]])
+    # Row 0: knee 0 brakes at 200 W (50 W beyond the deadband), knee 1 motors. Row 1: 100 W (inside
+    # the deadband) and 900 W (750 beyond). Row 2: no torque.
+    expected = torch.tensor([(50 / 500) ** 2, (750 / 500) ** 2, 0.0])
+    assert torch.allclose(negative_power_penalty(torque, qdot, 150.0, 500.0), expected)
+
+
+def test_friction_cap_stops_the_armature_without_reversing_it():
+    """A wrist (4010 motor, the lightest armature) coasting on its friction alone, integrated with
+    explicit 5 ms steps: the raw tanh friction flips the velocity's sign every step (chatter); the
+    capped friction brings it to rest."""
+    from omx_lib.sim.actuator import stop_cap_nm
+
+    j = g1.JOINT_NAMES.index("left_wrist_pitch_joint")
+    armature, dt = float(g1.ARMATURE[j]), 0.005
+
+    def coast(capped: bool) -> list[float]:
+        qdot, out = torch.zeros(29), []
+        qdot[j] = 0.05
+        for _ in range(20):
+            tau = friction_torque_nm(qdot, P)
+            if capped:
+                cap = stop_cap_nm(qdot, torch.tensor(g1.ARMATURE, dtype=torch.float32), dt)
+                tau = torch.clamp(tau, -cap, cap)
+            qdot = qdot - dt * tau / armature
+            out.append(float(qdot[j]))
+        return out
+
+    raw, capped = coast(False), coast(True)
+    flips = sum(a * b < 0 for a, b in itertools.pairwise(raw))
+    assert flips >= 15  # chatter
+    assert all(v >= 0 for v in capped) and abs(capped[-1]) < 1e-6
+
+
+def test_actuator_model_counts_envelope_clipping():
+    from omx_lib.sim.actuator import ActuatorModel
+
+    model = ActuatorModel(P, num_envs=2, dt_s=0.005)
+    q = torch.zeros(2, 29)
+    target = torch.zeros(2, 29)
+    knee = g1.JOINT_NAMES.index("left_knee_joint")
+    target[1, knee] = 3.0  # asks kp * 3 rad, far beyond the knee motor's ceiling
+    assert g1.KP[knee] * 3.0 > 2 * g1.motor_of("left_knee_joint").tau_y2_nm
+    tau = model(target, q, torch.zeros(2, 29))
+    assert tau[1, knee] == pytest.approx(g1.motor_of("left_knee_joint").tau_y2_nm)  # at rest: the braking ceiling Y2
+    assert model.clipped_substeps.tolist() == [0.0, 1.0] and model.substeps == 1

@@ -2,6 +2,7 @@
 
 from dataclasses import replace
 
+import pytest
 import torch
 
 from omx_lib.motion.bvh import human_from_clip
@@ -28,9 +29,13 @@ def _rollout(cfg: EnvConfig, motion, steps: int) -> tuple[torch.Tensor, torch.Te
     return torch.stack(positions), torch.stack(rewards), torch.stack(contact_n)
 
 
-def test_batch_and_warp_backends_agree_for_a_fixed_action_sequence():
+@pytest.mark.parametrize("actuator_model", [False, True])
+def test_batch_and_warp_backends_agree_for_a_fixed_action_sequence(actuator_model):
+    """Also with the paper's actuator model evaluated every substep (one torch implementation for both)."""
     motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
-    cfg = EnvConfig(num_envs=2, randomize=False, observation_noise=False, adaptive_sampling=False, seed=1)
+    cfg = EnvConfig(
+        num_envs=2, randomize=False, observation_noise=False, adaptive_sampling=False, seed=1, actuator_model=actuator_model
+    )
     batch_pos, batch_rew, batch_contact_n = _rollout(cfg, motion, 15)
     warp_pos, warp_rew, warp_contact_n = _rollout(replace(cfg, backend="warp", device="cpu"), motion, 15)
     # Warp runs in float32, MuJoCo in float64: 0.3 s of contact-rich motion stays within a millimetre.

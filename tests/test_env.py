@@ -67,6 +67,7 @@ def _frame_from_reference(env: TrackingEnv) -> mdp.TrackingFrame:
         body_lin_vel_w=ref.body_lin_vel_w.clone(),
         body_ang_vel_w=ref.body_ang_vel_w.clone(),
         contact_force_n=torch.zeros(n, len(g1.BODY_NAMES)),
+        joint_torque_nm=torch.zeros(n, 29),
     )
     return mdp.TrackingFrame(robot, ref, env.anchor, env.tracked, env.end_effectors)
 

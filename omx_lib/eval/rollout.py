@@ -12,6 +12,7 @@ import torch
 from omx_lib.eval.metrics import EpisodeMetrics, episode_metrics
 from omx_lib.motion.canonical import Motion
 from omx_lib.motion.clips import segment_clips
+from omx_lib.robot import g1
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.env import TrackingEnv
 
@@ -26,12 +27,17 @@ class TrackingMetrics:
     dacc_mm_per_frame2: float
     episodes: int
     clips: int
+    # Under the actuator model: share of the substeps (of running episodes) in which the envelope
+    # clipped some joint's PD torque, i.e. the policy asked for torque the motors do not have.
+    torque_clipped_share: float = float("nan")
+    # Share of control steps in which some knee brakes harder than the power-safety deadband.
+    knee_braking_share: float = float("nan")
 
     def as_dict(self) -> dict:
         return {k: (round(v, 4) if isinstance(v, float) else v) for k, v in asdict(self).items()}
 
 
-def average(episodes: list[EpisodeMetrics], clips: int) -> TrackingMetrics:
+def average(episodes: list[EpisodeMetrics], clips: int, **actuation: float) -> TrackingMetrics:
     return TrackingMetrics(
         success_rate=float(np.mean([e.success for e in episodes])),
         mpjpe_mm=float(np.mean([e.mpjpe_mm for e in episodes])),
@@ -39,15 +45,27 @@ def average(episodes: list[EpisodeMetrics], clips: int) -> TrackingMetrics:
         dacc_mm_per_frame2=float(np.mean([e.dacc_mm_per_frame2 for e in episodes])),
         episodes=len(episodes),
         clips=clips,
+        **actuation,
     )
 
 
 @torch.inference_mode()
-def evaluate_motion(motion: Motion, policy: Policy, env_cfg: EnvConfig, rollouts: int = 10, seed: int = 0) -> TrackingMetrics:
+def evaluate_motion(
+    motion: Motion,
+    policy: Policy,
+    env_cfg: EnvConfig,
+    rollouts: int = 10,
+    seed: int = 0,
+    make_env: Callable[[EnvConfig, list[Motion]], TrackingEnv] = TrackingEnv,
+) -> TrackingMetrics:
     """Run `rollouts` episodes on every clip of `motion` (adaptive sampling off, noise and base
-    randomization on as in training) and average the per-episode metrics."""
+    randomization on as in training) and average the per-episode metrics. `make_env` may wrap the
+    env (e.g. a base policy under a residual); the wrapper offers the env's episode methods."""
     cfg = replace(env_cfg, num_envs=rollouts, adaptive_sampling=False, seed=seed)
-    env = TrackingEnv(cfg, [motion])
+    env = make_env(cfg, [motion])
+    actuator = env.actuator
+    knees = torch.tensor([i for i, j in enumerate(g1.JOINT_NAMES) if j.endswith("_knee_joint")], device=env.device)
+    clipped, substeps, braking, steps_alive = 0.0, 0, 0.0, 0
     clips = segment_clips(motion.num_frames, motion.fps)
     episodes: list[EpisodeMetrics] = []
     ids = torch.arange(rollouts, device=env.device)
@@ -60,7 +78,11 @@ def evaluate_motion(motion: Motion, policy: Policy, env_cfg: EnvConfig, rollouts
         steps = torch.zeros(rollouts, dtype=torch.long, device=env.device)
         log: dict[str, list[torch.Tensor]] = {k: [] for k in ("rp", "fp", "rv", "fv", "rtp", "rtq", "ftp", "ftq")}
         for _ in range(clip.num_frames - 1):
+            clipped_before = actuator.clipped_substeps.clone() if actuator else None
             obs, _, terminated, time_out, _ = env.step(policy(obs))
+            if actuator:
+                clipped += float(((actuator.clipped_substeps - clipped_before) * alive).sum())
+                substeps += int(alive.sum()) * cfg.decimation
             # Read the state the step ended in: the frame before any auto-reset of finished worlds.
             state, ref = env.last_step_state
             log["rp"].append(state.body_pos_w[:, tracked])
@@ -71,6 +93,9 @@ def evaluate_motion(motion: Motion, policy: Policy, env_cfg: EnvConfig, rollouts
             log["rtq"].append(state.body_quat_w[:, env.anchor])
             log["ftp"].append(ref.body_pos_w[:, env.anchor])
             log["ftq"].append(ref.body_quat_w[:, env.anchor])
+            knee_power_w = state.joint_torque_nm[:, knees] * state.qvel[:, 6:][:, knees]
+            braking += float(((-knee_power_w > cfg.rewards.knee_power_deadband_w).any(-1) & alive).sum())
+            steps_alive += int(alive.sum())
             steps += alive.long()
             done = terminated | time_out
             timed_out |= alive & time_out
@@ -89,4 +114,7 @@ def evaluate_motion(motion: Motion, policy: Policy, env_cfg: EnvConfig, rollouts
                     cfg.control_dt_s, bool(timed_out[i]),
                 )
             )  # fmt: skip
-    return average(episodes, len(clips))
+    actuation = {"knee_braking_share": braking / max(steps_alive, 1)}
+    if actuator:
+        actuation["torque_clipped_share"] = clipped / max(substeps, 1)
+    return average(episodes, len(clips), **actuation)

@@ -30,11 +30,12 @@ def g1_xml_path() -> Path:
     return path
 
 
-def g1_spec(floor: bool = True, actuators: bool = True) -> mujoco.MjSpec:
-    """The G1 MjSpec with the paper's armature per joint, optionally a floor and PD actuators.
+def g1_spec(floor: bool = True, actuators: bool = True, torque_actuators: bool = False) -> mujoco.MjSpec:
+    """The G1 MjSpec with the paper's armature per joint, optionally a floor and actuators.
 
-    Actuators are MuJoCo position servos with kp, kd from `g1` and a force range of the URDF
-    torque limits, in `g1.JOINT_NAMES` order.
+    Actuators, in `g1.JOINT_NAMES` order, are MuJoCo position servos with kp, kd from `g1` and a
+    force range of the URDF torque limits; with `torque_actuators`, motors whose ctrl is the joint
+    torque (N m, unlimited: the actuator model of `omx_lib.sim.actuator` computes and limits it).
     """
     spec = mujoco.MjSpec.from_file(str(g1_xml_path()))
     spec.option.timestep = SIM_DT_S
@@ -47,14 +48,17 @@ def g1_spec(floor: bool = True, actuators: bool = True) -> mujoco.MjSpec:
     if actuators:
         for name, kp, kd, tau in zip(g1.JOINT_NAMES, g1.KP, g1.KD, g1.TAU_MAX_URDF, strict=True):
             act = spec.add_actuator(name=name.removesuffix("_joint"), target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            if torque_actuators:
+                act.set_to_motor()
+                continue
             act.set_to_position(kp=float(kp), kv=float(kd))
             act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
             act.forcerange = [-float(tau), float(tau)]
     return spec
 
 
-def g1_model(floor: bool = True, actuators: bool = True) -> mujoco.MjModel:
-    return g1_spec(floor=floor, actuators=actuators).compile()
+def g1_model(floor: bool = True, actuators: bool = True, torque_actuators: bool = False) -> mujoco.MjModel:
+    return g1_spec(floor=floor, actuators=actuators, torque_actuators=torque_actuators).compile()
 
 
 @lru_cache(maxsize=1)

@@ -6,6 +6,12 @@ Coulomb + viscous friction, per joint from the joint-to-motor table.
             flat up to |qdot| = X1, then falling linearly to 0 at X2
     tau   = clip(tau_c, -L, L) - Fs tanh(qdot / Va) - Fd qdot
 
+Near qdot = 0 the tanh term is a damper of Fs / Va = 60-240 N m s/rad, far stiffer than an
+explicit 5 ms step can integrate on joints whose inertia is mostly the motor armature (it flips
+the velocity's sign every substep: chatter, measured in tests/test_actuator.py). `ActuatorModel`
+therefore caps the friction torque at what stops the armature within one substep,
+|tau_f| <= I_arm |qdot| / dt: friction can bring a joint to rest but never reverse it.
+
 Ankles and waist roll/pitch are driven by two 5020 motors through a linkage taken at a 1:1
 nominal ratio (as mjlab/BeyondMimic do for armature and gains): the joint sees twice one motor's
 torque ceilings and friction, and the motor's speed breakpoints. The armature is part of the
@@ -70,3 +76,35 @@ def joint_torque_nm(
     tau_c = kp * (q_target - q) - kd * qdot
     limit = torque_limit_nm(qdot, tau_c, p)
     return torch.clamp(tau_c, -limit, limit) - friction_torque_nm(qdot, p)
+
+
+def stop_cap_nm(qdot: torch.Tensor, armature: torch.Tensor, dt_s: float) -> torch.Tensor:
+    """Largest friction torque that does not reverse qdot within one step of dt_s for inertia `armature`."""
+    return armature * qdot.abs() / dt_s
+
+
+class ActuatorModel:
+    """The per-substep torque of every world's joints, for the physics backends; counts the
+    substeps in which the envelope clipped the PD torque of some joint (per world)."""
+
+    def __init__(self, p: ActuatorParams, num_envs: int, dt_s: float, device: torch.device | str = "cpu") -> None:
+        self.p = p
+        self.kp = torch.tensor(g1.KP, dtype=torch.float32, device=device)
+        self.kd = torch.tensor(g1.KD, dtype=torch.float32, device=device)
+        self.armature = torch.tensor(g1.ARMATURE, dtype=torch.float32, device=device)
+        self.dt_s = dt_s
+        self.clipped_substeps = torch.zeros(num_envs, device=device)
+        self.substeps = 0
+
+    def __call__(self, q_target: torch.Tensor, q: torch.Tensor, qdot: torch.Tensor) -> torch.Tensor:
+        tau_c = self.kp * (q_target - q) - self.kd * qdot
+        limit = torque_limit_nm(qdot, tau_c, self.p)
+        self.clipped_substeps += (tau_c.abs() > limit).any(-1).float()
+        self.substeps += 1
+        cap = stop_cap_nm(qdot, self.armature, self.dt_s)
+        friction = torch.clamp(friction_torque_nm(qdot, self.p), -cap, cap)
+        return torch.clamp(tau_c, -limit, limit) - friction
+
+    def reset_counts(self) -> None:
+        self.clipped_substeps.zero_()
+        self.substeps = 0

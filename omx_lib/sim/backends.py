@@ -10,6 +10,7 @@ reads the robot state; which backend runs is a config choice.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -29,6 +30,12 @@ class RobotState:
     body_lin_vel_w: torch.Tensor  # (N, B, 3) m/s, of the body origin
     body_ang_vel_w: torch.Tensor  # (N, B, 3) rad/s
     contact_force_n: torch.Tensor  # (N, B) magnitude of the external contact force on each body (N)
+    joint_torque_nm: torch.Tensor  # (N, 29) actuator torque on each joint in the last substep
+
+
+# (q_target, q, qdot) -> joint torque (N m), all (N, 29) float32: an actuator model evaluated
+# every physics substep; the model's actuators are then torque motors (ctrl = torque).
+TorqueModel = Callable[[torch.Tensor, torch.Tensor, torch.Tensor], torch.Tensor]
 
 
 class PhysicsBackend(Protocol):
@@ -54,6 +61,9 @@ class PhysicsBackend(Protocol):
     def set_body_com(self, env_ids: torch.Tensor, body_id: int, com_local: torch.Tensor) -> None:
         """Local centre-of-mass position (m) of one body in the given worlds."""
 
+    def set_contact_damping_ratio(self, env_ids: torch.Tensor, damping_ratio: torch.Tensor) -> None:
+        """Contact damping ratio (solref) of every geom of the given worlds: below 1 contacts bounce."""
+
 
 def _origin_velocity(cvel: np.ndarray | torch.Tensor, xpos, subtree_com_root):
     """Linear velocity of each body origin from MuJoCo's com-based cvel = [ang, lin] at the root
@@ -69,10 +79,11 @@ def _origin_velocity(cvel: np.ndarray | torch.Tensor, xpos, subtree_com_root):
 class BatchBackend:
     """MuJoCo 4.0's threaded `mujoco.batch.Batch`, on the CPU."""
 
-    def __init__(self, model: mujoco.MjModel, num_envs: int, nthread: int = 0) -> None:
+    def __init__(self, model: mujoco.MjModel, num_envs: int, nthread: int = 0, torque_model: TorqueModel | None = None) -> None:
         from mujoco.batch import Batch
 
         self.model = model
+        self.torque_model = torque_model
         self.num_envs = num_envs
         self.device = torch.device("cpu")
         self.batch = Batch(model, nsim=num_envs, nthread=nthread or 2, persistent=True)
@@ -80,9 +91,10 @@ class BatchBackend:
         self._qpos, self._qvel, self._ctrl = b.bind("qpos"), b.bind("qvel"), b.bind("ctrl")
         self._xpos, self._xquat, self._cvel = b.bind("xpos"), b.bind("xquat"), b.bind("cvel")
         self._subtree_com, self._cfrc_ext = b.bind("subtree_com"), b.bind("cfrc_ext")
-        self._time = b.bind("time")
+        self._time, self._actuator_force = b.bind("time"), b.bind("actuator_force")
         self._friction = b.expand("geom_friction")
         self._ipos = b.expand("body_ipos")
+        self._solref = b.expand("geom_solref")
         self._qpos[:] = model.qpos0
         b.forward(stage=mujoco.mjtStage.mjSTAGE_VEL)
 
@@ -95,10 +107,16 @@ class BatchBackend:
         delay = delay_substeps.numpy()
         expected_time = self._time.copy() + substeps * self.model.opt.timestep
         failed = np.zeros(self.num_envs, dtype=bool)
-        # Without delays one call runs all substeps; with them, targets switch between substeps.
-        chunks = [(substeps, None)] if not delay.any() else [(1, s) for s in range(substeps)]
+        # Without delays or a torque model one call runs all substeps; otherwise one call each.
+        one_call = not delay.any() and self.torque_model is None
+        chunks = [(substeps, None)] if one_call else [(1, s) for s in range(substeps)]
         for i, (nstep, s) in enumerate(chunks):
-            self._ctrl[:] = new if s is None else np.where((delay > s)[:, None], old, new)
+            target = new if s is None else np.where((delay > s)[:, None], old, new)
+            if self.torque_model is not None:
+                q = torch.from_numpy(self._qpos[:, 7:].astype(np.float32))
+                qdot = torch.from_numpy(self._qvel[:, 6:].astype(np.float32))
+                target = self.torque_model(torch.from_numpy(target.astype(np.float32)), q, qdot).double().numpy()
+            self._ctrl[:] = target
             # Only the last call computes the derived fields that state() reads.
             stage = mujoco.mjtStage.mjSTAGE_VEL if i == len(chunks) - 1 else mujoco.mjtStage.mjSTAGE_NONE
             try:
@@ -124,6 +142,7 @@ class BatchBackend:
             body_lin_vel_w=f(lin),
             body_ang_vel_w=f(ang),
             contact_force_n=f(np.linalg.norm(self._cfrc_ext[:, 1:, 3:], axis=-1)),
+            joint_torque_nm=f(self._actuator_force),
         )
 
     def set_state(self, mask: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
@@ -141,6 +160,9 @@ class BatchBackend:
     def set_body_com(self, env_ids: torch.Tensor, body_id: int, com_local: torch.Tensor) -> None:
         self._ipos[env_ids.numpy(), body_id] = com_local.double().numpy()
 
+    def set_contact_damping_ratio(self, env_ids: torch.Tensor, damping_ratio: torch.Tensor) -> None:
+        self._solref[env_ids.numpy(), :, 1] = damping_ratio.double().numpy()[:, None]
+
 
 class WarpBackend:
     """`mujoco_warp` on a CUDA device (CUDA graph per control step) or Warp's CPU device (a loop).
@@ -149,11 +171,20 @@ class WarpBackend:
     with a leading world axis by world id), allocated before the graph is captured and written in place.
     """
 
-    def __init__(self, model: mujoco.MjModel, num_envs: int, device: str = "cuda:0", nconmax: int = 64, njmax: int = 256) -> None:
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        num_envs: int,
+        device: str = "cuda:0",
+        nconmax: int = 64,
+        njmax: int = 256,
+        torque_model: TorqueModel | None = None,
+    ) -> None:
         import mujoco_warp as mjw
         import warp as wp
 
         wp.init()
+        self.torque_model = torque_model
         self._wp, self._mjw = wp, mjw
         self.model = model
         self.num_envs = num_envs
@@ -168,6 +199,7 @@ class WarpBackend:
             self.d = mjw.put_data(model, data, nworld=num_envs, nconmax=nconmax, njmax=njmax)
             self.m.geom_friction = wp.array(np.tile(model.geom_friction, (num_envs, 1, 1)), dtype=wp.vec3)
             self.m.body_ipos = wp.array(np.tile(model.body_ipos, (num_envs, 1, 1)), dtype=wp.vec3)
+            self.m.geom_solref = wp.array(np.tile(model.geom_solref, (num_envs, 1, 1)), dtype=wp.vec2)
             nu = model.nu
             self._new = wp.zeros((num_envs, nu), dtype=float)
             self._old = wp.zeros((num_envs, nu), dtype=float)
@@ -176,7 +208,8 @@ class WarpBackend:
         self._qpos, self._qvel, self._ctrl = t(self.d.qpos), t(self.d.qvel), t(self.d.ctrl)
         self._xpos, self._xquat, self._cvel = t(self.d.xpos), t(self.d.xquat), t(self.d.cvel)
         self._subtree_com, self._cfrc_ext = t(self.d.subtree_com), t(self.d.cfrc_ext)
-        self._friction, self._ipos = t(self.m.geom_friction), t(self.m.body_ipos)
+        self._friction, self._ipos, self._solref = t(self.m.geom_friction), t(self.m.body_ipos), t(self.m.geom_solref)
+        self._actuator_force = t(self.d.actuator_force)
         self._new_t, self._old_t, self._delay_t = t(self._new), t(self._old), t(self._delay)
         self._graphs: dict[str, object] = {}
 
@@ -216,10 +249,19 @@ class WarpBackend:
     def step(
         self, target_new: torch.Tensor, target_old: torch.Tensor, delay_substeps: torch.Tensor, substeps: int
     ) -> torch.Tensor:
-        self._new_t.copy_(target_new)
-        self._old_t.copy_(target_old)
-        self._delay_t.copy_(delay_substeps)
-        self._launch(f"step{substeps}", lambda: self._substeps(substeps))
+        if self.torque_model is not None:
+            # The torque model is torch: substeps run one graph launch each, the torque between them.
+            delay = delay_substeps.to(self.device)[:, None]
+            for s in range(substeps):
+                target = torch.where(delay > s, target_old, target_new)
+                self._ctrl.copy_(self.torque_model(target, self._qpos[:, 7:], self._qvel[:, 6:]))
+                self._launch("step", lambda: self._mjw.step(self.m, self.d))
+            self._launch("kinematics", self._kinematics)
+        else:
+            self._new_t.copy_(target_new)
+            self._old_t.copy_(target_old)
+            self._delay_t.copy_(delay_substeps)
+            self._launch(f"step{substeps}", lambda: self._substeps(substeps))
         return ~(torch.isfinite(self._qpos).all(-1) & torch.isfinite(self._qvel).all(-1))
 
     def state(self) -> RobotState:
@@ -232,6 +274,7 @@ class WarpBackend:
             body_lin_vel_w=lin,
             body_ang_vel_w=ang.clone(),
             contact_force_n=torch.linalg.norm(self._cfrc_ext[:, 1:, 3:], dim=-1),
+            joint_torque_nm=self._actuator_force.clone(),
         )
 
     def set_state(self, mask: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:
@@ -246,6 +289,9 @@ class WarpBackend:
 
     def set_body_com(self, env_ids: torch.Tensor, body_id: int, com_local: torch.Tensor) -> None:
         self._ipos[env_ids.to(self.device), body_id] = com_local.to(self.device, torch.float32)
+
+    def set_contact_damping_ratio(self, env_ids: torch.Tensor, damping_ratio: torch.Tensor) -> None:
+        self._solref[env_ids.to(self.device), :, 1] = damping_ratio.to(self.device, torch.float32)[:, None]
 
 
 _KERNEL = None

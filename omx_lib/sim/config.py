@@ -42,6 +42,10 @@ class RewardConfig:
     joint_limit_weight: float = -10.0
     undesired_contact_weight: float = -0.1
     undesired_contact_threshold_n: float = 1.0
+    # Power safety (post-training only; the paper's "Knee negative power penalty"): 0 = off, paper -10.
+    knee_power_weight: float = 0.0
+    knee_power_deadband_w: float = 150.0
+    knee_power_norm_w: float = 500.0
 
 
 @dataclass(frozen=True)
@@ -75,6 +79,21 @@ class RandomizationConfig:
     push_lin_vel_z_m_s: float = 0.2
     push_ang_vel_rp_rad_s: float = 0.52
     push_ang_vel_y_rad_s: float = 0.78
+    # Coefficient of restitution of the contacts, drawn per world (MuJoCo: the contact damping
+    # ratio that makes a unit-mass bounce keep this share of its speed). Moderate column: none.
+    restitution_range: tuple[float, float] = (0.0, 0.0)
+
+
+# The paper's "Aggressive" column (post-training); the rest stays as in the moderate one.
+AGGRESSIVE_RANDOMIZATION = RandomizationConfig(
+    action_delay_ms=(5.0, 10.0),
+    restitution_range=(0.0, 0.5),
+    init_joint_pos_rad=0.15,
+    init_lin_vel_xy_m_s=0.75,
+    init_lin_vel_z_m_s=0.3,
+    init_ang_vel_rp_rad_s=0.78,
+    init_ang_vel_y_rad_s=1.17,
+)
 
 
 @dataclass(frozen=True)
@@ -82,6 +101,10 @@ class TerminationConfig:
     anchor_z_m: float = 0.25
     anchor_gravity: float = 0.8  # difference of the z components of the body-frame gravity vectors
     end_effector_z_m: float = 0.25
+
+
+# Post-training's relaxed thresholds: 1.5 x the base values.
+RELAXED_TERMINATIONS = TerminationConfig(anchor_z_m=0.375, anchor_gravity=1.2, end_effector_z_m=0.375)
 
 
 @dataclass(frozen=True)
@@ -104,6 +127,9 @@ class EnvConfig:
     # Check actions for NaN/inf every this many steps: each check waits for the GPU (a host sync).
     action_check_every: int = 1
     history_steps: int = 0  # > 0: observation group "history" for the distilled student (15 in the paper)
+    # The paper's actuator model every substep (torque-speed envelope, friction; torque motors)
+    # instead of MuJoCo position servos with the URDF torque limits.
+    actuator_model: bool = False
     rewards: RewardConfig = field(default_factory=RewardConfig)
     noise: NoiseConfig = field(default_factory=NoiseConfig)
     randomization: RandomizationConfig = field(default_factory=RandomizationConfig)

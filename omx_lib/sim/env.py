@@ -36,9 +36,10 @@ from omx_lib.motion.canonical import Motion
 from omx_lib.robot import g1
 from omx_lib.robot.model import g1_model
 from omx_lib.sim import mdp
+from omx_lib.sim.actuator import ActuatorModel, ActuatorParams
 from omx_lib.sim.backends import BatchBackend, PhysicsBackend, WarpBackend
 from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig, NoiseConfig
-from omx_lib.sim.obs_layout import ACTOR_TERMS, PROPRIO_DIM, proprio
+from omx_lib.sim.obs_layout import ACTOR_TERMS, History, proprio
 from omx_lib.sim.tmath import quat_apply_inverse
 
 CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = (
@@ -47,13 +48,21 @@ CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = (
 )
 
 
-def make_backend(cfg: EnvConfig) -> PhysicsBackend:
-    model = g1_model()
+def make_backend(cfg: EnvConfig, actuator: ActuatorModel | None = None) -> PhysicsBackend:
+    """The configured physics; with an actuator model the actuators are torque motors driven by it."""
+    model = g1_model(torque_actuators=actuator is not None)
     if cfg.backend == "batch":
-        return BatchBackend(model, cfg.num_envs, nthread=cfg.nthread)
+        return BatchBackend(model, cfg.num_envs, nthread=cfg.nthread, torque_model=actuator)
     if cfg.backend == "warp":
-        return WarpBackend(model, cfg.num_envs, device=cfg.device)
+        return WarpBackend(model, cfg.num_envs, device=cfg.device, torque_model=actuator)
     raise ValueError(f"unknown physics backend {cfg.backend!r}: use 'batch' or 'warp'")
+
+
+def restitution_damping_ratio(restitution: torch.Tensor) -> torch.Tensor:
+    """Damping ratio of a linear spring-damper contact whose bounce keeps `restitution` of the
+    impact speed: e = exp(-zeta pi / sqrt(1 - zeta^2)); e = 0 gives 1 (MuJoCo's default, no bounce)."""
+    log_e = torch.log(restitution.clamp(1e-6, 1.0))
+    return torch.where(restitution > 0, -log_e / torch.sqrt(torch.pi**2 + log_e**2), torch.ones_like(restitution))
 
 
 @dataclass
@@ -111,9 +120,14 @@ class TrackingEnv:
     """Batched tracking env: `reset()`, then `step(actions)` -> (obs, reward, terminated, time_out, info);
     worlds that end are reset inside `step`."""
 
-    def __init__(self, cfg: EnvConfig, motions: list[Motion], backend: PhysicsBackend | None = None) -> None:
+    def __init__(self, cfg: EnvConfig, motions: list[Motion], actuator_params: ActuatorParams | None = None) -> None:
         self.cfg = cfg
-        self.backend = backend or make_backend(cfg)
+        # The actuator model (if on) counts envelope clipping per world: see `ActuatorModel`.
+        self.actuator: ActuatorModel | None = None
+        if cfg.actuator_model:
+            params = actuator_params or ActuatorParams.g1_nominal(cfg.device)
+            self.actuator = ActuatorModel(params, cfg.num_envs, cfg.sim_dt_s, cfg.device)
+        self.backend = make_backend(cfg, self.actuator)
         self.device = self.backend.device
         self.num_envs = cfg.num_envs
         dev = self.device
@@ -134,6 +148,7 @@ class TrackingEnv:
         self.tracked = torch.tensor([names.index(b) for b in TRACKED_BODIES], device=dev)
         self.end_effectors = torch.tensor([names.index(b) for b in END_EFFECTORS], device=dev)
         self.penalized_contacts = torch.tensor([i for i, b in enumerate(names) if b not in CONTACT_ALLOWED], device=dev)
+        self.knees = torch.tensor([i for i, j in enumerate(g1.JOINT_NAMES) if j.endswith("_knee_joint")], device=dev)
         self.torso_body_id = names.index("torso_link") + 1  # MuJoCo id, world is 0
         self.torso_com_nominal = torch.tensor(model.body_ipos[self.torso_body_id], dtype=torch.float32, device=dev)
         n = self.num_envs
@@ -147,7 +162,7 @@ class TrackingEnv:
         self.calibration = torch.zeros(n, g1.NUM_JOINTS, device=dev)
         self.delay_substeps = torch.zeros(n, dtype=torch.int32, device=dev)
         self.push_timer_s = torch.zeros(n, device=dev)
-        self.history = torch.zeros(n, cfg.history_steps, PROPRIO_DIM, device=dev)
+        self.history = History(n, cfg.history_steps, dev)
         self.failures = torch.zeros(self.num_motions, cfg.adaptive_bins, device=dev)
         self.starts = torch.ones(self.num_motions, cfg.adaptive_bins, device=dev)
         self.nan_resets = torch.zeros((), dtype=torch.long, device=dev)  # worlds reset after a divergence
@@ -166,6 +181,10 @@ class TrackingEnv:
         self.backend.set_friction(ids, lo + (hi - lo) * torch.rand(n, generator=self.gen, device=dev))
         half = torch.tensor([r.com_offset_x_m, r.com_offset_yz_m, r.com_offset_yz_m], device=dev)
         self.backend.set_body_com(ids, self.torso_body_id, self.torso_com_nominal + _uniform(self.gen, n, half, dev))
+        lo, hi = r.restitution_range
+        if hi > 0:
+            restitution = lo + (hi - lo) * torch.rand(n, generator=self.gen, device=dev)
+            self.backend.set_contact_damping_ratio(ids, restitution_damping_ratio(restitution))
 
     # Episode starts work on (N,) masks over all worlds rather than index lists, so that a GPU step
     # never waits for the host to learn how many worlds ended.
@@ -281,7 +300,7 @@ class TrackingEnv:
                 raise FloatingPointError("the policy produced a NaN or inf action; stopping (check the last update's losses)")
 
     def step(self, actions: torch.Tensor) -> tuple[dict[str, torch.Tensor], torch.Tensor, torch.Tensor, torch.Tensor, dict]:
-        actions = actions.to(self.device)
+        actions = actions.detach().to(self.device)
         self._check_actions(actions)
         self.prev_action = self.action
         self.action = actions.clone()
@@ -348,6 +367,13 @@ class TrackingEnv:
             "undesired_contacts": w.undesired_contact_weight
             * mdp.undesired_contacts(f.robot.contact_force_n, self.penalized_contacts, w.undesired_contact_threshold_n),
         }
+        if w.knee_power_weight:
+            terms["knee_power"] = w.knee_power_weight * mdp.negative_power_penalty(
+                f.robot.joint_torque_nm[:, self.knees],
+                f.robot.qvel[:, 6:][:, self.knees],
+                w.knee_power_deadband_w,
+                w.knee_power_norm_w,
+            )
         # Rewards are per control step, scaled by its duration as in Isaac Lab / mjlab managers.
         total = torch.stack(list(terms.values())).sum(0) * self.cfg.control_dt_s
         return torch.nan_to_num(total), terms
@@ -385,16 +411,8 @@ class TrackingEnv:
             actor = actor + _uniform(self.gen, self.num_envs, self.noise_half_width, self.device)
         obs = {"actor": torch.nan_to_num(actor), "critic": torch.nan_to_num(critic)}
         if self.cfg.history_steps:
-            obs["history"] = self._advance_history(proprio(obs["actor"]))
+            obs["history"] = self.history.advance(proprio(obs["actor"]), self.episode_length_buf == 0)
         return obs
-
-    def _advance_history(self, current: torch.Tensor) -> torch.Tensor:
-        """The previous steps' proprioception (a new episode's first one stands in for the steps
-        before it); then `current` joins the buffer. Called once per observation."""
-        fresh = (self.episode_length_buf == 0)[:, None, None]
-        past = torch.where(fresh, current[:, None].expand_as(self.history), self.history)
-        self.history = torch.cat([past[:, 1:], current[:, None]], dim=1)
-        return past
 
 
 def noise_half_widths(cfg: NoiseConfig) -> list[float]:

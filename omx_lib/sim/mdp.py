@@ -110,6 +110,13 @@ def undesired_contacts(contact_force_n: torch.Tensor, penalized: torch.Tensor, t
     return torch.sum((contact_force_n[:, penalized] > threshold_n).float(), dim=-1)
 
 
+def negative_power_penalty(torque_nm: torch.Tensor, joint_vel: torch.Tensor, deadband_w: float, norm_w: float) -> torch.Tensor:
+    """sum_j (max(0, -tau_j qdot_j - deadband) / norm)^2 over the given joints: braking power (W)
+    beyond the deadband (the paper's knee negative-power penalty)."""
+    excess = (-(torque_nm * joint_vel) - deadband_w).clamp_min(0.0)
+    return torch.sum((excess / norm_w) ** 2, dim=-1)
+
+
 # ---- terminations ----------------------------------------------------------------------------
 
 

@@ -65,3 +65,17 @@ def command(actor: torch.Tensor) -> torch.Tensor:
 def student_inputs(obs: dict[str, torch.Tensor]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     """(proprio (N, P), command (N, C), history (N, HISTORY_STEPS, P)) from the env's observation groups."""
     return proprio(obs["actor"]), command(obs["actor"]), obs["history"]
+
+
+class History:
+    """The previous `steps` proprioception vectors of every world, oldest first."""
+
+    def __init__(self, num_envs: int, steps: int, device: torch.device | str) -> None:
+        self.buffer = torch.zeros(num_envs, steps, PROPRIO_DIM, device=device)
+
+    def advance(self, current: torch.Tensor, fresh: torch.Tensor) -> torch.Tensor:
+        """The history before this step (worlds whose episode starts now (`fresh`) get their
+        `current` proprioception for all of it); then `current` joins the buffer."""
+        past = torch.where(fresh[:, None, None], current[:, None].expand_as(self.buffer), self.buffer)
+        self.buffer = torch.cat([past[:, 1:], current[:, None]], dim=1)
+        return past

@@ -1,0 +1,27 @@
+"""reports/ablation.md from the posttrain experiments that `dvc exp show` lists (run by tools/ablation.sh)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+from omx_lib.io import write_text
+from omx_lib.report.ablation import ablation_markdown, experiments
+from pipeline.common import load_params, main_guard, section
+
+REPORT = Path("reports/ablation.md")
+
+
+def main() -> None:
+    out = subprocess.run(["dvc", "exp", "show", "--json"], capture_output=True, text=True, check=True).stdout
+    runs = sorted(experiments(json.loads(out)), key=lambda r: r[0])
+    params = load_params()
+    motions = section(params, "motions")
+    synthetic = any("synthetic" in str(motions[n]["source"]) for n in params.get("expert_motions") or [])
+    write_text(REPORT, ablation_markdown(runs, synthetic))
+    print(f"wrote {REPORT} from {len(runs)} experiments")
+
+
+if __name__ == "__main__":
+    main_guard(main)

@@ -1,0 +1,151 @@
+"""Stage posttrain: residual PPO on top of the frozen flow policy -> models/residual/.
+
+Params `posttrain`: `mc` (the paper's actuator model in the loop instead of ideal PD servos),
+`adr` (the "Aggressive" randomization column and the relaxed terminations), `ps` (the knee
+negative-power penalty, weight -10), `actuator` (nominal; `identified` once the sysid stage
+exists). `dvc exp run -S posttrain.adr=false ...` runs the paper's ablation grid.
+
+Evaluation, whatever the flags: under the actuator model and the aggressive randomization (the
+conditions the post-training targets), base policy alone and base + residual, on every clip of
+every expert motion with the same seeds -> metrics.json.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import time
+from dataclasses import asdict, dataclass, replace
+from pathlib import Path
+
+import torch
+
+from omx_lib.errors import InputError
+from omx_lib.eval.rollout import evaluate_motion
+from omx_lib.io import write_json, write_text
+from omx_lib.motion.canonical import load_canonical
+from omx_lib.policy.flow import FlowPolicy, FlowPolicyConfig
+from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, RELAXED_TERMINATIONS, EnvConfig, RewardConfig
+from omx_lib.sim.env import TrackingEnv
+from omx_lib.sim.obs_layout import HISTORY_STEPS
+from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_runner
+from omx_lib.train.ppo import save_checkpoint
+from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
+
+OUT_DIR = Path("models/residual")
+FLOW_DIR = Path("models/flow")
+ACTUATORS = ("nominal",)
+
+
+@dataclass(frozen=True)
+class PosttrainStageConfig:
+    mc: bool = True
+    adr: bool = True
+    ps: bool = True
+    actuator: str = "nominal"
+    num_envs: int = 64
+    iterations: int = 100
+    backend: str = "batch"
+    device: str = "cpu"
+    init_noise_std: float = 0.1
+    knee_power_weight: float = -10.0
+    eval_rollouts: int = 10
+    seed: int = 0
+    torch_threads: int = 1
+
+
+def load_flow(folder: Path, device: str) -> FlowPolicy:
+    config = json.loads((folder / "config.json").read_text())["student_cfg"]
+    cfg = FlowPolicyConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in config.items()})
+    policy = FlowPolicy(cfg)
+    policy.load_state_dict(torch.load(folder / "checkpoint.pt", map_location=device, weights_only=False)["student"])
+    return policy.to(device)
+
+
+def env_config(cfg: PosttrainStageConfig, action_prior: bool, mc: bool, adr: bool, ps: bool) -> EnvConfig:
+    base = EnvConfig(
+        num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, action_prior=action_prior, history_steps=HISTORY_STEPS,
+        seed=cfg.seed, actuator_model=mc, action_check_every=RESIDUAL_PPO.num_steps_per_env,
+    )  # fmt: skip
+    if adr:
+        base = replace(base, randomization=AGGRESSIVE_RANDOMIZATION, terminations=RELAXED_TERMINATIONS)
+    return replace(base, rewards=RewardConfig(knee_power_weight=cfg.knee_power_weight if ps else 0.0))
+
+
+def main() -> None:
+    params = load_params()
+    cfg: PosttrainStageConfig = typed_config(PosttrainStageConfig, section(params, "posttrain"), "posttrain")
+    if cfg.actuator not in ACTUATORS:
+        raise InputError(PARAMS_FILE, f"posttrain.actuator: '{cfg.actuator}' is not one of {list(ACTUATORS)}")
+    torch.set_num_threads(cfg.torch_threads)
+    torch.manual_seed(cfg.seed)
+    motions = list(params.get("expert_motions") or [])
+    if not motions:
+        raise InputError(PARAMS_FILE, "expert_motions is empty: post-training needs the distilled motions")
+    library = [load_canonical(Path("data/retargeted") / f"{m}.npz") for m in motions]
+    flow_env = json.loads((FLOW_DIR / "config.json").read_text())["env"]
+    base = load_flow(FLOW_DIR, cfg.device)
+    train_cfg = env_config(cfg, flow_env["action_prior"], cfg.mc, cfg.adr, cfg.ps)
+    env = ResidualEnv(TrackingEnv(train_cfg, library), base)
+    ppo = replace(RESIDUAL_PPO, init_noise_std=cfg.init_noise_std)
+    runner, vec = make_residual_runner(env, ppo)
+    curve: list[dict] = []
+    start = time.time()
+    for it in range(cfg.iterations):
+        runner.learn(1)
+        if (it + 1) % 10 == 0 or it + 1 == cfg.iterations:
+            row = {"iteration": it + 1, "env_steps": (it + 1) * cfg.num_envs * ppo.num_steps_per_env} | vec.stats.summary()
+            row["wall_s"] = round(time.time() - start, 1)
+            vec.stats.clear()
+            curve.append(row)
+            print(
+                f"residual it {it + 1:4d}  return {row['return']:7.3f}  episode {row['length_s']:5.2f} s  ({row['wall_s']:.0f} s)",
+                flush=True,
+            )
+    OUT_DIR.mkdir(parents=True, exist_ok=True)
+    save_checkpoint(runner, OUT_DIR / "checkpoint.pt", {"config": asdict(cfg)})
+
+    residual = runner.get_inference_policy(device=cfg.device)
+    eval_cfg = env_config(cfg, flow_env["action_prior"], mc=True, adr=True, ps=True)
+
+    def make_env(c: EnvConfig, m: list) -> ResidualEnv:
+        return ResidualEnv(TrackingEnv(c, m), base)
+
+    def post(obs: dict) -> torch.Tensor:
+        from tensordict import TensorDict
+
+        return residual(TensorDict(obs, batch_size=[obs["actor"].shape[0]]))
+
+    def base_only(obs: dict) -> torch.Tensor:
+        return torch.zeros(obs["actor"].shape[0], 29, device=obs["actor"].device)
+
+    results: dict[str, dict] = {"base": {}, "posttrained": {}}
+    for m, motion in zip(motions, library, strict=True):
+        for name, policy in (("base", base_only), ("posttrained", post)):
+            metrics = evaluate_motion(motion, policy, eval_cfg, cfg.eval_rollouts, seed=cfg.seed + 1, make_env=make_env)
+            results[name][m] = metrics.as_dict()
+            print(
+                f"{name} on {m}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm, "
+                f"torque clipped in {100 * metrics.torque_clipped_share:.1f} % of substeps"
+            )
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(curve[0]))
+    writer.writeheader()
+    writer.writerows(curve)
+    write_text(OUT_DIR / "curve.csv", buf.getvalue())
+    write_json(OUT_DIR / "config.json", {"stage": asdict(cfg), "train_env": asdict(train_cfg), "eval_env": asdict(eval_cfg)})
+
+    def mean(records: dict) -> dict:
+        keys = next(iter(records.values())).keys()
+        return {k: sum(r[k] for r in records.values()) / len(records) for k in keys}
+
+    write_json(
+        OUT_DIR / "metrics.json",
+        {"flags": {"mc": cfg.mc, "adr": cfg.adr, "ps": cfg.ps}, "base": mean(results["base"]),
+         "posttrained": mean(results["posttrained"]), "motions": results},
+    )  # fmt: skip
+
+
+if __name__ == "__main__":
+    main_guard(main)

@@ -1,0 +1,89 @@
+"""Post-training: the zero-initialized residual starts from the base policy; aggressive settings."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+import torch
+
+from omx_lib.motion.bvh import human_from_clip
+from omx_lib.motion.retarget import RetargetConfig, retarget_human
+from omx_lib.motion.synthetic import generate
+from omx_lib.policy.flow import FlowPolicy, FlowPolicyConfig
+from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, RELAXED_TERMINATIONS, EnvConfig, RandomizationConfig
+from omx_lib.sim.env import TrackingEnv, restitution_damping_ratio
+from omx_lib.train.posttrain import ResidualEnv, make_residual_runner
+from omx_lib.train.ppo import PpoConfig
+
+
+@pytest.fixture(scope="module")
+def squat():
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    return motion
+
+
+def test_zero_initialized_residual_leaves_the_base_action_unchanged(squat):
+    torch.manual_seed(0)
+    cfg = EnvConfig(num_envs=4, history_steps=15, action_prior=True, actuator_model=True)
+    base = FlowPolicy(FlowPolicyConfig(embed_dim=32, head_mlp=(32,), token_mlp=(32, 32)))
+    env = ResidualEnv(TrackingEnv(cfg, [squat]), base)
+    runner, vec = make_residual_runner(env, PpoConfig(hidden_dims=(1024, 512, 256, 128, 64), num_steps_per_env=4))
+    policy = runner.get_inference_policy()
+    obs = vec.get_observations()
+    assert obs["actor"].shape == (4, 183) and obs["critic"].shape == (4, 286 + 29)
+    for _ in range(3):
+        residual = policy(obs)
+        assert torch.equal(residual, torch.zeros_like(residual))
+        base_action = env.base_action.clone()
+        obs, *_ = vec.step(residual)
+        assert torch.equal(env.env.action, base_action)  # the env executed exactly the base action
+    assert not torch.equal(env.base_action, torch.zeros_like(env.base_action))
+
+
+def test_base_policy_sees_its_own_previous_action_not_the_total(squat):
+    torch.manual_seed(0)
+    cfg = EnvConfig(num_envs=2, history_steps=15, randomize=False, observation_noise=False)
+    base = FlowPolicy(FlowPolicyConfig(embed_dim=32, head_mlp=(32,), token_mlp=(32, 32)))
+    env = ResidualEnv(TrackingEnv(cfg, [squat]), base)
+    env.reset()
+    first_base = env.base_action.clone()
+    residual = torch.full((2, 29), 0.3)
+    obs, *_ = env.step(residual)
+    last_action = slice(131, 160)
+    assert torch.allclose(obs["actor"][:, 61:90], first_base + residual)  # the residual sees the total
+    # The base's proprioception (in its history's newest entry) holds its own previous action.
+    assert torch.allclose(env.base_history.buffer[:, -1, 61:90], first_base)
+    assert torch.allclose(env.env.observations()["actor"][:, last_action], first_base + residual)
+
+
+def test_aggressive_column_and_relaxed_terminations_are_the_papers():
+    r, m = AGGRESSIVE_RANDOMIZATION, RandomizationConfig()
+    assert r.action_delay_ms == (5.0, 10.0) and r.restitution_range == (0.0, 0.5)
+    assert r.init_joint_pos_rad == 0.15
+    assert (r.init_lin_vel_xy_m_s, r.init_lin_vel_z_m_s) == (0.75, 0.3)
+    assert (r.init_ang_vel_rp_rad_s, r.init_ang_vel_y_rad_s) == (0.78, 1.17)
+    assert (r.push_lin_vel_xy_m_s, r.com_offset_x_m, r.friction_range) == (
+        m.push_lin_vel_xy_m_s,
+        m.com_offset_x_m,
+        m.friction_range,
+    )
+    t = RELAXED_TERMINATIONS
+    assert (t.anchor_z_m, t.anchor_gravity, t.end_effector_z_m) == (0.375, 1.2, 0.375)
+
+
+@pytest.mark.parametrize("restitution", [0.1, 0.3, 0.5])
+def test_restitution_maps_to_the_damping_ratio_of_that_bounce(restitution):
+    zeta = float(restitution_damping_ratio(torch.tensor(restitution)))
+    assert math.exp(-zeta * math.pi / math.sqrt(1 - zeta**2)) == pytest.approx(restitution, rel=1e-4)
+    assert float(restitution_damping_ratio(torch.tensor(0.0))) == 1.0
+
+
+def test_aggressive_env_draws_delays_and_contact_damping_in_range(squat):
+    cfg = EnvConfig(num_envs=64, randomization=AGGRESSIVE_RANDOMIZATION)
+    env = TrackingEnv(cfg, [squat])
+    env.reset()
+    assert env.delay_substeps.min() >= 1 and env.delay_substeps.max() <= 2  # 5-10 ms at 5 ms substeps
+    damping = torch.from_numpy(env.backend._solref[:, 0, 1].copy())
+    assert damping.min() >= float(restitution_damping_ratio(torch.tensor(0.5))) - 1e-6 and damping.max() <= 1.0
+    assert damping.std() > 0.05
