@@ -99,10 +99,8 @@ def main() -> None:
             row["wall_s"] = round(time.time() - start, 1)
             vec.stats.clear()
             curve.append(row)
-            print(
-                f"residual it {it + 1:4d}  return {row['return']:7.3f}  episode {row['length_s']:5.2f} s  ({row['wall_s']:.0f} s)",
-                flush=True,
-            )
+            ret, length_s, wall_s = row["return"], row["length_s"], row["wall_s"]
+            print(f"residual it {it + 1:4d}  return {ret:7.3f}  episode {length_s:5.2f} s  ({wall_s:.0f} s)", flush=True)
     OUT_DIR.mkdir(parents=True, exist_ok=True)
     save_checkpoint(runner, OUT_DIR / "checkpoint.pt", {"config": asdict(cfg)})
 
