@@ -104,6 +104,8 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     params["expert_motions"] = ["walk"]
     params["expert"] |= {"num_envs": 8, "iterations": 2, "eval_rollouts": 2, "log_every": 1}
     params["dagger"] |= {"num_envs": 4, "rounds": 2, "steps_per_round": 20, "epochs": 1, "batch_size": 32, "eval_rollouts": 2}
+    params["posttrain"] |= {"num_envs": 4, "iterations": 2, "eval_rollouts": 2}
+    params["bench_log"] |= {"duration_s": 3.0}
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     _run(["git", "add", "-A"], workdir, tmp_path)
     _run(["git", "commit", "-qm", "init"], workdir, tmp_path)
@@ -121,11 +123,18 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
         "distill@flow",
         "distill@mlp_unified",
         "distill_report",
+        "posttrain",
+        "bench_log",
+        "sysid",
     }
     assert "| walk | 2 |" in (workdir / "reports" / "experts.md").read_text()
     distill = (workdir / "reports" / "distill.md").read_text()
     assert "| walk | expert |" in distill and "| walk | flow |" in distill and "| walk | mlp_unified |" in distill
     assert len(list((workdir / "data" / "dagger" / "flow").glob("round=*/motion=walk/part-0.parquet"))) == 2
+    identified = yaml.safe_load((workdir / "models" / "actuator" / "identified.yaml").read_text())
+    found = {(e["effect"], e["joint"]) for e in identified["logs"][0]["accepted_effects"]}
+    assert ("delay", None) in found and identified["logs"][0]["synthetic"]
+    assert "synthetic" in (workdir / "reports" / "sysid.md").read_text()
     report = (workdir / "reports" / "difficulty.md").read_text()
     assert "synthetic" in report and "| walk | standard |" in report and "| jump | extreme |" in report
     assert (workdir / "reports" / "figures" / "difficulty_radar.png").stat().st_size > 10_000
@@ -145,7 +154,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     fourth = _run(["dvc", "repro"], workdir, tmp_path)
     assert _stages_run(fourth.stdout) == {
-        "train_expert@walk", "experts_report", "distill@flow", "distill@mlp_unified", "distill_report",
+        "train_expert@walk", "experts_report", "distill@flow", "distill@mlp_unified", "distill_report", "posttrain",
     }  # fmt: skip
     assert "resuming at iteration 2" in fourth.stdout
 
@@ -154,6 +163,17 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     fifth = _run(["dvc", "repro", "distill@flow"], workdir, tmp_path)
     # The experts are unchanged since the fourth run: only the extra round runs.
     assert "flow: resuming after round 2" in fifth.stdout and "flow round   3" in fifth.stdout
+
+    _run(["dvc", "repro"], workdir, tmp_path)
+    _run(["git", "add", "-A"], workdir, tmp_path)
+    _run(["git", "commit", "-qm", "baseline"], workdir, tmp_path)
+    # An ablation experiment reruns only the post-training stage.
+    exp = _run(["dvc", "exp", "run", "-n", "no-adr", "-S", "posttrain.adr=false"], workdir, tmp_path)
+    assert _stages_run(exp.stdout) == {"posttrain"}
+    report = _run([sys.executable, "-m", "pipeline.ablation_report"], workdir, tmp_path)
+    assert "from 1 experiments" in report.stdout
+    ablation = (workdir / "reports" / "ablation.md").read_text()
+    assert "| None (base only) |" in ablation and "| no-adr (MC+PS) |" in ablation
 
 
 @pytest.mark.slow
