@@ -1,0 +1,155 @@
+"""Synthetic "measured" bench logs: the hoisted (fixed-base) G1 driven by a per-joint-group chirp
+excitation through a *true* actuator that differs from the nominal model by declared effects,
+with sensor noise. Logs are labelled synthetic in their metadata (and file names).
+
+Effects the nominal model does not declare (parameters per joint, 0 = absent):
+
+| effect | parameter | true plant |
+|---|---|---|
+| torque gain error | `torque_gain` | tau_applied = (1 + g) tau |
+| extra Coulomb + viscous friction | `coulomb_nm`, `viscous_nm_s_rad` | tau -= Fc tanh(qdot / 0.01) + Fv qdot |
+| command delay | `delay_samples` | the PD target acts `d` samples late |
+| armature error | `armature_kg_m2` | added rotor inertia |
+| encoder bias | `encoder_bias_rad` | q_measured = q + b |
+| backlash / deadband | `backlash_rad` | the PD sees q through a play of +-b/2 |
+| lower torque ceiling | `torque_ceiling_scale` | the envelope scaled by (1 - s) |
+| position-dependent spring (outside the library) | `spring_nm_rad` | tau -= k (q - q0) |
+
+The simulation runs at the log rate (one physics step per sample), so `delay_samples` is in log samples.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+
+import mujoco
+import numpy as np
+import torch
+
+from omx_lib.robot import g1
+from omx_lib.robot.model import g1_spec
+from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, stop_cap_nm, torque_limit_nm
+from omx_lib.sysid.mcap_log import JointLog
+
+JOINT_GROUPS: dict[str, tuple[str, ...]] = {
+    "left_leg": tuple(j for j in g1.JOINT_NAMES if j.startswith("left_") and ("hip" in j or "knee" in j or "ankle" in j)),
+    "right_leg": tuple(j for j in g1.JOINT_NAMES if j.startswith("right_") and ("hip" in j or "knee" in j or "ankle" in j)),
+    "waist": tuple(j for j in g1.JOINT_NAMES if j.startswith("waist")),
+    "left_arm": tuple(j for j in g1.JOINT_NAMES if j.startswith("left_") and ("shoulder" in j or "elbow" in j or "wrist" in j)),
+    "right_arm": tuple(j for j in g1.JOINT_NAMES if j.startswith("right_") and ("shoulder" in j or "elbow" in j or "wrist" in j)),
+}
+
+
+@dataclass(frozen=True)
+class Effects:
+    """Per-joint deviations of the true plant from the nominal model (dict joint -> value; absent = 0)."""
+
+    torque_gain: dict[str, float] = field(default_factory=dict)
+    coulomb_nm: dict[str, float] = field(default_factory=dict)
+    viscous_nm_s_rad: dict[str, float] = field(default_factory=dict)
+    delay_samples: int = 0
+    armature_kg_m2: dict[str, float] = field(default_factory=dict)
+    encoder_bias_rad: dict[str, float] = field(default_factory=dict)
+    backlash_rad: dict[str, float] = field(default_factory=dict)
+    torque_ceiling_scale: dict[str, float] = field(default_factory=dict)
+    spring_nm_rad: dict[str, float] = field(default_factory=dict)
+
+    def vector(self, name: str) -> np.ndarray:
+        values = getattr(self, name)
+        return np.array([values.get(j, 0.0) for j in g1.JOINT_NAMES])
+
+
+@dataclass(frozen=True)
+class BenchConfig:
+    group: str = "left_leg"
+    duration_s: float = 10.0
+    rate_hz: float = 500.0
+    amplitude_rad: float = 0.4  # chirp amplitude around the default pose
+    f0_hz: float = 0.2
+    f1_hz: float = 3.0  # end frequency: joint speeds reach the envelope's knee
+    position_noise_rad: float = 2e-4
+    velocity_noise_rad_s: float = 0.02
+    effort_noise_nm: float = 0.1
+    seed: int = 0
+
+
+def fixed_base_model(rate_hz: float, armature_extra: np.ndarray) -> mujoco.MjModel:
+    """The hoisted G1: pelvis welded to the world, torque motors, physics at the log rate."""
+    spec = g1_spec(floor=False, torque_actuators=True)
+    spec.delete(spec.joint("floating_base_joint"))
+    spec.option.timestep = 1.0 / rate_hz
+    for name, extra in zip(g1.JOINT_NAMES, armature_extra, strict=True):
+        spec.joint(name).armature = float(spec.joint(name).armature + extra)
+    return spec.compile()
+
+
+def chirp_targets(cfg: BenchConfig, t_s: np.ndarray) -> np.ndarray:
+    """(T, 29) PD targets: the default pose, the group's joints following phase-shifted chirps."""
+    targets = np.tile(g1.DEFAULT_JOINT_POS, (t_s.shape[0], 1))
+    k = (cfg.f1_hz - cfg.f0_hz) / cfg.duration_s
+    phase = 2 * np.pi * (cfg.f0_hz * t_s + 0.5 * k * t_s**2)
+    for i, name in enumerate(JOINT_GROUPS[cfg.group]):
+        j = g1.JOINT_NAMES.index(name)
+        targets[:, j] += cfg.amplitude_rad * np.sin(phase + i * np.pi / 3) * np.clip(t_s / 0.5, 0, 1)
+    return targets
+
+
+def true_torque(
+    effects: Effects, params: ActuatorParams, target: np.ndarray, q: np.ndarray, qdot: np.ndarray, dt_s: float
+) -> np.ndarray:
+    """The true plant's joint torque for one step (nominal actuator model + the effects)."""
+    kp, kd = g1.KP, g1.KD
+    q_seen = q.copy()
+    play = 0.5 * effects.vector("backlash_rad")
+    # A deadband of +-play between motor and joint: inside it the motor's PD sees no error.
+    err = target - q_seen
+    err = np.sign(err) * np.maximum(np.abs(err) - play, 0.0)
+    tau_c = kp * err - kd * qdot
+    t = torch.from_numpy
+    limit = torque_limit_nm(t(qdot).float(), t(tau_c).float(), params).double().numpy()
+    limit *= 1.0 - effects.vector("torque_ceiling_scale")
+    tau = np.clip(tau_c, -limit, limit) * (1.0 + effects.vector("torque_gain"))
+    cap = stop_cap_nm(t(qdot).float(), t(g1.ARMATURE).float(), dt_s).double().numpy()
+    friction = np.clip(friction_torque_nm(t(qdot).float(), params).double().numpy(), -cap, cap)
+    extra = effects.vector("coulomb_nm") * np.tanh(qdot / 0.01) + effects.vector("viscous_nm_s_rad") * qdot
+    extra = np.clip(extra, -cap, cap)
+    spring = effects.vector("spring_nm_rad") * (q - g1.DEFAULT_JOINT_POS)
+    return tau - friction - extra - spring
+
+
+def generate_bench_log(cfg: BenchConfig, effects: Effects) -> JointLog:
+    """Simulate the hoisted robot under `effects` and return the noisy "measured" log."""
+    rng = np.random.default_rng(cfg.seed)
+    model = fixed_base_model(cfg.rate_hz, effects.vector("armature_kg_m2"))
+    data = mujoco.MjData(model)
+    data.qpos[:] = g1.DEFAULT_JOINT_POS
+    mujoco.mj_forward(model, data)
+    n = round(cfg.duration_s * cfg.rate_hz)
+    t_s = np.arange(n) / cfg.rate_hz
+    commands = chirp_targets(cfg, t_s)
+    params = ActuatorParams.g1_nominal()
+    dt = 1.0 / cfg.rate_hz
+    q_log, qd_log, tau_log = np.zeros((n, 29)), np.zeros((n, 29)), np.zeros((n, 29))
+    for k in range(n):
+        q, qdot = data.qpos.copy(), data.qvel.copy()
+        active = commands[max(k - effects.delay_samples, 0)]
+        tau = true_torque(effects, params, active, q, qdot, dt)
+        q_log[k], qd_log[k], tau_log[k] = q, qdot, tau
+        data.ctrl[:] = tau
+        mujoco.mj_step(model, data)
+    measured_q = q_log + effects.vector("encoder_bias_rad") + rng.normal(0, cfg.position_noise_rad, q_log.shape)
+    f32 = np.float32
+    return JointLog(
+        joint_names=list(g1.JOINT_NAMES),
+        t_s=t_s,
+        position=measured_q.astype(f32),
+        velocity=(qd_log + rng.normal(0, cfg.velocity_noise_rad_s, qd_log.shape)).astype(f32),
+        effort=(tau_log + rng.normal(0, cfg.effort_noise_nm, tau_log.shape)).astype(f32),
+        command_position=commands.astype(f32),
+        kp=g1.KP.astype(f32),
+        kd=g1.KD.astype(f32),
+        control_rate_hz=cfg.rate_hz,
+        base_mode="fixed",
+        metadata={"synthetic": "true", "bench": json.dumps(asdict(cfg)), "injected_effects": json.dumps(asdict(effects))},
+    )

@@ -1,0 +1,245 @@
+"""Measured robot logs as MCAP (zstd chunks) that open in Foxglove.
+
+| topic | schema | content |
+|---|---|---|
+| `/joint_states` | `foxglove.JointStates` (protobuf) | measured position (rad), velocity (rad/s), effort (N m) per joint |
+| `/joint_commands` | `foxglove.JointStates` (protobuf) | position = PD target (rad); kp, kd in the channel metadata |
+| `/imu` | JSON schema, ROS `sensor_msgs/Imu` field names | orientation (x, y, z, w), angular_velocity, linear_acceleration |
+| `/base_pose` | JSON schema (`position`, `orientation`) | the base pose, when known (floating base) |
+
+An MCAP metadata record `omx` holds `robot`, `base_mode` (`fixed` = hoisted, or `floating`),
+`control_rate_hz`, `joint_names` (JSON list) and `synthetic` (`true` for generated logs, with the
+injected effects as JSON). Reading streams the file record by record: memory grows with the
+samples kept (float32), not the file; a truncated file yields the samples before the cut and says so.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from foxglove_schemas_protobuf.JointStates_pb2 import JointStates
+from google.protobuf.timestamp_pb2 import Timestamp
+from mcap.exceptions import McapError
+from mcap.records import Channel, Message, Metadata, Schema
+from mcap.stream_reader import StreamReader
+from mcap.writer import CompressionType, Writer
+from mcap_protobuf.schema import build_file_descriptor_set
+
+from omx_lib.errors import InputError
+from omx_lib.io import atomic_path
+
+IMU_SCHEMA = {
+    "type": "object",
+    "title": "sensor_msgs/Imu",
+    "properties": {
+        "orientation": {"type": "object", "properties": {k: {"type": "number"} for k in "xyzw"}},
+        "angular_velocity": {"type": "object", "properties": {k: {"type": "number"} for k in "xyz"}},
+        "linear_acceleration": {"type": "object", "properties": {k: {"type": "number"} for k in "xyz"}},
+    },
+}
+POSE_SCHEMA = {
+    "type": "object",
+    "title": "omx/BasePose",
+    "properties": {
+        "position": {"type": "object", "properties": {k: {"type": "number"} for k in "xyz"}},
+        "orientation": {"type": "object", "properties": {k: {"type": "number"} for k in "xyzw"}},
+    },
+}
+
+
+@dataclass
+class JointLog:
+    """A measured joint log on one clock: command k applies from t_s[k]; state k is measured at t_s[k]."""
+
+    joint_names: list[str]
+    t_s: np.ndarray  # (T,) seconds from the start
+    position: np.ndarray  # (T, J) rad, measured
+    velocity: np.ndarray  # (T, J) rad/s, measured
+    effort: np.ndarray  # (T, J) N m, measured (motor current x torque constant on a real robot)
+    command_position: np.ndarray  # (T, J) rad, PD target sent
+    kp: np.ndarray  # (J,) N m / rad
+    kd: np.ndarray  # (J,) N m s / rad
+    control_rate_hz: float
+    base_mode: str = "fixed"
+    robot: str = "unitree_g1_29dof"
+    imu_angular_velocity: np.ndarray | None = None  # (T, 3) rad/s, base frame
+    base_pose: np.ndarray | None = None  # (T, 7) position xyz, quaternion w x y z
+    metadata: dict[str, str] = field(default_factory=dict)  # e.g. synthetic, injected effects
+    truncated: bool = False  # the file ended mid-record: these are the samples before the cut
+
+    @property
+    def num_samples(self) -> int:
+        return self.t_s.shape[0]
+
+
+def _stamp(t_s: float) -> tuple[int, Timestamp]:
+    ns = round(t_s * 1e9)
+    ts = Timestamp()
+    ts.seconds, ts.nanos = divmod(ns, 10**9)
+    return ns, ts
+
+
+def _joint_states(ts: Timestamp, names: list[str], position, velocity=None, effort=None) -> bytes:
+    msg = JointStates()
+    msg.timestamp.CopyFrom(ts)
+    for j, name in enumerate(names):
+        js = msg.joints.add()
+        js.name = name
+        js.position = float(position[j])
+        if velocity is not None:
+            js.velocity = float(velocity[j])
+        if effort is not None:
+            js.effort = float(effort[j])
+    return msg.SerializeToString()
+
+
+def write_log(path: Path, log: JointLog) -> None:
+    """Write `log` as an MCAP file (zstd chunks), atomically."""
+    names = log.joint_names
+    with atomic_path(path) as tmp, open(tmp, "wb") as f:
+        # 64 kB chunks (~90 samples of 29 joints): a cut file loses at most one of them.
+        w = Writer(f, compression=CompressionType.ZSTD, chunk_size=1 << 16)
+        w.start(profile="", library="omx")
+        fds = build_file_descriptor_set(JointStates).SerializeToString()
+        joint_schema = w.register_schema(name="foxglove.JointStates", encoding="protobuf", data=fds)
+        imu_schema = w.register_schema(name="sensor_msgs/Imu", encoding="jsonschema", data=json.dumps(IMU_SCHEMA).encode())
+        pose_schema = w.register_schema(name="omx/BasePose", encoding="jsonschema", data=json.dumps(POSE_SCHEMA).encode())
+        states = w.register_channel("/joint_states", "protobuf", joint_schema)
+        gains = {"kp": json.dumps(np.asarray(log.kp).tolist()), "kd": json.dumps(np.asarray(log.kd).tolist())}
+        commands = w.register_channel(
+            "/joint_commands", "protobuf", joint_schema, metadata=gains | {"feedforward": "none", "position": "pd_target"}
+        )
+        imu = w.register_channel("/imu", "json", imu_schema) if log.imu_angular_velocity is not None else None
+        pose = w.register_channel("/base_pose", "json", pose_schema) if log.base_pose is not None else None
+        w.add_metadata(
+            "omx",
+            {
+                "robot": log.robot,
+                "base_mode": log.base_mode,
+                "control_rate_hz": str(log.control_rate_hz),
+                "joint_names": json.dumps(names),
+            }
+            | log.metadata,
+        )
+        for k in range(log.num_samples):
+            ns, ts = _stamp(float(log.t_s[k]))
+            w.add_message(commands, ns, _joint_states(ts, names, log.command_position[k]), ns, sequence=k)
+            w.add_message(states, ns, _joint_states(ts, names, log.position[k], log.velocity[k], log.effort[k]), ns, sequence=k)
+            if imu is not None:
+                g = log.imu_angular_velocity[k]
+                body = {"angular_velocity": {"x": float(g[0]), "y": float(g[1]), "z": float(g[2])}}
+                w.add_message(imu, ns, json.dumps(body).encode(), ns, sequence=k)
+            if pose is not None:
+                p = log.base_pose[k]
+                body = {
+                    "position": dict(zip("xyz", map(float, p[:3]), strict=True)),
+                    "orientation": dict(zip("wxyz", map(float, p[3:]), strict=True)),
+                }
+                w.add_message(pose, ns, json.dumps(body).encode(), ns, sequence=k)
+        w.finish()
+
+
+class _Columns:
+    """Growing float32 rows (amortized doubling), so a long log is not a list of small arrays."""
+
+    def __init__(self, width: int) -> None:
+        self.data = np.zeros((1024, width), np.float32)
+        self.n = 0
+
+    def append(self, row) -> None:
+        if self.n == self.data.shape[0]:
+            self.data = np.concatenate([self.data, np.zeros_like(self.data)])
+        self.data[self.n] = row
+        self.n += 1
+
+    def array(self) -> np.ndarray:
+        return self.data[: self.n].copy()
+
+
+def read_log(path: Path) -> JointLog:
+    """Stream an MCAP log into a `JointLog`. Bad input raises InputError naming the file."""
+    path = Path(path)
+    channels: dict[int, str] = {}
+    schemas: dict[int, str] = {}
+    meta: dict[str, str] | None = None
+    gains: dict[str, str] = {}
+    names: list[str] | None = None
+    cols: dict[str, _Columns] = {}
+    times: dict[str, list[int]] = {"/joint_states": [], "/joint_commands": []}
+    truncated = False
+    with open(path, "rb") as f:
+        try:
+            for record in StreamReader(f, skip_magic=False).records:
+                if isinstance(record, Schema):
+                    schemas[record.id] = record.name
+                elif isinstance(record, Channel):
+                    channels[record.id] = record.topic
+                    if record.topic == "/joint_commands":
+                        gains = dict(record.metadata)
+                elif isinstance(record, Metadata) and record.name == "omx":
+                    meta = dict(record.metadata)
+                    names = json.loads(meta["joint_names"])
+                elif isinstance(record, Message):
+                    topic = channels.get(record.channel_id)
+                    if topic in times:
+                        if names is None:
+                            raise InputError(path, "joint messages before the 'omx' metadata record (joint names)")
+                        _read_joint_message(topic, record.data, names, cols, path)
+                        times[topic].append(record.log_time)
+                    elif topic == "/imu":
+                        g = json.loads(record.data)["angular_velocity"]
+                        cols.setdefault("imu", _Columns(3)).append([g["x"], g["y"], g["z"]])
+                    elif topic == "/base_pose":
+                        b = json.loads(record.data)
+                        row = [b["position"][k] for k in "xyz"] + [b["orientation"][k] for k in "wxyz"]
+                        cols.setdefault("pose", _Columns(7)).append(row)
+        except (McapError, EOFError, ValueError) as e:
+            if meta is not None:
+                truncated = True
+                print(f"warning: {path}: file ends mid-record ({type(e).__name__}): keeping the samples before the cut")
+            else:
+                raise InputError(path, f"not a readable MCAP log ({e})") from None
+    if meta is None or names is None:
+        raise InputError(path, "no 'omx' metadata record (robot, base_mode, control_rate_hz, joint_names)")
+    n = min(len(times["/joint_states"]), len(times["/joint_commands"]))
+    if n < 2:
+        raise InputError(path, f"only {n} joint samples")
+    t0 = times["/joint_commands"][0]
+    state = cols["state"].array()[:n]
+    j = len(names)
+    imu = cols["imu"].array()[:n] if "imu" in cols else None
+    pose = cols["pose"].array()[:n] if "pose" in cols else None
+    extra = {k: v for k, v in meta.items() if k not in ("robot", "base_mode", "control_rate_hz", "joint_names")}
+    return JointLog(
+        joint_names=names,
+        t_s=(np.asarray(times["/joint_commands"][:n], np.float64) - t0) / 1e9,
+        position=state[:, :j],
+        velocity=state[:, j : 2 * j],
+        effort=state[:, 2 * j :],
+        command_position=cols["command"].array()[:n, :j],
+        kp=np.asarray(json.loads(gains.get("kp", "[]")), np.float32),
+        kd=np.asarray(json.loads(gains.get("kd", "[]")), np.float32),
+        control_rate_hz=float(meta["control_rate_hz"]),
+        base_mode=meta["base_mode"],
+        robot=meta["robot"],
+        imu_angular_velocity=imu,
+        base_pose=pose,
+        metadata=extra,
+        truncated=truncated,
+    )
+
+
+def _read_joint_message(topic: str, data: bytes, names: list[str], cols: dict[str, _Columns], path: Path) -> None:
+    msg = JointStates()
+    msg.ParseFromString(data)
+    got = [js.name for js in msg.joints]
+    if got != names:
+        raise InputError(path, f"{topic}: joints {got[:3]}... do not match the metadata's joint_names")
+    if topic == "/joint_states":
+        row = [js.position for js in msg.joints] + [js.velocity for js in msg.joints] + [js.effort for js in msg.joints]
+        cols.setdefault("state", _Columns(3 * len(names))).append(row)
+    else:
+        cols.setdefault("command", _Columns(len(names))).append([js.position for js in msg.joints])
