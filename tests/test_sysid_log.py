@@ -71,3 +71,29 @@ def test_injected_effects_show_in_the_generated_log(nominal_log):
     assert np.ptp(nominal_log.command_position[:, knee]) > 0.5
     elbow = g1.JOINT_NAMES.index("left_elbow_joint")
     assert np.ptp(nominal_log.command_position[:, elbow]) == 0.0
+
+
+@pytest.mark.parametrize(
+    "effects",
+    [
+        Effects(torque_gain={"left_knee_joint": 0.2}),
+        Effects(delay_samples=4),
+        Effects(coulomb_nm={"left_knee_joint": 2.0}),
+        Effects(encoder_bias_rad={"left_hip_pitch_joint": 0.03}),
+    ],
+)
+def test_replay_residuals_sit_at_the_noise_floor_only_with_the_true_model(nominal_log, effects):
+    from omx_lib.sim.actuator import ActuatorParams
+    from omx_lib.sysid.replay import noise_floor, replay_fixed_base
+
+    params = ActuatorParams.g1_nominal()
+    nominal = replay_fixed_base(nominal_log, params).rmse()["position_rad"]
+    floor = noise_floor(nominal_log.position)
+    group = [g1.JOINT_NAMES.index(j) for j in ("left_hip_pitch_joint", "left_knee_joint", "left_ankle_pitch_joint")]
+    # A nominal log replayed through the nominal model: residual = measurement noise (2e-4 rad).
+    assert np.all(nominal[group] < 1.5 * floor[group]) and np.all(floor[group] < 3e-4)
+    log = generate_bench_log(SHORT, effects)
+    wrong = replay_fixed_base(log, params).rmse()["position_rad"]
+    right = replay_fixed_base(log, params, effects).rmse()["position_rad"]
+    assert wrong[group].max() > 10 * floor[group].max()
+    assert np.all(right[group] < 1.5 * floor[group])

@@ -15,7 +15,9 @@ Effects the nominal model does not declare (parameters per joint, 0 = absent):
 | lower torque ceiling | `torque_ceiling_scale` | the envelope scaled by (1 - s) |
 | position-dependent spring (outside the library) | `spring_nm_rad` | tau -= k (q - q0) |
 
-The simulation runs at the log rate (one physics step per sample), so `delay_samples` is in log samples.
+The simulation runs at the log rate (one physics step per sample), so `delay_samples` is in log
+samples. The logged effort is the actuator's net joint torque (after the envelope, gain and
+friction), as the model applies it.
 """
 
 from __future__ import annotations
