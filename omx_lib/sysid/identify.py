@@ -1,0 +1,352 @@
+"""Residual -> missing effect -> fitted effect, on a hoisted log.
+
+The residual examined is the actuator torque residual with the measured state fed in,
+r = effort - tau_nominal(command, q_measured, qdot_measured), per joint. Each library effect
+predicts a shape of r from the log's own signals; its diagnostic is how much of r that shape
+explains on the training part (the first `train_share` of the log). The best-ranked candidates
+are fitted (linear least squares; delay, backlash and ceiling by 1-D search), scored on the
+held-out rest, and accepted only if the 95 % block-bootstrap interval of the held-out RMSE drop
+lies above zero, the drop is at least `min_relative_drop` of the RMSE, and the BIC improves. Accepted effects are folded into the model and the loop repeats until none passes.
+What remains is reported in multiples of the torque noise floor, with its lag-1 autocorrelation
+and its correlation with q, qdot and tau (structure a white residual would not have).
+
+| effect | r predicted by the effect | parameter |
+|---|---|---|
+| torque gain error | g * clip(tau_c) | g |
+| Coulomb + viscous friction | -(Fc tanh(qdot / 0.01) + Fv qdot) | Fc, Fv |
+| command delay | tau with the target d samples late - tau | d (all joints) |
+| encoder bias | kp * b | b |
+| backlash / deadband | -kp sign(e) min(abs(e), b/2), e = q_tar - q | b |
+| lower torque ceiling | clip to (1 - s) L - clip to L | s |
+
+Not in the library yet: armature error (it does not show in the actuator torque residual; it
+needs the dynamics residual of a replay, `omx_lib.sysid.replay`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from omx_lib.robot import g1
+from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, stop_cap_nm, torque_limit_nm
+from omx_lib.sysid.mcap_log import JointLog
+from omx_lib.sysid.replay import noise_floor
+
+EFFECT_NAMES = ("torque_gain", "friction", "delay", "encoder_bias", "backlash", "torque_ceiling")
+MAX_DELAY_SAMPLES = 20
+FRICTION_FIT_MIN_CAP_NM = 5.0
+
+
+@dataclass
+class Signals:
+    """The log's signals as the nominal model sees them (T, J) for the joints under study."""
+
+    joints: list[int]
+    command: np.ndarray
+    q: np.ndarray
+    qdot: np.ndarray
+    effort: np.ndarray
+    dt_s: float
+
+
+def nominal_torque(s: Signals, params: ActuatorParams, command: np.ndarray | None = None):
+    """The nominal actuator's net torque on the measured state, (T, J); also tau_c and the limit."""
+    cmd = s.command if command is None else command
+    j = s.joints
+    kp, kd = g1.KP[j], g1.KD[j]
+    tau_c = kp * (cmd - s.q) - kd * s.qdot
+    full = lambda x: torch.from_numpy(_embed(x, j)).float()  # noqa: E731
+    limit = torque_limit_nm(full(s.qdot), full(tau_c), params).double().numpy()[:, j]
+    cap = stop_cap_nm(full(s.qdot), torch.tensor(g1.ARMATURE, dtype=torch.float32), s.dt_s).double().numpy()[:, j]
+    friction = np.clip(friction_torque_nm(full(s.qdot), params).double().numpy()[:, j], -cap, cap)
+    return np.clip(tau_c, -limit, limit) - friction, tau_c, limit
+
+
+def _embed(x: np.ndarray, joints: list[int]) -> np.ndarray:
+    out = np.zeros((x.shape[0], g1.NUM_JOINTS))
+    out[:, joints] = x
+    return out
+
+
+@dataclass
+class Candidate:
+    """One effect on one joint (index into Signals.joints), or on all joints (the delay)."""
+
+    effect: str
+    joint: int | None
+    names: tuple[str, ...]
+    # (residual (T, J), training rows) -> (parameters, the residual the effect predicts (T, J))
+    fit: Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
+
+
+def _linear(features: np.ndarray, i: int, shape: tuple[int, int], rows: np.ndarray | None = None):
+    """Least squares of column i of the residual on `features` (T, k) over the training rows
+    (and `rows`, where the effect's linear form holds)."""
+
+    def fit(r: np.ndarray, train: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        use = train if rows is None else train & rows
+        theta, *_ = np.linalg.lstsq(features[use], r[use, i], rcond=None)
+        pred = np.zeros(shape)
+        pred[:, i] = features @ theta
+        return theta, pred
+
+    return fit
+
+
+def candidates(s: Signals, params: ActuatorParams) -> list[Candidate]:
+    tau, tau_c, limit = nominal_torque(s, params)
+    clipped = np.clip(tau_c, -limit, limit)
+    err = s.command - s.q
+    shape = tau.shape
+    out = []
+    for i, jj in enumerate(s.joints):
+        kp = g1.KP[jj]
+        friction = np.stack([-np.tanh(s.qdot[:, i] / 0.01), -s.qdot[:, i]], -1)
+        # Near rest the stop cap bounds friction (see omx_lib.sim.actuator): fit where it does not.
+        free = g1.ARMATURE[jj] * np.abs(s.qdot[:, i]) / s.dt_s > FRICTION_FIT_MIN_CAP_NM
+        out += [
+            Candidate("torque_gain", i, ("g",), _linear(clipped[:, i : i + 1], i, shape)),
+            Candidate("friction", i, ("Fc_nm", "Fv_nm_s_rad"), _linear(friction, i, shape, rows=free)),
+            Candidate("encoder_bias", i, ("b_rad",), _linear(np.full((shape[0], 1), kp), i, shape)),
+            Candidate("backlash", i, ("b_rad",), _backlash_fit(err[:, i], kp, i)),
+            Candidate("torque_ceiling", i, ("s",), _ceiling_fit(tau_c, limit, i)),
+        ]
+    out.append(Candidate("delay", None, ("d_samples",), _delay_fit(s, params, tau)))
+    return out
+
+
+def _grid_fit(i: int, grid: np.ndarray, predict: Callable[[float], np.ndarray]):
+    """1-D search: the parameter on `grid` whose predicted column-i residual fits the training rows best."""
+
+    def fit(r: np.ndarray, train: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        sse = [float(np.sum((r[train, i] - predict(v)[train]) ** 2)) for v in grid]
+        best = float(grid[int(np.argmin(sse))])
+        pred = np.zeros_like(r)
+        pred[:, i] = predict(best)
+        return np.array([best]), pred
+
+    return fit
+
+
+def _backlash_fit(err: np.ndarray, kp: float, i: int):
+    # Inside a play of +-b/2 the motor sees no error: r = -kp sign(e) min(|e|, b/2).
+    return _grid_fit(i, np.arange(0.0, 0.2, 0.0005), lambda b: -kp * np.sign(err) * np.minimum(np.abs(err), b / 2))
+
+
+def _ceiling_fit(tau_c: np.ndarray, limit: np.ndarray, i: int):
+    base = np.clip(tau_c[:, i], -limit[:, i], limit[:, i])
+
+    def predict(scale: float) -> np.ndarray:
+        lower = (1 - scale) * limit[:, i]
+        return np.clip(tau_c[:, i], -lower, lower) - base
+
+    return _grid_fit(i, np.arange(0.0, 0.95, 0.01), predict)
+
+
+def _delay_fit(s: Signals, params: ActuatorParams, tau: np.ndarray):
+    preds: dict[int, np.ndarray] = {}  # the torque change of each delay, computed once per signal set
+
+    def predicted(d: int) -> np.ndarray:
+        if d not in preds:
+            preds[d] = nominal_torque(_delayed(s, d), params)[0] - tau
+        return preds[d]
+
+    def fit(r: np.ndarray, train: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        sse = [float(np.sum((r[train] - predicted(d)[train]) ** 2)) for d in range(MAX_DELAY_SAMPLES + 1)]
+        d = int(np.argmin(sse))
+        return np.array([float(d)]), predicted(d)
+
+    return fit
+
+
+@dataclass
+class Fit:
+    effect: str
+    joint: str | None
+    params: dict[str, float]
+    ci95: dict[str, tuple[float, float]]
+    heldout_rmse_before: float
+    heldout_rmse_after: float
+    drop_ci95: tuple[float, float]
+    bic_before: float
+    bic_after: float
+    accepted: bool
+    diagnostic: float = 0.0
+
+
+@dataclass
+class Identification:
+    accepted: list[Fit] = field(default_factory=list)
+    ranking: list[list[tuple[str, str | None, float]]] = field(default_factory=list)  # per loop: (effect, joint, score)
+    rejected: list[Fit] = field(default_factory=list)
+    heldout_rmse_nominal: dict[str, float] = field(default_factory=dict)
+    heldout_rmse_final: dict[str, float] = field(default_factory=dict)
+    unexplained: dict[str, dict[str, float]] = field(default_factory=dict)
+    joints: list[str] = field(default_factory=list)
+    residual_nominal: np.ndarray | None = None  # (T, J) torque residual of the nominal model
+    residual_final: np.ndarray | None = None  # (T, J) after the accepted effects
+    train_rows: int = 0
+
+
+def signals(log: JointLog, joints: list[str]) -> Signals:
+    index = [log.joint_names.index(j) for j in joints]
+    model_index = [g1.JOINT_NAMES.index(j) for j in joints]
+    f = lambda x: np.asarray(x[:, index], np.float64)  # noqa: E731
+    return Signals(
+        model_index, f(log.command_position), f(log.position), f(log.velocity), f(log.effort), 1.0 / log.control_rate_hz
+    )
+
+
+def _rmse(x: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(x**2)))
+
+
+def _bic(r: np.ndarray, k: int) -> float:
+    n = r.size
+    return float(n * np.log(np.mean(r**2)) + k * np.log(n))
+
+
+def _drop_ci(before: np.ndarray, after: np.ndarray, rng: np.random.Generator, blocks: int = 40, draws: int = 200):
+    """95 % interval of RMSE(before) - RMSE(after) under a moving-block bootstrap of the held-out rows."""
+    edges = np.linspace(0, before.shape[0], blocks + 1).astype(int)
+    drops = []
+    for _ in range(draws):
+        pick = rng.integers(0, blocks, blocks)
+        rows = np.concatenate([np.arange(edges[b], edges[b + 1]) for b in pick])
+        drops.append(_rmse(before[rows]) - _rmse(after[rows]))
+    return float(np.percentile(drops, 2.5)), float(np.percentile(drops, 97.5))
+
+
+def _delayed(s: Signals, d: int) -> Signals:
+    if d == 0:
+        return s
+    late = np.concatenate([np.repeat(s.command[:1], d, axis=0), s.command[: s.command.shape[0] - d]])
+    return Signals(s.joints, late, s.q, s.qdot, s.effort, s.dt_s)
+
+
+def _backfit(pool: dict, keys: list, r_base: np.ndarray, train: np.ndarray, passes: int = 3) -> dict:
+    """Jointly refit the accepted additive effects (Gauss-Seidel over them): key -> (theta, pred)."""
+    fits = {k: (None, np.zeros_like(r_base)) for k in keys}
+    for _ in range(passes if len(keys) > 1 else 1):
+        for k in keys:
+            others = sum((fits[o][1] for o in keys if o != k), np.zeros_like(r_base))
+            fits[k] = pool[k].fit(r_base - others, train)
+    return fits
+
+
+def identify(
+    log: JointLog,
+    joints: list[str],
+    params: ActuatorParams,
+    train_share: float = 0.7,
+    top_k: int = 3,
+    max_effects: int = 6,
+    seed: int = 0,
+    min_relative_drop: float = 0.01,
+) -> Identification:
+    """Greedy residual -> effect loop on the actuator torque residual of `joints`: each round
+    refits the accepted effects jointly, ranks the rest, and accepts the first of the top
+    `top_k` that passes the held-out test."""
+    s0 = signals(log, joints)
+    n = s0.q.shape[0]
+    train = np.arange(n) < int(train_share * n)
+    held = ~train
+    rng = np.random.default_rng(seed)
+    names = [g1.JOINT_NAMES[j] for j in s0.joints]
+    r0 = s0.effort - nominal_torque(s0, params)[0]
+    out = Identification(heldout_rmse_nominal={nm: _rmse(r0[held, i]) for i, nm in enumerate(names)}, joints=names)
+    out.residual_nominal, out.train_rows = r0, int(train.sum())
+    delay, additive, k_total = 0, [], 0
+    chosen: dict[tuple, Fit] = {}
+
+    def current():
+        s = _delayed(s0, delay)
+        pool = {(c.effect, c.joint): c for c in candidates(s, params)}
+        r_base = s.effort - nominal_torque(s, params)[0]
+        fits = _backfit(pool, additive, r_base, train)
+        return pool, fits, r_base - sum((f[1] for f in fits.values()), np.zeros_like(r_base))
+
+    for _ in range(max_effects):
+        pool, fits, r = current()
+        scored = []
+        for key, c in pool.items():
+            if key in chosen or (c.effect == "delay" and delay):
+                continue
+            theta, pred = c.fit(r, train)
+            explained = 1.0 - np.sum((r[train] - pred[train]) ** 2) / max(np.sum(r[train] ** 2), 1e-12)
+            scored.append((float(explained), key, c, theta, pred))
+        scored.sort(key=lambda x: -x[0])
+        out.ranking.append(
+            [(c.effect, None if c.joint is None else names[c.joint], round(e, 4)) for e, _, c, _, _ in scored[:10]]
+        )
+        accepted = None
+        for explained, key, c, theta, pred in scored[:top_k]:
+            after = r - pred
+            lo, hi = _drop_ci(r[held], after[held], rng)
+            fit = Fit(
+                effect=c.effect,
+                joint=None if c.joint is None else names[c.joint],
+                params=dict(zip(c.names, map(float, theta), strict=True)),
+                ci95=_param_ci(c, r, train, rng),
+                heldout_rmse_before=_rmse(r[held]),
+                heldout_rmse_after=_rmse(after[held]),
+                drop_ci95=(lo, hi),
+                bic_before=_bic(r[train], k_total),
+                bic_after=_bic(after[train], k_total + len(c.names)),
+                accepted=False,
+                diagnostic=explained,
+            )
+            drop = fit.heldout_rmse_before - fit.heldout_rmse_after
+            # Beyond its interval clearing zero and the BIC, the drop must be a practical one: on
+            # thousands of samples a 0.1 % improvement is "significant" but not an effect.
+            relevant = drop > min_relative_drop * fit.heldout_rmse_before
+            fit.accepted = lo > 0 and relevant and fit.bic_after < fit.bic_before
+            if fit.accepted:
+                accepted = (key, c, fit)
+                break
+            out.rejected.append(fit)
+        if accepted is None:
+            break
+        key, c, fit = accepted
+        chosen[key] = fit
+        out.accepted.append(fit)
+        k_total += len(c.names)
+        if c.effect == "delay":
+            delay = int(fit.params["d_samples"])
+        else:
+            additive.append(key)
+    # Report the jointly refitted values of the additive effects.
+    _, fits, r = current()
+    for key in additive:
+        chosen[key].params = dict(zip(chosen[key].params, map(float, fits[key][0]), strict=True))
+    out.heldout_rmse_final = {nm: _rmse(r[held, i]) for i, nm in enumerate(names)}
+    out.residual_final = r
+    floor = noise_floor(s0.effort)
+    tau = nominal_torque(s0, params)[0]
+    for i, nm in enumerate(names):
+        x = r[:, i]
+        ac1 = float(np.corrcoef(x[:-1], x[1:])[0, 1]) if np.std(x) > 0 else 0.0
+        inputs = {"q": s0.q[:, i], "qdot": s0.qdot[:, i], "tau": tau[:, i]}
+        corr = {k: abs(float(np.corrcoef(x, v)[0, 1])) if np.std(v) > 0 and np.std(x) > 0 else 0.0 for k, v in inputs.items()}
+        out.unexplained[nm] = {"rmse_over_noise_floor": _rmse(x) / max(float(floor[i]), 1e-9), "lag1_autocorr": ac1} | {
+            f"corr_{k}": v for k, v in corr.items()
+        }
+    return out
+
+
+def _param_ci(c: Candidate, r: np.ndarray, train: np.ndarray, rng: np.random.Generator, blocks: int = 20, draws: int = 50):
+    """95 % block-bootstrap interval of each parameter, refitting on resampled training blocks."""
+    rows = np.flatnonzero(train)
+    edges = np.linspace(0, rows.size, blocks + 1).astype(int)
+    thetas = []
+    for _ in range(draws):
+        pick = rng.integers(0, blocks, blocks)
+        mask = np.zeros_like(train)
+        mask[np.concatenate([rows[edges[b] : edges[b + 1]] for b in pick])] = True
+        thetas.append(c.fit(r, mask)[0])
+    t = np.array(thetas)
+    return {nm: (float(np.percentile(t[:, k], 2.5)), float(np.percentile(t[:, k], 97.5))) for k, nm in enumerate(c.names)}

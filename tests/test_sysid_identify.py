@@ -1,0 +1,61 @@
+"""Residual -> effect attribution on generated hoisted logs with effects the nominal model lacks."""
+
+from __future__ import annotations
+
+import pytest
+
+from omx_lib.sim.actuator import ActuatorParams
+from omx_lib.sysid.benchlog import JOINT_GROUPS, BenchConfig, Effects, generate_bench_log
+from omx_lib.sysid.identify import identify
+
+P = ActuatorParams.g1_nominal()
+BENCH = BenchConfig(duration_s=6.0, f1_hz=6.0, amplitude_rad=0.5)
+LEG = list(JOINT_GROUPS["left_leg"])
+KNEE = "left_knee_joint"
+
+# effect injected alone -> (its name in the library, the joint it sits on, true parameters)
+SINGLE = {
+    "torque_gain": (Effects(torque_gain={KNEE: 0.2}), KNEE, {"g": 0.2}),
+    "friction": (Effects(coulomb_nm={KNEE: 2.0}, viscous_nm_s_rad={KNEE: 0.3}), KNEE, {"Fc_nm": 2.0, "Fv_nm_s_rad": 0.3}),
+    "delay": (Effects(delay_samples=4), None, {"d_samples": 4.0}),
+    "encoder_bias": (Effects(encoder_bias_rad={KNEE: 0.03}), KNEE, {"b_rad": 0.03}),
+    "backlash": (Effects(backlash_rad={KNEE: 0.04}), KNEE, {"b_rad": 0.04}),
+    "torque_ceiling": (Effects(torque_ceiling_scale={KNEE: 0.9}), KNEE, {"s": 0.9}),
+}
+
+
+@pytest.mark.parametrize("effect", list(SINGLE))
+def test_each_library_effect_alone_is_ranked_first_accepted_and_recovered(effect):
+    effects, joint, truth = SINGLE[effect]
+    res = identify(generate_bench_log(BENCH, effects), LEG, P)
+    assert res.ranking[0][0][:2] == (effect, joint)
+    assert [(f.effect, f.joint) for f in res.accepted] == [(effect, joint)]
+    fit = res.accepted[0]
+    for name, value in truth.items():
+        assert fit.params[name] == pytest.approx(value, rel=0.10), name
+    assert fit.heldout_rmse_after <= 0.3 * fit.heldout_rmse_before  # held-out RMSE falls by >= 70 %
+    assert fit.drop_ci95[0] > 0 and fit.bic_after < fit.bic_before
+
+
+def test_two_effects_together_are_both_found():
+    effects = Effects(torque_gain={KNEE: 0.2}, delay_samples=4)
+    res = identify(generate_bench_log(BENCH, effects), LEG, P)
+    found = {(f.effect, f.joint): f.params for f in res.accepted}
+    assert set(found) == {("delay", None), ("torque_gain", KNEE)}
+    assert found[("delay", None)]["d_samples"] == 4.0
+    assert found[("torque_gain", KNEE)]["g"] == pytest.approx(0.2, rel=0.10)
+
+
+def test_negative_control_accepts_nothing():
+    res = identify(generate_bench_log(BENCH, Effects()), LEG, P)
+    assert res.accepted == []
+    assert all(u["rmse_over_noise_floor"] < 1.5 for u in res.unexplained.values())
+
+
+def test_an_effect_outside_the_library_is_reported_as_unexplained_structure():
+    """A position-dependent spring is no library effect: nothing may claim it, and the residual
+    that remains is many noise floors large, correlated with q and far from white."""
+    res = identify(generate_bench_log(BENCH, Effects(spring_nm_rad={KNEE: 20.0})), LEG, P)
+    assert res.accepted == []  # in particular no large gain or bias is claimed
+    knee = res.unexplained[KNEE]
+    assert knee["rmse_over_noise_floor"] > 5 and knee["corr_q"] > 0.9 and knee["lag1_autocorr"] > 0.9
