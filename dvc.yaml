@@ -152,6 +152,7 @@ stages:
     deps:
       - models/flow/checkpoint.pt
       - models/flow/config.json
+      - models/actuator/identified.yaml
       - pipeline/posttrain.py
       - omx_lib/train/posttrain.py
       - omx_lib/train/ppo.py
@@ -169,4 +170,36 @@ stages:
           cache: false
     metrics:
       - models/residual/metrics.json:
+          cache: false
+
+  bench_log:
+    cmd: python -m pipeline.bench_log
+    deps:
+      - pipeline/bench_log.py
+      - omx_lib/sysid/benchlog.py
+      - omx_lib/sysid/mcap_log.py
+      - omx_lib/sim/actuator.py
+      - omx_lib/robot
+    params:
+      - bench_log
+    outs:
+      - data/measured
+
+  sysid:
+    cmd: python -m pipeline.sysid
+    deps:
+      - data/measured
+      - pipeline/sysid.py
+      - omx_lib/sysid
+      - omx_lib/report/sysid.py
+      - omx_lib/sim/actuator.py
+    params:
+      - sysid
+    outs:
+      - models/actuator/identified.yaml:
+          cache: false
+      - reports/sysid.md:
+          cache: false
+    plots:
+      - reports/figures/sysid_bench_synthetic_left_leg.png:
           cache: false

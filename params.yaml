@@ -112,3 +112,25 @@ posttrain:
   eval_rollouts: 10
   seed: 0
   torch_threads: 1
+
+# The default measured input: a synthetic hoisted bench log with effects the nominal actuator
+# model does not declare (stage bench_log); stage sysid finds them again.
+bench_log:
+  group: left_leg
+  duration_s: 20.0
+  rate_hz: 500.0
+  amplitude_rad: 0.5
+  f0_hz: 0.2
+  f1_hz: 6.0
+  seed: 0
+  effects:
+    torque_gain: {left_knee_joint: 0.15}
+    coulomb_nm: {left_hip_pitch_joint: 1.5}
+    delay_samples: 3
+
+sysid:
+  joints: []  # empty: the excited group named in a bench log's metadata
+  train_share: 0.7
+  top_k: 3
+  max_effects: 6
+  seed: 0

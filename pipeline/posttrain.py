@@ -2,8 +2,9 @@
 
 Params `posttrain`: `mc` (the paper's actuator model in the loop instead of ideal PD servos),
 `adr` (the "Aggressive" randomization column and the relaxed terminations), `ps` (the knee
-negative-power penalty, weight -10), `actuator` (nominal; `identified` once the sysid stage
-exists). `dvc exp run -S posttrain.adr=false ...` runs the paper's ablation grid.
+negative-power penalty, weight -10), `actuator` (`nominal`: the paper's table; `identified`: with
+the effects the sysid stage accepted, `models/actuator/identified.yaml`).
+`dvc exp run -S posttrain.adr=false ...` runs the paper's ablation grid.
 
 Evaluation, whatever the flags: under the actuator model and the aggressive randomization (the
 conditions the post-training targets), base policy alone and base + residual, on every clip of
@@ -20,12 +21,14 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import torch
+import yaml
 
 from omx_lib.errors import InputError
 from omx_lib.eval.rollout import evaluate_motion
 from omx_lib.io import write_json, write_text
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.flow import FlowPolicy, FlowPolicyConfig
+from omx_lib.sim.actuator import ActuatorParams, identified_params
 from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, RELAXED_TERMINATIONS, EnvConfig, RewardConfig
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import HISTORY_STEPS
@@ -35,7 +38,8 @@ from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed
 
 OUT_DIR = Path("models/residual")
 FLOW_DIR = Path("models/flow")
-ACTUATORS = ("nominal",)
+ACTUATORS = ("nominal", "identified")
+IDENTIFIED = Path("models/actuator/identified.yaml")
 
 
 @dataclass(frozen=True)
@@ -63,13 +67,26 @@ def load_flow(folder: Path, device: str) -> FlowPolicy:
     return policy.to(device)
 
 
-def env_config(cfg: PosttrainStageConfig, action_prior: bool, mc: bool, adr: bool, ps: bool) -> EnvConfig:
+def actuator(cfg: PosttrainStageConfig) -> tuple[ActuatorParams | None, float]:
+    """The actuator parameters (None: nominal) and the identified command delay (ms) to add."""
+    if cfg.actuator == "nominal":
+        return None, 0.0
+    if not IDENTIFIED.exists():
+        raise InputError(IDENTIFIED, "posttrain.actuator is 'identified' but there is no identified model (run the sysid stage)")
+    return identified_params(yaml.safe_load(IDENTIFIED.read_text())["logs"], cfg.device)
+
+
+def env_config(
+    cfg: PosttrainStageConfig, action_prior: bool, mc: bool, adr: bool, ps: bool, extra_delay_ms: float = 0.0
+) -> EnvConfig:
     base = EnvConfig(
         num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, action_prior=action_prior, history_steps=HISTORY_STEPS,
         seed=cfg.seed, actuator_model=mc, action_check_every=RESIDUAL_PPO.num_steps_per_env,
     )  # fmt: skip
     if adr:
         base = replace(base, randomization=AGGRESSIVE_RANDOMIZATION, terminations=RELAXED_TERMINATIONS)
+    lo, hi = base.randomization.action_delay_ms
+    base = replace(base, randomization=replace(base.randomization, action_delay_ms=(lo + extra_delay_ms, hi + extra_delay_ms)))
     return replace(base, rewards=RewardConfig(knee_power_weight=cfg.knee_power_weight if ps else 0.0))
 
 
@@ -86,8 +103,9 @@ def main() -> None:
     library = [load_canonical(Path("data/retargeted") / f"{m}.npz") for m in motions]
     flow_env = json.loads((FLOW_DIR / "config.json").read_text())["env"]
     base = load_flow(FLOW_DIR, cfg.device)
-    train_cfg = env_config(cfg, flow_env["action_prior"], cfg.mc, cfg.adr, cfg.ps)
-    env = ResidualEnv(TrackingEnv(train_cfg, library), base)
+    params, extra_delay_ms = actuator(cfg)
+    train_cfg = env_config(cfg, flow_env["action_prior"], cfg.mc, cfg.adr, cfg.ps, extra_delay_ms)
+    env = ResidualEnv(TrackingEnv(train_cfg, library, actuator_params=params), base)
     ppo = replace(RESIDUAL_PPO, init_noise_std=cfg.init_noise_std)
     runner, vec = make_residual_runner(env, ppo)
     curve: list[dict] = []
@@ -105,10 +123,10 @@ def main() -> None:
     save_checkpoint(runner, OUT_DIR / "checkpoint.pt", {"config": asdict(cfg)})
 
     residual = runner.get_inference_policy(device=cfg.device)
-    eval_cfg = env_config(cfg, flow_env["action_prior"], mc=True, adr=True, ps=True)
+    eval_cfg = env_config(cfg, flow_env["action_prior"], mc=True, adr=True, ps=True, extra_delay_ms=extra_delay_ms)
 
     def make_env(c: EnvConfig, m: list) -> ResidualEnv:
-        return ResidualEnv(TrackingEnv(c, m), base)
+        return ResidualEnv(TrackingEnv(c, m, actuator_params=params), base)
 
     def post(obs: dict) -> torch.Tensor:
         from tensordict import TensorDict

@@ -59,3 +59,31 @@ def test_an_effect_outside_the_library_is_reported_as_unexplained_structure():
     assert res.accepted == []  # in particular no large gain or bias is claimed
     knee = res.unexplained[KNEE]
     assert knee["rmse_over_noise_floor"] > 5 and knee["corr_q"] > 0.9 and knee["lag1_autocorr"] > 0.9
+
+
+def test_identified_effects_fold_into_the_simulated_actuator():
+    import torch
+
+    from omx_lib.robot import g1
+    from omx_lib.sim.actuator import ActuatorModel, identified_params
+
+    records = [
+        {
+            "control_rate_hz": 500.0,
+            "accepted_effects": [
+                {"effect": "torque_gain", "joint": KNEE, "params": {"g": 0.2}},
+                {"effect": "friction", "joint": KNEE, "params": {"Fc_nm": 1.0, "Fv_nm_s_rad": 0.5}},
+                {"effect": "delay", "joint": None, "params": {"d_samples": 3.0}},
+            ],
+        }
+    ]
+    params, delay_ms = identified_params(records)
+    nominal = ActuatorParams.g1_nominal()
+    k = g1.JOINT_NAMES.index(KNEE)
+    assert delay_ms == pytest.approx(6.0)
+    assert params.mu_s_nm[k] == pytest.approx(nominal.mu_s_nm[k] + 1.0) and params.mu_d_nm_s_rad[k] == pytest.approx(nominal.mu_d_nm_s_rad[k] + 0.5)
+    model = ActuatorModel(params, num_envs=1, dt_s=0.005)
+    target = torch.zeros(1, 29)
+    target[0, k] = 0.1
+    tau = model(target, torch.zeros(1, 29), torch.zeros(1, 29))
+    assert float(tau[0, k]) == pytest.approx(1.2 * g1.KP[k] * 0.1, rel=1e-5)  # the gain error, at rest (no friction)

@@ -20,7 +20,7 @@ MuJoCo model (`omx_lib.robot.model`), not of this function.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import torch
 
@@ -38,6 +38,7 @@ class ActuatorParams:
     mu_s_nm: torch.Tensor
     v_act_rad_s: torch.Tensor
     mu_d_nm_s_rad: torch.Tensor
+    torque_gain: torch.Tensor | None = None  # applied / commanded torque (identified models; None = 1)
 
     @staticmethod
     def g1_nominal(device: torch.device | str = "cpu") -> ActuatorParams:
@@ -103,8 +104,38 @@ class ActuatorModel:
         self.substeps += 1
         cap = stop_cap_nm(qdot, self.armature, self.dt_s)
         friction = torch.clamp(friction_torque_nm(qdot, self.p), -cap, cap)
-        return torch.clamp(tau_c, -limit, limit) - friction
+        tau = torch.clamp(tau_c, -limit, limit)
+        if self.p.torque_gain is not None:
+            tau = tau * self.p.torque_gain
+        return tau - friction
 
     def reset_counts(self) -> None:
         self.clipped_substeps.zero_()
         self.substeps = 0
+
+
+def identified_params(records: list[dict], device: torch.device | str = "cpu") -> tuple[ActuatorParams, float]:
+    """The nominal parameters with the accepted effects of `models/actuator/identified.yaml`'s logs
+    folded in, and the identified command delay (ms). Friction adds to Fs and Fd, a ceiling scale
+    multiplies Y1 and Y2, a gain error scales the applied torque; encoder bias and backlash are
+    sensor/transmission effects the simulated actuator does not take."""
+    p = ActuatorParams.g1_nominal(device)
+    fields = {k: getattr(p, k).clone() for k in ("tau_y1_nm", "tau_y2_nm", "mu_s_nm", "mu_d_nm_s_rad")}
+    gain = torch.ones_like(p.mu_s_nm)
+    delay_ms = 0.0
+    for record in records:
+        rate_hz = float(record.get("control_rate_hz", 500.0))
+        for e in record["accepted_effects"]:
+            j = g1.JOINT_NAMES.index(e["joint"]) if e["joint"] else None
+            v = e["params"]
+            if e["effect"] == "friction":
+                fields["mu_s_nm"][j] += v["Fc_nm"]
+                fields["mu_d_nm_s_rad"][j] += v["Fv_nm_s_rad"]
+            elif e["effect"] == "torque_ceiling":
+                fields["tau_y1_nm"][j] *= 1 - v["s"]
+                fields["tau_y2_nm"][j] *= 1 - v["s"]
+            elif e["effect"] == "torque_gain":
+                gain[j] *= 1 + v["g"]
+            elif e["effect"] == "delay":
+                delay_ms = max(delay_ms, 1000.0 * v["d_samples"] / rate_hz)
+    return replace(p, **fields, torque_gain=gain), delay_ms

@@ -6,7 +6,8 @@ predicts a shape of r from the log's own signals; its diagnostic is how much of 
 explains on the training part (the first `train_share` of the log). The best-ranked candidates
 are fitted (linear least squares; delay, backlash and ceiling by 1-D search), scored on the
 held-out rest, and accepted only if the 95 % block-bootstrap interval of the held-out RMSE drop
-lies above zero, the drop is at least `min_relative_drop` of the RMSE, and the BIC improves. Accepted effects are folded into the model and the loop repeats until none passes.
+lies above zero, the drop is at least `min_relative_drop` of the RMSE, and the BIC improves.
+Accepted effects are folded into the model and the loop repeats until none passes.
 What remains is reported in multiples of the torque noise floor, with its lag-1 autocorrelation
 and its correlation with q, qdot and tau (structure a white residual would not have).
 
