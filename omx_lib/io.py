@@ -43,6 +43,19 @@ def write_text(path: str | Path, text: str) -> None:
     write_atomic(path, lambda p: p.write_text(text))
 
 
+def write_csv(path: str | Path, rows: list[dict]) -> None:
+    """One header line from the first row's keys, then one line per row (an empty file for no rows)."""
+    import csv
+    import io
+
+    buf = io.StringIO()
+    if rows:
+        writer = csv.DictWriter(buf, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    write_text(path, buf.getvalue())
+
+
 def write_json(path: str | Path, obj: Any) -> None:
     write_text(path, json.dumps(obj, indent=2, sort_keys=True) + "\n")
 

@@ -11,9 +11,7 @@ experts' own evaluation).
 from __future__ import annotations
 
 import argparse
-import csv
 import hashlib
-import io
 import json
 import shutil
 import time
@@ -24,7 +22,7 @@ import torch
 
 from omx_lib.errors import InputError
 from omx_lib.eval.rollout import evaluate_motion
-from omx_lib.io import write_atomic, write_json, write_text
+from omx_lib.io import write_atomic, write_csv, write_json
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.export import export_student_onnx
 from omx_lib.policy.flow import PAPER_FLOW, FlowPolicy, FlowPolicyConfig, FlowSampler, parameter_count
@@ -189,12 +187,7 @@ def main() -> None:
         print(f"{args.student} on {m}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm")
     module = FlowSampler(student) if args.student == "flow" else student
     export_student_onnx(module, out / "policy.onnx", with_noise=args.student == "flow")
-    buf = io.StringIO()
-    if curve:
-        writer = csv.DictWriter(buf, fieldnames=list(curve[0]))
-        writer.writeheader()
-        writer.writerows(curve)
-    write_text(out / "curve.csv", buf.getvalue())
+    write_csv(out / "curve.csv", curve)
     write_json(out / "config.json", keyed | {"motions": motions, "parameters": parameter_count(student)})
     keys = next(iter(per_motion.values())).keys()
     mean = {k: sum(v[k] for v in per_motion.values()) / len(per_motion) for k in keys}

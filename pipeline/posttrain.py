@@ -13,8 +13,6 @@ every expert motion with the same seeds -> metrics.json.
 
 from __future__ import annotations
 
-import csv
-import io
 import json
 import time
 from dataclasses import asdict, dataclass, replace
@@ -25,7 +23,7 @@ import yaml
 
 from omx_lib.errors import InputError
 from omx_lib.eval.rollout import evaluate_motion
-from omx_lib.io import write_json, write_text
+from omx_lib.io import write_csv, write_json
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.flow import FlowPolicy, FlowPolicyConfig
 from omx_lib.sim.actuator import ActuatorParams, identified_params
@@ -145,11 +143,7 @@ def main() -> None:
                 f"{name} on {m}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm, "
                 f"torque clipped in {100 * metrics.torque_clipped_share:.1f} % of substeps"
             )
-    buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=list(curve[0]))
-    writer.writeheader()
-    writer.writerows(curve)
-    write_text(OUT_DIR / "curve.csv", buf.getvalue())
+    write_csv(OUT_DIR / "curve.csv", curve)
     write_json(OUT_DIR / "config.json", {"stage": asdict(cfg), "train_env": asdict(train_cfg), "eval_env": asdict(eval_cfg)})
 
     def mean(records: dict) -> dict:

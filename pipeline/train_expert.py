@@ -8,9 +8,7 @@ MPJPE, dvel, dacc over the motion's 10 s clips, 10 rollouts each).
 from __future__ import annotations
 
 import argparse
-import csv
 import hashlib
-import io
 import json
 import time
 from dataclasses import asdict, dataclass
@@ -19,7 +17,7 @@ from pathlib import Path
 import torch
 
 from omx_lib.eval.rollout import evaluate_motion
-from omx_lib.io import write_json, write_text
+from omx_lib.io import write_csv, write_json
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.env import TrackingEnv
@@ -129,12 +127,7 @@ def main() -> None:
     policy = runner.get_inference_policy(device=str(env_cfg.device))
     metrics = evaluate_motion(motion, lambda obs: policy(obs_td(obs)), env_cfg, rollouts=cfg.eval_rollouts, seed=cfg.seed + 1)
     export_onnx(runner, out / "policy.onnx")
-    buf = io.StringIO()
-    if curve:
-        writer = csv.DictWriter(buf, fieldnames=list(curve[0]))
-        writer.writeheader()
-        writer.writerows(curve)
-    write_text(out / "curve.csv", buf.getvalue())
+    write_csv(out / "curve.csv", curve)
     write_json(
         out / "config.json", {"stage": asdict(cfg), "env": asdict(env_cfg), "ppo": asdict(ppo), "motion": str(motion_file)}
     )
