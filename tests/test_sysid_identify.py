@@ -81,7 +81,8 @@ def test_identified_effects_fold_into_the_simulated_actuator():
     nominal = ActuatorParams.g1_nominal()
     k = g1.JOINT_NAMES.index(KNEE)
     assert delay_ms == pytest.approx(6.0)
-    assert params.mu_s_nm[k] == pytest.approx(nominal.mu_s_nm[k] + 1.0) and params.mu_d_nm_s_rad[k] == pytest.approx(nominal.mu_d_nm_s_rad[k] + 0.5)
+    assert params.mu_s_nm[k] == pytest.approx(nominal.mu_s_nm[k] + 1.0)
+    assert params.mu_d_nm_s_rad[k] == pytest.approx(nominal.mu_d_nm_s_rad[k] + 0.5)
     model = ActuatorModel(params, num_envs=1, dt_s=0.005)
     target = torch.zeros(1, 29)
     target[0, k] = 0.1
