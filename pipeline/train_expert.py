@@ -122,7 +122,12 @@ def main() -> None:
             print(f"{args.name}: stopping at iteration {it + 1}, the {cfg.max_train_minutes} min budget is spent")
             break
     train_wall_s = earlier_wall_s + time.time() - start
-    save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve, "train_wall_s": train_wall_s})
+    # A finished expert resumed only for evaluation keeps its checkpoint byte for byte, so that
+    # the distillation stages downstream (which fingerprint it) stay cached.
+    if runner.current_learning_iteration > done_steps or not checkpoint.exists():
+        save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve, "train_wall_s": train_wall_s})
+    else:
+        train_wall_s = earlier_wall_s
 
     policy = runner.get_inference_policy(device=str(env_cfg.device))
     metrics = evaluate_motion(motion, lambda obs: policy(obs_td(obs)), env_cfg, rollouts=cfg.eval_rollouts, seed=cfg.seed + 1)

@@ -1,10 +1,11 @@
-commit: b8ea9653fb3f29fd8d353475f327960417a166bb
+commit: 9700114a483081bce974893dabddac7af5e91245
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
   sha256: a5f40705a1ea52b471ee3b673c3cc77e2d84b0784142cb7f229cb72835598eef
   synthetic: true
   truncated: false
+  control_rate_hz: 500.0
   accepted_effects:
   - effect: delay
     joint: null

@@ -1,0 +1,66 @@
+"""Measured-log MCAP: write and streaming read of a long log; peak memory of the read.
+
+    .venv/bin/python benchmarks/bench_mcap.py --minutes 10 --rate 500
+
+The log is synthetic random data in the real schema (29 joints: /joint_states and /joint_commands
+as foxglove.JointStates, /imu JSON). Peak memory is the Python heap's (tracemalloc) during
+`read_log`, plus the process's peak RSS at the end.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import resource
+import tempfile
+import time
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+
+from omx_lib.robot import g1
+from omx_lib.sysid.mcap_log import JointLog, read_log, write_log
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--minutes", type=float, default=10.0)
+    ap.add_argument("--rate", type=float, default=500.0)
+    args = ap.parse_args()
+    n = round(args.minutes * 60 * args.rate)
+    rng = np.random.default_rng(0)
+    f32 = np.float32
+
+    def cols() -> np.ndarray:
+        return rng.standard_normal((n, 29), dtype=f32)
+
+    log = JointLog(
+        list(g1.JOINT_NAMES), np.arange(n) / args.rate, cols(), cols(), cols(), cols(), g1.KP.astype(f32), g1.KD.astype(f32),
+        args.rate, imu_angular_velocity=rng.standard_normal((n, 3), dtype=f32), metadata={"synthetic": "true"},
+    )  # fmt: skip
+    print(f"# {platform.node()}, {os.cpu_count()} cores, {time.strftime('%Y-%m-%d %H:%M')}, {n} samples")
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "bench_synthetic.mcap"
+        t0 = time.perf_counter()
+        write_log(path, log)
+        write_s = time.perf_counter() - t0
+        del log
+        tracemalloc.start()
+        t0 = time.perf_counter()
+        back = read_log(path)
+        read_s = time.perf_counter() - t0
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3
+        print(json.dumps({
+            "samples": back.num_samples, "file_mb": round(path.stat().st_size / 1e6), "write_s": round(write_s, 1),
+            "read_s": round(read_s, 1), "read_samples_s": round(back.num_samples / read_s),
+            "read_peak_heap_mb": round(peak / 1e6), "process_peak_rss_mb": round(rss_mb),
+        }))  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()
