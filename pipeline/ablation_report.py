@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import subprocess
+import sys
 from pathlib import Path
 
 from omx_lib.io import write_text
@@ -14,7 +15,8 @@ REPORT = Path("reports/ablation.md")
 
 
 def main() -> None:
-    out = subprocess.run(["dvc", "exp", "show", "--json"], capture_output=True, text=True, check=True).stdout
+    cmd = [sys.executable, "-m", "dvc", "exp", "show", "--json"]
+    out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     runs = sorted(experiments(json.loads(out)), key=lambda r: r[0])
     params = load_params()
     motions = section(params, "motions")

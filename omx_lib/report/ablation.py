@@ -9,19 +9,20 @@ from omx_lib.report.experts import SYNTHETIC_CAPTION
 METRICS_FILE = "models/residual/metrics.json"
 
 
-def experiments(exp_show: object) -> Iterator[tuple[str, dict, dict]]:
-    """(name, posttrain params, residual metrics) of every named experiment in `dvc exp show --json`."""
+def experiments(exp_show: object, inside: bool = False) -> Iterator[tuple[str, dict, dict]]:
+    """(name, posttrain params, residual metrics) of every named experiment in `dvc exp show --json`
+    (the records under an "experiments" key; the baseline commits themselves are not experiments)."""
     if isinstance(exp_show, list):
         for item in exp_show:
-            yield from experiments(item)
+            yield from experiments(item, inside)
     elif isinstance(exp_show, dict):
         data = exp_show.get("data")
-        if exp_show.get("name") and isinstance(data, dict) and METRICS_FILE in (data.get("metrics") or {}):
+        if inside and exp_show.get("name") and isinstance(data, dict) and METRICS_FILE in (data.get("metrics") or {}):
             params = data["params"]["params.yaml"]["data"]["posttrain"]
             yield exp_show["name"], params, data["metrics"][METRICS_FILE]["data"]
-        for value in exp_show.values():
+        for key, value in exp_show.items():
             if isinstance(value, list | dict):
-                yield from experiments(value)
+                yield from experiments(value, inside or key == "experiments")
 
 
 def _row(label: str, m: dict) -> str:
