@@ -1,4 +1,4 @@
-commit: 9700114a483081bce974893dabddac7af5e91245
+commit: fbb0ce72820456314956eb0fbd62c51cca6f3b18
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap

@@ -143,20 +143,26 @@ def write_log(path: Path, log: JointLog) -> None:
 
 
 class _Columns:
-    """Growing float32 rows (amortized doubling), so a long log is not a list of small arrays."""
+    """float32 rows gathered in fixed blocks, joined once at the end: the peak is about twice the
+    data (blocks + result), not the three times of a doubling array."""
+
+    BLOCK_ROWS = 8192
 
     def __init__(self, width: int) -> None:
-        self.data = np.zeros((1024, width), np.float32)
+        self.blocks: list[np.ndarray] = []
+        self.width = width
         self.n = 0
 
     def append(self, row) -> None:
-        if self.n == self.data.shape[0]:
-            self.data = np.concatenate([self.data, np.zeros_like(self.data)])
-        self.data[self.n] = row
+        if self.n == len(self.blocks) * self.BLOCK_ROWS:
+            self.blocks.append(np.empty((self.BLOCK_ROWS, self.width), np.float32))
+        self.blocks[-1][self.n % self.BLOCK_ROWS] = row
         self.n += 1
 
     def array(self) -> np.ndarray:
-        return self.data[: self.n].copy()
+        out = np.concatenate(self.blocks)[: self.n] if self.blocks else np.zeros((0, self.width), np.float32)
+        self.blocks = []
+        return out
 
 
 def read_log(path: Path) -> JointLog:
