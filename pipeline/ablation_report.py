@@ -9,7 +9,7 @@ from pathlib import Path
 
 from omx_lib.io import write_text
 from omx_lib.report.ablation import ablation_markdown, experiments
-from pipeline.common import load_params, main_guard, section
+from pipeline.common import experts_are_synthetic, load_params, main_guard
 
 REPORT = Path("reports/ablation.md")
 
@@ -19,8 +19,7 @@ def main() -> None:
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
     runs = sorted(experiments(json.loads(out)), key=lambda r: r[0])
     params = load_params()
-    motions = section(params, "motions")
-    synthetic = any("synthetic" in str(motions[n]["source"]) for n in params.get("expert_motions") or [])
+    synthetic = experts_are_synthetic(params)
     write_text(REPORT, ablation_markdown(runs, synthetic))
     print(f"wrote {REPORT} from {len(runs)} experiments")
 

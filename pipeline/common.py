@@ -32,6 +32,12 @@ def section(params: dict[str, Any], name: str, path: Path = PARAMS_FILE) -> dict
     return value
 
 
+def experts_are_synthetic(params: dict[str, Any]) -> bool:
+    """Whether any motion in `expert_motions` comes from the synthetic library (reports say so)."""
+    motions = section(params, "motions")
+    return any("synthetic" in str(motions[n]["source"]) for n in params.get("expert_motions") or [])
+
+
 def typed_config(cls: type, values: dict[str, Any], where: str, path: Path = PARAMS_FILE) -> Any:
     """Build dataclass `cls` from a params section; unknown keys are an error, not silently dropped."""
     known = {f.name for f in fields(cls)}

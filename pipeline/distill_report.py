@@ -8,7 +8,7 @@ from pathlib import Path
 
 from omx_lib.io import write_text
 from omx_lib.report.distill import distill_figure, distill_markdown
-from pipeline.common import load_params, main_guard, section
+from pipeline.common import experts_are_synthetic, load_params, main_guard
 from pipeline.distill import STUDENTS
 
 REPORT = Path("reports/distill.md")
@@ -18,7 +18,6 @@ FIGURE = Path("reports/figures/distill_curves.png")
 def main() -> None:
     params = load_params()
     names = params.get("expert_motions") or []
-    motions = section(params, "motions")
     experts = {n: json.loads((Path("models/experts") / n / "metrics.json").read_text()) for n in names}
     students, curves = {}, {}
     for name, folder in STUDENTS.items():
@@ -27,7 +26,7 @@ def main() -> None:
         students[name] = record
         with open(folder / "curve.csv") as f:
             curves[name] = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
-    synthetic = any("synthetic" in str(motions[n]["source"]) for n in names)
+    synthetic = experts_are_synthetic(params)
     write_text(REPORT, distill_markdown(experts, students, curves, synthetic))
     distill_figure(curves, FIGURE)
     print(f"wrote {REPORT}")
