@@ -21,7 +21,7 @@ from pathlib import Path
 import torch
 
 from omx_lib.errors import InputError
-from omx_lib.eval.rollout import evaluate_motion
+from omx_lib.eval.rollout import evaluate_motion, mean_over_motions
 from omx_lib.io import write_atomic, write_csv, write_json
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.export import export_student_onnx
@@ -189,8 +189,7 @@ def main() -> None:
     export_student_onnx(module, out / "policy.onnx", with_noise=args.student == "flow")
     write_csv(out / "curve.csv", curve)
     write_json(out / "config.json", keyed | {"motions": motions, "parameters": parameter_count(student)})
-    keys = next(iter(per_motion.values())).keys()
-    mean = {k: sum(v[k] for v in per_motion.values()) / len(per_motion) for k in keys}
+    mean = mean_over_motions(per_motion)
     write_json(out / "metrics.json", {"student": args.student, "rounds": len(curve), "mean": mean, "motions": per_motion})
 
 

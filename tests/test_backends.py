@@ -8,7 +8,7 @@ import torch
 from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
-from omx_lib.sim.config import EnvConfig
+from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, EnvConfig, RandomizationConfig
 from omx_lib.sim.env import TrackingEnv
 
 COMPARED_TERMS = ("anchor_pos", "anchor_ori", "body_pos", "body_ori", "body_lin_vel", "body_ang_vel", "joint_limit")
@@ -16,7 +16,8 @@ COMPARED_TERMS = ("anchor_pos", "anchor_ori", "body_pos", "body_ori", "body_lin_
 
 def _rollout(cfg: EnvConfig, motion, steps: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     env = TrackingEnv(cfg, [motion])
-    env.reset()
+    ids = torch.arange(cfg.num_envs)
+    env.start_episodes(ids, ids * 0, ids * 0, ids * 0 + motion.num_frames - 1)
     positions, rewards, contact_n = [], [], []
     for i in range(steps):
         action = 0.3 * torch.sin(torch.arange(29) * 0.7 + 0.4 * i).expand(cfg.num_envs, -1)
@@ -46,3 +47,20 @@ def test_batch_and_warp_backends_agree_for_a_fixed_action_sequence(actuator_mode
     # from the reset the feet carry the robot.
     assert (batch_contact_n[5:] > 150.0).all()
     assert torch.allclose(batch_contact_n, warp_contact_n, rtol=0.01)
+
+
+def test_batch_and_warp_backends_agree_on_the_rough_terrain():
+    """The height field (noise and 1 cm steps) under the feet, with all randomization drawn alike.
+
+    The backends detect height-field contacts differently (MuJoCo: its prism collider; Warp: CCD per
+    prism), so contact points differ: measured 3.5 mm apart after 0.2 s and the summed normal force
+    within 27 % per step (0 mm and 0.01 % on the plane). A floor missing or misplaced in one backend
+    moves the bodies by centimetres."""
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    r = replace(RandomizationConfig(), terrain=AGGRESSIVE_RANDOMIZATION.terrain, action_delay_ms=(0.0, 0.0))
+    cfg = EnvConfig(num_envs=2, observation_noise=False, adaptive_sampling=False, seed=1, randomization=r)
+    batch_pos, _, batch_contact_n = _rollout(cfg, motion, 10)
+    warp_pos, _, warp_contact_n = _rollout(replace(cfg, backend="warp", device="cpu"), motion, 10)
+    assert (batch_pos - warp_pos).norm(dim=-1).max() < 5e-3
+    assert (batch_contact_n[5:] > 150.0).all() and (warp_contact_n[5:] > 150.0).all()
+    assert torch.allclose(batch_contact_n[5:].sum(0), warp_contact_n[5:].sum(0), rtol=0.3)

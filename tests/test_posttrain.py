@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import mujoco
+import numpy as np
 import pytest
 import torch
 
@@ -13,6 +15,7 @@ from omx_lib.motion.synthetic import generate
 from omx_lib.policy.flow import FlowPolicy, FlowPolicyConfig
 from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, RELAXED_TERMINATIONS, EnvConfig, RandomizationConfig
 from omx_lib.sim.env import TrackingEnv, restitution_damping_ratio
+from omx_lib.sim.terrain import TerrainConfig, terrain_heights_m
 from omx_lib.train.posttrain import ResidualEnv, make_residual_runner
 from omx_lib.train.ppo import PpoConfig
 
@@ -68,8 +71,41 @@ def test_aggressive_column_and_relaxed_terminations_are_the_papers():
         m.com_offset_x_m,
         m.friction_range,
     )
+    assert (r.terrain.surface_noise_m, r.terrain.step_height_m) == (0.01, 0.01) and m.terrain.flat
     t = RELAXED_TERMINATIONS
     assert (t.anchor_z_m, t.anchor_gravity, t.end_effector_z_m) == (0.375, 1.2, 0.375)
+
+
+def test_terrain_noise_is_uniform_and_steps_are_one_height():
+    noise = terrain_heights_m(TerrainConfig(surface_noise_m=0.01), seed=0)
+    assert noise.min() >= 0 and noise.max() <= 0.01
+    assert noise.mean() == pytest.approx(0.005, abs=2e-4) and noise.std() == pytest.approx(0.01 / 12**0.5, rel=0.02)
+    steps = terrain_heights_m(TerrainConfig(step_height_m=0.01), seed=0)
+    assert set(np.unique(steps)) == {0.0, 0.01}  # overlapping patches do not stack
+    assert 0.05 < (steps > 0).mean() < 0.6
+    # Edges of 1 cm exist between neighbouring cells (what the feet must step over).
+    assert (np.abs(np.diff(steps, axis=1)) == 0.01).sum() > 100
+    assert not np.array_equal(steps, terrain_heights_m(TerrainConfig(step_height_m=0.01), seed=1))
+
+
+def test_aggressive_env_floor_is_the_seeded_terrain(squat):
+    cfg = EnvConfig(num_envs=2, randomization=AGGRESSIVE_RANDOMIZATION, seed=3)
+    model = TrackingEnv(cfg, [squat]).backend.model
+    assert model.geom_type[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")] == mujoco.mjtGeom.mjGEOM_HFIELD
+    heights = terrain_heights_m(AGGRESSIVE_RANDOMIZATION.terrain, seed=3)
+    cell, half = AGGRESSIVE_RANDOMIZATION.terrain.cell_m, AGGRESSIVE_RANDOMIZATION.terrain.size_m / 2
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    rng = np.random.default_rng(0)
+    for i, j in rng.integers(30, len(heights) - 30, size=(20, 2)):  # away from the robot at the origin
+        x, y = -half + j * cell, -half + i * cell
+        if abs(x) < 1 and abs(y) < 1:
+            continue
+        geom = np.zeros(1, np.int32)
+        dist = mujoco.mj_ray(model, data, np.array([x, y, 0.5]), np.array([0.0, 0.0, -1.0]), None, 1, -1, geom)
+        assert 0.5 - dist == pytest.approx(heights[i, j], abs=1e-6)
+    flat = TrackingEnv(EnvConfig(num_envs=2, randomize=False, randomization=AGGRESSIVE_RANDOMIZATION), [squat])
+    assert flat.backend.model.nhfield == 0  # randomization off: the plane
 
 
 @pytest.mark.parametrize("restitution", [0.1, 0.3, 0.5])

@@ -66,6 +66,8 @@ def test_identified_effects_fold_into_the_simulated_actuator():
 
     from omx_lib.robot import g1
     from omx_lib.sim.actuator import ActuatorModel, identified_params
+    from omx_lib.sim.config import EnvConfig
+    from omx_lib.sim.env import make_backend
 
     records = [
         {
@@ -74,6 +76,7 @@ def test_identified_effects_fold_into_the_simulated_actuator():
                 {"effect": "torque_gain", "joint": KNEE, "params": {"g": 0.2}},
                 {"effect": "friction", "joint": KNEE, "params": {"Fc_nm": 1.0, "Fv_nm_s_rad": 0.5}},
                 {"effect": "delay", "joint": None, "params": {"d_samples": 3.0}},
+                {"effect": "armature", "joint": KNEE, "params": {"dI_kg_m2": 0.02}},
             ],
         }
     ]
@@ -88,3 +91,8 @@ def test_identified_effects_fold_into_the_simulated_actuator():
     target[0, k] = 0.1
     tau = model(target, torch.zeros(1, 29), torch.zeros(1, 29))
     assert float(tau[0, k]) == pytest.approx(1.2 * g1.KP[k] * 0.1, rel=1e-5)  # the gain error, at rest (no friction)
+    # The armature error reaches the physics model the env steps.
+    backend = make_backend(EnvConfig(num_envs=1, actuator_model=True), ActuatorModel(params, 1, 0.005))
+    assert backend.model.dof_armature[6 + k] == pytest.approx(g1.ARMATURE[k] + 0.02)
+    others = [i for i in range(29) if i != k]
+    assert backend.model.dof_armature[6:][others] == pytest.approx(g1.ARMATURE[others])

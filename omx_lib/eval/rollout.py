@@ -49,6 +49,12 @@ def average(episodes: list[EpisodeMetrics], clips: int, **actuation: float) -> T
     )
 
 
+def mean_over_motions(per_motion: dict[str, dict[str, float]]) -> dict[str, float]:
+    """Each metric averaged over the motions (every motion weighs the same, whatever its length)."""
+    keys = next(iter(per_motion.values())).keys()
+    return {k: sum(m[k] for m in per_motion.values()) / len(per_motion) for k in keys}
+
+
 @torch.inference_mode()
 def evaluate_motion(
     motion: Motion,
@@ -60,7 +66,24 @@ def evaluate_motion(
 ) -> TrackingMetrics:
     """Run `rollouts` episodes on every clip of `motion` (adaptive sampling off, noise and base
     randomization on as in training) and average the per-episode metrics. `make_env` may wrap the
-    env (e.g. a base policy under a residual); the wrapper offers the env's episode methods."""
+    env (e.g. a base policy under a residual); the wrapper offers the env's episode methods.
+
+    The global torch generator is seeded with `seed` for the evaluation (and restored after) so
+    that a stochastic policy, like the flow policy's noise, gives the same numbers every run."""
+    devices = [torch.device(env_cfg.device)] if torch.device(env_cfg.device).type == "cuda" else []
+    with torch.random.fork_rng(devices=devices):
+        torch.manual_seed(seed)
+        return _evaluate(motion, policy, env_cfg, rollouts, seed, make_env)
+
+
+def _evaluate(
+    motion: Motion,
+    policy: Policy,
+    env_cfg: EnvConfig,
+    rollouts: int,
+    seed: int,
+    make_env: Callable[[EnvConfig, list[Motion]], TrackingEnv],
+) -> TrackingMetrics:
     cfg = replace(env_cfg, num_envs=rollouts, adaptive_sampling=False, seed=seed)
     env = make_env(cfg, [motion])
     actuator = env.actuator

@@ -17,13 +17,16 @@ from dataclasses import dataclass
 import torch
 from torch import nn
 
+from omx_lib.robot import g1
+from omx_lib.sim.obs_layout import COMMAND_DIM, HISTORY_STEPS, PROPRIO_DIM
+
 
 @dataclass(frozen=True)
 class FlowPolicyConfig:
-    proprio_dim: int = 90
-    command_dim: int = 64
-    history_steps: int = 15
-    action_dim: int = 29
+    proprio_dim: int = PROPRIO_DIM
+    command_dim: int = COMMAND_DIM
+    history_steps: int = HISTORY_STEPS
+    action_dim: int = g1.NUM_JOINTS
     token_mlp: tuple[int, ...] = (128, 128)  # paper: (256, 256); the last is the token width
     transformer_layers: int = 1  # not in the paper
     transformer_heads: int = 4  # not in the paper

@@ -10,14 +10,16 @@ import torch
 from torch import nn
 
 from omx_lib.policy.flow import mlp
+from omx_lib.robot import g1
+from omx_lib.sim.obs_layout import COMMAND_DIM, HISTORY_STEPS, PROPRIO_DIM
 
 
 @dataclass(frozen=True)
 class MlpPolicyConfig:
-    proprio_dim: int = 90
-    command_dim: int = 64
-    history_steps: int = 15
-    action_dim: int = 29
+    proprio_dim: int = PROPRIO_DIM
+    command_dim: int = COMMAND_DIM
+    history_steps: int = HISTORY_STEPS
+    action_dim: int = g1.NUM_JOINTS
     hidden: tuple[int, ...] = (512, 512, 512)
 
     @property

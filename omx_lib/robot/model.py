@@ -7,6 +7,7 @@ from functools import lru_cache
 from pathlib import Path
 
 import mujoco
+import numpy as np
 
 from omx_lib.robot import g1
 
@@ -30,8 +31,17 @@ def g1_xml_path() -> Path:
     return path
 
 
-def g1_spec(floor: bool = True, actuators: bool = True, torque_actuators: bool = False) -> mujoco.MjSpec:
+def g1_spec(
+    floor: bool = True,
+    actuators: bool = True,
+    torque_actuators: bool = False,
+    ground_heights_m: np.ndarray | None = None,
+    ground_cell_m: float = 0.05,
+) -> mujoco.MjSpec:
     """The G1 MjSpec with the paper's armature per joint, optionally a floor and actuators.
+
+    The floor is a plane, or with `ground_heights_m` ((rows, cols) metres >= 0, cells of
+    `ground_cell_m`, centred on the origin) a height field whose zero level is z = 0.
 
     Actuators, in `g1.JOINT_NAMES` order, are MuJoCo position servos with kp, kd from `g1` and a
     force range of the URDF torque limits; with `torque_actuators`, motors whose ctrl is the joint
@@ -41,10 +51,21 @@ def g1_spec(floor: bool = True, actuators: bool = True, torque_actuators: bool =
     spec.option.timestep = SIM_DT_S
     for name, armature in zip(g1.JOINT_NAMES, g1.ARMATURE, strict=True):
         spec.joint(name).armature = float(armature)
-    if floor:
-        spec.worldbody.add_geom(
-            name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05], condim=3, friction=[1.0, 0.005, 0.0001]
+    floor_contact = {"condim": 3, "friction": [1.0, 0.005, 0.0001]}
+    if floor and ground_heights_m is not None and ground_heights_m.max() > 0:
+        rows, cols = ground_heights_m.shape
+        top_m = float(ground_heights_m.max())
+        spec.add_hfield(
+            name="terrain",
+            nrow=rows,
+            ncol=cols,
+            # half sizes x, y; elevation of data 1.0; depth of the solid base below zero
+            size=[(cols - 1) * ground_cell_m / 2, (rows - 1) * ground_cell_m / 2, top_m, 0.1],
+            userdata=(ground_heights_m / top_m).ravel().tolist(),
         )
+        spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_HFIELD, hfieldname="terrain", **floor_contact)
+    elif floor:
+        spec.worldbody.add_geom(name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[0, 0, 0.05], **floor_contact)
     if actuators:
         for name, kp, kd, tau in zip(g1.JOINT_NAMES, g1.KP, g1.KD, g1.TAU_MAX_URDF, strict=True):
             act = spec.add_actuator(name=name.removesuffix("_joint"), target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
@@ -57,8 +78,14 @@ def g1_spec(floor: bool = True, actuators: bool = True, torque_actuators: bool =
     return spec
 
 
-def g1_model(floor: bool = True, actuators: bool = True, torque_actuators: bool = False) -> mujoco.MjModel:
-    return g1_spec(floor=floor, actuators=actuators, torque_actuators=torque_actuators).compile()
+def g1_model(
+    floor: bool = True,
+    actuators: bool = True,
+    torque_actuators: bool = False,
+    ground_heights_m: np.ndarray | None = None,
+    ground_cell_m: float = 0.05,
+) -> mujoco.MjModel:
+    return g1_spec(floor, actuators, torque_actuators, ground_heights_m, ground_cell_m).compile()
 
 
 @lru_cache(maxsize=1)

@@ -15,7 +15,7 @@ therefore caps the friction torque at what stops the armature within one substep
 Ankles and waist roll/pitch are driven by two 5020 motors through a linkage taken at a 1:1
 nominal ratio (as mjlab/BeyondMimic do for armature and gains): the joint sees twice one motor's
 torque ceilings and friction, and the motor's speed breakpoints. The armature is part of the
-MuJoCo model (`omx_lib.robot.model`), not of this function.
+MuJoCo model (`omx_lib.robot.model`; an identified one replaces it there), not of this function.
 """
 
 from __future__ import annotations
@@ -39,6 +39,8 @@ class ActuatorParams:
     v_act_rad_s: torch.Tensor
     mu_d_nm_s_rad: torch.Tensor
     torque_gain: torch.Tensor | None = None  # applied / commanded torque (identified models; None = 1)
+    # Reflected rotor inertia (kg m^2) where it differs from the robot model's (identified models).
+    armature_kg_m2: torch.Tensor | None = None
 
     @staticmethod
     def g1_nominal(device: torch.device | str = "cpu") -> ActuatorParams:
@@ -93,6 +95,8 @@ class ActuatorModel:
         self.kp = torch.tensor(g1.KP, dtype=torch.float32, device=device)
         self.kd = torch.tensor(g1.KD, dtype=torch.float32, device=device)
         self.armature = torch.tensor(g1.ARMATURE, dtype=torch.float32, device=device)
+        if p.armature_kg_m2 is not None:
+            self.armature = p.armature_kg_m2.to(device)
         self.dt_s = dt_s
         self.clipped_substeps = torch.zeros(num_envs, device=device)
         self.substeps = 0
@@ -117,11 +121,13 @@ class ActuatorModel:
 def identified_params(records: list[dict], device: torch.device | str = "cpu") -> tuple[ActuatorParams, float]:
     """The nominal parameters with the accepted effects of `models/actuator/identified.yaml`'s logs
     folded in, and the identified command delay (ms). Friction adds to Fs and Fd, a ceiling scale
-    multiplies Y1 and Y2, a gain error scales the applied torque; encoder bias and backlash are
+    multiplies Y1 and Y2, a gain error scales the applied torque, an armature error adds to the
+    joint's armature (the physics backends put it into the model); encoder bias and backlash are
     sensor/transmission effects the simulated actuator does not take."""
     p = ActuatorParams.g1_nominal(device)
     fields = {k: getattr(p, k).clone() for k in ("tau_y1_nm", "tau_y2_nm", "mu_s_nm", "mu_d_nm_s_rad")}
     gain = torch.ones_like(p.mu_s_nm)
+    armature = torch.tensor(g1.ARMATURE, dtype=torch.float32, device=device)
     delay_ms = 0.0
     for record in records:
         rate_hz = float(record.get("control_rate_hz", 500.0))
@@ -136,6 +142,8 @@ def identified_params(records: list[dict], device: torch.device | str = "cpu") -
                 fields["tau_y2_nm"][j] *= 1 - v["s"]
             elif e["effect"] == "torque_gain":
                 gain[j] *= 1 + v["g"]
+            elif e["effect"] == "armature":
+                armature[j] += v["dI_kg_m2"]
             elif e["effect"] == "delay":
                 delay_ms = max(delay_ms, 1000.0 * v["d_samples"] / rate_hz)
-    return replace(p, **fields, torque_gain=gain), delay_ms
+    return replace(p, **fields, torque_gain=gain, armature_kg_m2=armature), delay_ms

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from omx_lib.robot import g1
+from omx_lib.sim.terrain import TerrainConfig
 
 # BeyondMimic's tracked bodies (its G1 flat tracking task), MuJoCo names.
 TRACKED_BODIES: tuple[str, ...] = (
@@ -82,6 +83,7 @@ class RandomizationConfig:
     # Coefficient of restitution of the contacts, drawn per world (MuJoCo: the contact damping
     # ratio that makes a unit-mass bounce keep this share of its speed). Moderate column: none.
     restitution_range: tuple[float, float] = (0.0, 0.0)
+    terrain: TerrainConfig = field(default_factory=TerrainConfig)  # flat unless heights > 0 (moderate: none)
 
 
 # The paper's "Aggressive" column (post-training); the rest stays as in the moderate one.
@@ -93,6 +95,7 @@ AGGRESSIVE_RANDOMIZATION = RandomizationConfig(
     init_lin_vel_z_m_s=0.3,
     init_ang_vel_rp_rad_s=0.78,
     init_ang_vel_y_rad_s=1.17,
+    terrain=TerrainConfig(surface_noise_m=0.01, step_height_m=0.01),
 )
 
 

@@ -40,6 +40,7 @@ from omx_lib.sim.actuator import ActuatorModel, ActuatorParams
 from omx_lib.sim.backends import BatchBackend, PhysicsBackend, WarpBackend
 from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig, NoiseConfig
 from omx_lib.sim.obs_layout import ACTOR_TERMS, History, proprio
+from omx_lib.sim.terrain import terrain_heights_m
 from omx_lib.sim.tmath import quat_apply_inverse
 
 CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = (
@@ -49,12 +50,19 @@ CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = (
 
 
 def make_backend(cfg: EnvConfig, actuator: ActuatorModel | None = None) -> PhysicsBackend:
-    """The configured physics; with an actuator model the actuators are torque motors driven by it."""
-    model = g1_model(torque_actuators=actuator is not None)
+    """The configured physics; with an actuator model the actuators are torque motors driven by it.
+    With randomization on and a rough terrain configured, the floor is that terrain (seed cfg.seed)."""
+    terrain = cfg.randomization.terrain
+    heights = terrain_heights_m(terrain, cfg.seed) if cfg.randomize and not terrain.flat else None
+    model = g1_model(torque_actuators=actuator is not None, ground_heights_m=heights, ground_cell_m=terrain.cell_m)
+    if actuator is not None and actuator.p.armature_kg_m2 is not None:
+        model.dof_armature[6:] = actuator.p.armature_kg_m2.cpu().numpy()
     if cfg.backend == "batch":
         return BatchBackend(model, cfg.num_envs, nthread=cfg.nthread, torque_model=actuator)
     if cfg.backend == "warp":
-        return WarpBackend(model, cfg.num_envs, device=cfg.device, torque_model=actuator)
+        # A sphere on a height field touches several of its prisms: ~4x the contacts of a plane.
+        limits = {} if heights is None else {"nconmax": 256, "njmax": 1024}
+        return WarpBackend(model, cfg.num_envs, device=cfg.device, torque_model=actuator, **limits)
     raise ValueError(f"unknown physics backend {cfg.backend!r}: use 'batch' or 'warp'")
 
 
