@@ -172,6 +172,20 @@ stages:
       - models/residual/metrics.json:
           cache: false
 
+  posttrain_report:
+    cmd: python -m pipeline.posttrain_report
+    deps:
+      - models/residual/metrics.json
+      - models/residual/curve.csv
+      - pipeline/posttrain_report.py
+      - omx_lib/report/posttrain.py
+    params:
+      - expert_motions
+      - motions
+    outs:
+      - reports/posttrain.md:
+          cache: false
+
   bench_log:
     cmd: python -m pipeline.bench_log
     deps:

@@ -127,6 +127,7 @@ bench_log:
     torque_gain: {left_knee_joint: 0.15}
     coulomb_nm: {left_hip_pitch_joint: 1.5}
     delay_samples: 3
+    armature_kg_m2: {left_ankle_pitch_joint: 0.0036}  # +50 % of the two 5020 rotors' reflected inertia
 
 sysid:
   joints: []  # empty: the excited group named in a bench log's metadata

@@ -6,9 +6,11 @@ negative-power penalty, weight -10), `actuator` (`nominal`: the paper's table; `
 the effects the sysid stage accepted, `models/actuator/identified.yaml`).
 `dvc exp run -S posttrain.adr=false ...` runs the paper's ablation grid.
 
-Evaluation, whatever the flags: under the actuator model and the aggressive randomization (the
-conditions the post-training targets), base policy alone and base + residual, on every clip of
-every expert motion with the same seeds -> metrics.json.
+Evaluation, whatever the flags, in two conditions: `actuator` (the actuator model, moderate
+randomization, flat floor) and `aggressive` (the actuator model with the aggressive column: rough
+terrain, 5-10 ms delays, restitution, larger initial noise). Both use the standard termination
+thresholds, so that success means what it means in every other report. Base policy alone and base +
+residual, on every clip of every expert motion with the same seeds -> metrics.json.
 """
 
 from __future__ import annotations
@@ -22,12 +24,12 @@ import torch
 import yaml
 
 from omx_lib.errors import InputError
-from omx_lib.eval.rollout import evaluate_motion
+from omx_lib.eval.rollout import evaluate_motion, mean_over_motions
 from omx_lib.io import write_csv, write_json
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.flow import FlowPolicy, FlowPolicyConfig
 from omx_lib.sim.actuator import ActuatorParams, identified_params
-from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, RELAXED_TERMINATIONS, EnvConfig, RewardConfig
+from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, RELAXED_TERMINATIONS, EnvConfig, RewardConfig, TerminationConfig
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import HISTORY_STEPS
 from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_runner
@@ -38,6 +40,7 @@ OUT_DIR = Path("models/residual")
 FLOW_DIR = Path("models/flow")
 ACTUATORS = ("nominal", "identified")
 IDENTIFIED = Path("models/actuator/identified.yaml")
+EVAL_CONDITIONS = {"actuator": False, "aggressive": True}  # name -> aggressive randomization on
 
 
 @dataclass(frozen=True)
@@ -121,7 +124,6 @@ def main() -> None:
     save_checkpoint(runner, OUT_DIR / "checkpoint.pt", {"config": asdict(cfg)})
 
     residual = runner.get_inference_policy(device=cfg.device)
-    eval_cfg = env_config(cfg, flow_env["action_prior"], mc=True, adr=True, ps=True, extra_delay_ms=extra_delay_ms)
 
     def make_env(c: EnvConfig, m: list) -> ResidualEnv:
         return ResidualEnv(TrackingEnv(c, m, actuator_params=params), base)
@@ -134,27 +136,26 @@ def main() -> None:
     def base_only(obs: dict) -> torch.Tensor:
         return torch.zeros(obs["actor"].shape[0], 29, device=obs["actor"].device)
 
-    results: dict[str, dict] = {"base": {}, "posttrained": {}}
-    for m, motion in zip(motions, library, strict=True):
-        for name, policy in (("base", base_only), ("posttrained", post)):
-            metrics = evaluate_motion(motion, policy, eval_cfg, cfg.eval_rollouts, seed=cfg.seed + 1, make_env=make_env)
-            results[name][m] = metrics.as_dict()
-            print(
-                f"{name} on {m}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm, "
-                f"torque clipped in {100 * metrics.torque_clipped_share:.1f} % of substeps"
-            )
+    eval_cfgs, results = {}, {}
+    for condition, aggressive in EVAL_CONDITIONS.items():
+        eval_cfg = env_config(cfg, flow_env["action_prior"], mc=True, adr=aggressive, ps=True, extra_delay_ms=extra_delay_ms)
+        eval_cfgs[condition] = eval_cfg = replace(eval_cfg, terminations=TerminationConfig())
+        results[condition] = {"base": {}, "posttrained": {}}
+        for m, motion in zip(motions, library, strict=True):
+            for name, policy in (("base", base_only), ("posttrained", post)):
+                metrics = evaluate_motion(motion, policy, eval_cfg, cfg.eval_rollouts, seed=cfg.seed + 1, make_env=make_env)
+                results[condition][name][m] = metrics.as_dict()
+                print(
+                    f"{condition}: {name} on {m}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm, "
+                    f"torque clipped in {100 * metrics.torque_clipped_share:.1f} % of substeps"
+                )
     write_csv(OUT_DIR / "curve.csv", curve)
-    write_json(OUT_DIR / "config.json", {"stage": asdict(cfg), "train_env": asdict(train_cfg), "eval_env": asdict(eval_cfg)})
-
-    def mean(records: dict) -> dict:
-        keys = next(iter(records.values())).keys()
-        return {k: sum(r[k] for r in records.values()) / len(records) for k in keys}
-
     write_json(
-        OUT_DIR / "metrics.json",
-        {"flags": {"mc": cfg.mc, "adr": cfg.adr, "ps": cfg.ps}, "base": mean(results["base"]),
-         "posttrained": mean(results["posttrained"]), "motions": results},
-    )  # fmt: skip
+        OUT_DIR / "config.json",
+        {"stage": asdict(cfg), "train_env": asdict(train_cfg), "eval_env": {k: asdict(v) for k, v in eval_cfgs.items()}},
+    )
+    means = {c: {name: mean_over_motions(r[name]) for name in r} for c, r in results.items()}
+    write_json(OUT_DIR / "metrics.json", {"flags": {"mc": cfg.mc, "adr": cfg.adr, "ps": cfg.ps}} | means | {"motions": results})
 
 
 if __name__ == "__main__":

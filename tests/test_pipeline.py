@@ -124,10 +124,13 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
         "distill@mlp_unified",
         "distill_report",
         "posttrain",
+        "posttrain_report",
         "bench_log",
         "sysid",
     }
     assert "| walk | 2 |" in (workdir / "reports" / "experts.md").read_text()
+    posttrain = (workdir / "reports" / "posttrain.md").read_text()
+    assert "synthetic" in posttrain and posttrain.count("| base only |") == 2 and posttrain.count("| base + residual |") == 2
     distill = (workdir / "reports" / "distill.md").read_text()
     assert "| walk | expert |" in distill and "| walk | flow |" in distill and "| walk | mlp_unified |" in distill
     assert len(list((workdir / "data" / "dagger" / "flow").glob("round=*/motion=walk/part-0.parquet"))) == 2
@@ -155,6 +158,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     fourth = _run(["dvc", "repro"], workdir, tmp_path)
     assert _stages_run(fourth.stdout) == {
         "train_expert@walk", "experts_report", "distill@flow", "distill@mlp_unified", "distill_report", "posttrain",
+        "posttrain_report",
     }  # fmt: skip
     assert "resuming at iteration 2" in fourth.stdout
 
@@ -169,7 +173,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     _run(["git", "commit", "-qm", "baseline"], workdir, tmp_path)
     # An ablation experiment reruns only the post-training stage.
     exp = _run(["dvc", "exp", "run", "-n", "no-adr", "-S", "posttrain.adr=false"], workdir, tmp_path)
-    assert _stages_run(exp.stdout) == {"posttrain"}
+    assert _stages_run(exp.stdout) == {"posttrain", "posttrain_report"}
     report = _run([sys.executable, "-m", "pipeline.ablation_report"], workdir, tmp_path)
     assert "from 1 experiments" in report.stdout
     ablation = (workdir / "reports" / "ablation.md").read_text()

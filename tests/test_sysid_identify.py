@@ -21,6 +21,8 @@ SINGLE = {
     "encoder_bias": (Effects(encoder_bias_rad={KNEE: 0.03}), KNEE, {"b_rad": 0.03}),
     "backlash": (Effects(backlash_rad={KNEE: 0.04}), KNEE, {"b_rad": 0.04}),
     "torque_ceiling": (Effects(torque_ceiling_scale={KNEE: 0.9}), KNEE, {"s": 0.9}),
+    # +50 % of the knee's reflected rotor inertia: seen in the dynamics residual only.
+    "armature": (Effects(armature_kg_m2={KNEE: 0.0125}), KNEE, {"dI_kg_m2": 0.0125}),
 }
 
 
@@ -49,7 +51,9 @@ def test_two_effects_together_are_both_found():
 def test_negative_control_accepts_nothing():
     res = identify(generate_bench_log(BENCH, Effects()), LEG, P)
     assert res.accepted == []
-    assert all(u["rmse_over_noise_floor"] < 1.5 for u in res.unexplained.values())
+    assert all(u["rmse_over_noise_floor"] < 1.5 for u in res.unexplained["actuator"].values())
+    # The dynamics residual's floor is propagated through the smoothing (measured: 0.75-1.7 floors).
+    assert all(u["rmse_over_noise_floor"] < 2.0 for u in res.unexplained["dynamics"].values())
 
 
 def test_an_effect_outside_the_library_is_reported_as_unexplained_structure():
@@ -57,7 +61,7 @@ def test_an_effect_outside_the_library_is_reported_as_unexplained_structure():
     that remains is many noise floors large, correlated with q and far from white."""
     res = identify(generate_bench_log(BENCH, Effects(spring_nm_rad={KNEE: 20.0})), LEG, P)
     assert res.accepted == []  # in particular no large gain or bias is claimed
-    knee = res.unexplained[KNEE]
+    knee = res.unexplained["actuator"][KNEE]
     assert knee["rmse_over_noise_floor"] > 5 and knee["corr_q"] > 0.9 and knee["lag1_autocorr"] > 0.9
 
 

@@ -3,15 +3,19 @@
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
+from foxglove_schemas_protobuf.JointStates_pb2 import JointStates
 from mcap.reader import make_reader
+from mcap.writer import Writer
+from mcap_protobuf.schema import build_file_descriptor_set
 
 from omx_lib.errors import InputError
 from omx_lib.robot import g1
 from omx_lib.sysid.benchlog import BenchConfig, Effects, generate_bench_log
-from omx_lib.sysid.mcap_log import read_log, write_log
+from omx_lib.sysid.mcap_log import _joint_states, _stamp, read_log, write_log
 
 SHORT = BenchConfig(duration_s=1.0)
 
@@ -57,6 +61,70 @@ def test_bad_logs_are_refused_with_the_file_named(tmp_path):
     junk.write_bytes(b"not an mcap file at all")
     with pytest.raises(InputError, match=r"junk\.mcap"):
         read_log(junk)
+
+
+def _rewritten(log, tmp_path, name="bad.mcap", **changes):
+    path = tmp_path / name
+    write_log(path, replace(log, **changes))
+    return path
+
+
+def test_log_without_joint_commands_is_refused(nominal_log, tmp_path):
+    path = tmp_path / "states_only.mcap"
+    with open(path, "wb") as f:
+        w = Writer(f)
+        w.start()
+        fds = build_file_descriptor_set(JointStates).SerializeToString()
+        schema = w.register_schema(name="foxglove.JointStates", encoding="protobuf", data=fds)
+        states = w.register_channel("/joint_states", "protobuf", schema)
+        meta = {"robot": "g1", "base_mode": "fixed", "control_rate_hz": "500", "joint_names": json.dumps(g1.JOINT_NAMES)}
+        w.add_metadata("omx", meta)
+        for k in range(3):
+            ns, ts = _stamp(k / 500)
+            w.add_message(states, ns, _joint_states(ts, list(g1.JOINT_NAMES), nominal_log.position[k]), ns)
+        w.finish()
+    with pytest.raises(InputError, match=r"states_only\.mcap.*no /joint_commands channel"):
+        read_log(path)
+
+
+def test_non_monotonic_timestamps_are_refused(nominal_log, tmp_path):
+    t_s = nominal_log.t_s.copy()
+    t_s[5] = t_s[3]
+    with pytest.raises(InputError, match=r"bad\.mcap.*not increasing at sample 5"):
+        read_log(_rewritten(nominal_log, tmp_path, t_s=t_s))
+
+
+def test_joint_names_that_are_not_the_robots_are_refused(nominal_log, tmp_path):
+    names = list(nominal_log.joint_names)
+    names[3] = "left_knee"
+    with pytest.raises(InputError, match=r"bad\.mcap.*do not match the G1's: unknown \['left_knee'\]"):
+        read_log(_rewritten(nominal_log, tmp_path, joint_names=names))
+
+
+def test_joints_in_another_order_come_back_in_the_models_order(nominal_log, tmp_path):
+    order = list(range(29))[::-1]
+    shuffled = {k: getattr(nominal_log, k)[:, order] for k in ("position", "velocity", "effort", "command_position")}
+    names = [nominal_log.joint_names[i] for i in order]
+    path = _rewritten(nominal_log, tmp_path, joint_names=names, kp=nominal_log.kp[order], kd=nominal_log.kd[order], **shuffled)
+    back = read_log(path)
+    assert back.joint_names == list(g1.JOINT_NAMES)
+    assert np.array_equal(back.position, nominal_log.position) and np.array_equal(back.kp, nominal_log.kp)
+
+
+def test_isolated_nan_samples_are_dropped_and_reported(nominal_log, tmp_path, capsys):
+    position = nominal_log.position.copy()
+    position[[10, 200], 3] = np.nan
+    back = read_log(_rewritten(nominal_log, tmp_path, position=position))
+    assert back.dropped_samples == 2 and back.num_samples == nominal_log.num_samples - 2
+    assert np.isfinite(back.position).all() and 10 / 500 not in back.t_s
+    assert "dropped 2 isolated samples" in capsys.readouterr().out
+
+
+def test_runs_of_nan_samples_are_refused(nominal_log, tmp_path):
+    effort = nominal_log.effort.copy()
+    effort[100:110, 0] = np.nan
+    with pytest.raises(InputError, match=r"bad\.mcap.*10 samples with NaN/inf from sample 100"):
+        read_log(_rewritten(nominal_log, tmp_path, effort=effort))
 
 
 def test_injected_effects_show_in_the_generated_log(nominal_log):

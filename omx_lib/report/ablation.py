@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 from omx_lib.report.experts import SYNTHETIC_CAPTION
+from omx_lib.report.posttrain import METRICS_HEADER, metrics_cells
 
 METRICS_FILE = "models/residual/metrics.json"
 
@@ -25,11 +26,7 @@ def experiments(exp_show: object, inside: bool = False) -> Iterator[tuple[str, d
                 yield from experiments(value, inside or key == "experiments")
 
 
-def _row(label: str, m: dict) -> str:
-    return (
-        f"| {label} | {m['success_rate']:.2f} | {m['mpjpe_mm']:.1f} | {100 * m['torque_clipped_share']:.1f} "
-        f"| {100 * m['knee_braking_share']:.2f} | {m['episodes']:.0f} |"
-    )
+CONDITION = "aggressive"
 
 
 def ablation_markdown(runs: list[tuple[str, dict, dict]], synthetic: bool) -> str:
@@ -37,21 +34,22 @@ def ablation_markdown(runs: list[tuple[str, dict, dict]], synthetic: bool) -> st
     if synthetic:
         lines += [SYNTHETIC_CAPTION, ""]
     lines += [
-        "Every row is evaluated under the actuator model and the aggressive randomization, on every clip of",
-        "the expert motions with the same seeds; `None` is the flow base policy alone (from the first",
-        "experiment's evaluation), the others base + residual trained with the named mechanisms: MC = motor",
+        "Every row is evaluated under the actuator model and the aggressive randomization (standard termination",
+        "thresholds), on every clip of the expert motions with the same seeds; `None` is the flow base policy",
+        "alone (from the first experiment's evaluation), the others base + residual trained with the named",
+        "mechanisms: MC = motor",
         "constraints (torque-speed envelope, friction), ADR = aggressive randomization + relaxed terminations,",
         "PS = knee negative-power penalty. Clipped = share of physics substeps in which the envelope cut some",
         "joint's PD torque; knee braking = share of control steps with a knee braking beyond 150 W.",
         "",
-        "| variant | success | MPJPE (mm) | torque clipped (% substeps) | knee braking (% steps) | episodes |",
-        "|---|---|---|---|---|---|",
+        "| variant " + METRICS_HEADER,
+        "|---|---|---|---|---|---|---|---|",
     ]
     if runs:
-        lines.append(_row("None (base only)", runs[0][2]["base"]))
+        lines.append("| None (base only) " + metrics_cells(runs[0][2][CONDITION]["base"]))
     for name, params, metrics in runs:
         flags = "+".join(k.upper() for k in ("mc", "adr", "ps") if params.get(k)) or "residual, no mechanism"
-        lines.append(_row(f"{name} ({flags})", metrics["posttrained"]))
+        lines.append(f"| {name} ({flags}) " + metrics_cells(metrics[CONDITION]["posttrained"]))
     if not runs:
-        lines.append("| (no experiments: run `bash tools/ablation.sh`) | | | | | |")
+        lines.append("| (no experiments: run `bash tools/ablation.sh`) | | | | | | | |")
     return "\n".join(lines) + "\n"

@@ -18,8 +18,10 @@ def sysid_markdown(logs: list[tuple[str, bool, Identification]]) -> str:
     for name, synthetic, res in logs:
         lines += [f"## `{name}`" + (" (**synthetic** bench log)" if synthetic else ""), ""]
         lines += [
-            "Residual: actuator torque, measured effort minus the nominal model on the measured state; first 70 %",
-            "of the log fits, the last 30 % scores (held-out).",
+            "Residuals (N m): *actuator*, measured effort minus the nominal actuator model on the measured state;",
+            "*dynamics*, measured effort minus the inverse dynamics of the measured motion (smoothed, off joint-limit",
+            "contacts). First 70 % of the log fits, the last 30 % scores (held-out). An effect's held-out RMSE is",
+            "that of the residual it acts on (its joint; all joints for the delay).",
             "",
             "Candidate ranking (share of the training residual each effect's fitted shape explains), per loop:",
             "",
@@ -39,23 +41,29 @@ def sysid_markdown(logs: list[tuple[str, bool, Identification]]) -> str:
             lines.append("| (none accepted) | | | | | |")
         lines += [
             "",
-            "| joint | held-out RMSE nominal (N m) | identified | residual / noise floor | lag-1 autocorr "
-            "| max corr with q, qdot, tau |",
+            "| residual | joint | held-out RMSE nominal (N m) | identified | residual / noise floor | lag-1 autocorr "
+            "| max corr with the inputs |",
         ]
-        lines += ["|---|---|---|---|---|---|"]
-        for j in res.joints:
-            u = res.unexplained[j]
-            corr = max(u["corr_q"], u["corr_qdot"], u["corr_tau"])
+        lines += ["|---|---|---|---|---|---|---|"]
+        structured = []
+        for channel, per_joint in res.unexplained.items():
+            for j in res.joints:
+                u = per_joint[j]
+                corr = max(v for k, v in u.items() if k.startswith("corr_"))
+                lines.append(
+                    f"| {channel} | {j} | {res.heldout_rmse_nominal[channel][j]:.3f} | {res.heldout_rmse_final[channel][j]:.3f} "
+                    f"| {u['rmse_over_noise_floor']:.2f} | {u['lag1_autocorr']:.2f} | {corr:.2f} |"
+                )
+                if u["rmse_over_noise_floor"] > 2.0:
+                    structured.append(f"{j} ({channel})")
+        lines.append("")
+        for channel in res.heldout_rmse_nominal:
+            before, after = _overall(res.heldout_rmse_nominal[channel]), _overall(res.heldout_rmse_final[channel])
             lines.append(
-                f"| {j} | {res.heldout_rmse_nominal[j]:.3f} | {res.heldout_rmse_final[j]:.3f} | {u['rmse_over_noise_floor']:.2f} "
-                f"| {u['lag1_autocorr']:.2f} | {corr:.2f} |"
+                f"Overall held-out RMSE, {channel} residual: {before:.3f} → {after:.3f} N m "
+                f"({100 * (1 - after / before):.0f} % lower)."
             )
-        before, after = _overall(res.heldout_rmse_nominal), _overall(res.heldout_rmse_final)
-        lines += ["", f"Overall held-out RMSE: {before:.3f} → {after:.3f} N m ({100 * (1 - after / before):.0f} % lower)."]
-        structured = [j for j in res.joints if res.unexplained[j]["rmse_over_noise_floor"] > 2.0]
-        lines.append(
-            "Unexplained structure (residual > 2 noise floors): " + (", ".join(structured) if structured else "none") + "."
-        )
+        lines += ["", "Unexplained structure (residual > 2 noise floors): " + (", ".join(structured) or "none") + "."]
         lines += ["", f"![residuals](figures/sysid_{name.removesuffix('.mcap')}.png)", ""]
     return "\n".join(lines) + "\n"
 
@@ -69,15 +77,18 @@ def residual_figure(res: Identification, t_s: np.ndarray, path: Path) -> None:
     from omx_lib.io import write_atomic
 
     n = len(res.joints)
-    fig, axes = plt.subplots(n, 1, figsize=(9, 1.6 * n), sharex=True)
-    for ax, j, i in zip(np.atleast_1d(axes), res.joints, range(n), strict=True):
-        ax.plot(t_s, res.residual_nominal[:, i], lw=0.6, label="nominal model")
-        ax.plot(t_s, res.residual_final[:, i], lw=0.6, label="identified")
-        ax.axvline(t_s[res.train_rows], color="k", lw=0.8, ls="--")
-        ax.set_ylabel(j.removesuffix("_joint"), fontsize=7)
-    np.atleast_1d(axes)[0].legend(fontsize=7, loc="upper right")
-    np.atleast_1d(axes)[-1].set_xlabel("time (s); dashed: start of the held-out part")
-    fig.suptitle("actuator torque residual (N m), measured minus model")
+    fig, axes = plt.subplots(n, 2, figsize=(12, 1.6 * n), sharex=True, squeeze=False)
+    for c, title in enumerate(("actuator torque residual (N m)", "dynamics residual (N m)")):
+        for i, j in enumerate(res.joints):
+            ax = axes[i, c]
+            ax.plot(t_s, res.residual_nominal[:, c * n + i], lw=0.6, label="nominal model")
+            ax.plot(t_s, res.residual_final[:, c * n + i], lw=0.6, label="identified")
+            ax.axvline(t_s[res.train_rows], color="k", lw=0.8, ls="--")
+            ax.set_ylabel(j.removesuffix("_joint"), fontsize=7)
+        axes[0, c].set_title(title, fontsize=9)
+        axes[-1, c].set_xlabel("time (s); dashed: start of the held-out part")
+    axes[0, 0].legend(fontsize=7, loc="upper right")
+    fig.suptitle("measured minus model")
     fig.tight_layout()
     write_atomic(path, lambda p: fig.savefig(p, format="png", dpi=110))
     plt.close(fig)

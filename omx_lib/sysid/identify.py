@@ -1,7 +1,10 @@
 """Residual -> missing effect -> fitted effect, on a hoisted log.
 
-The residual examined is the actuator torque residual with the measured state fed in,
-r = effort - tau_nominal(command, q_measured, qdot_measured), per joint. Each library effect
+Two residuals per joint are examined side by side (one matrix, T x 2J, both in N m):
+- actuator: r = effort - tau_nominal(command, q_measured, qdot_measured), the measured state fed in;
+- dynamics: effort - inverse dynamics of the measured motion (`omx_lib.sysid.replay`), blind to
+  the actuator and showing what the rigid-body model lacks.
+Each library effect
 predicts a shape of r from the log's own signals; its diagnostic is how much of r that shape
 explains on the training part (the first `train_share` of the log). The best-ranked candidates
 are fitted (linear least squares; delay, backlash and ceiling by 1-D search), scored on the
@@ -19,15 +22,17 @@ and its correlation with q, qdot and tau (structure a white residual would not h
 | encoder bias | kp * b | b |
 | backlash / deadband | -kp sign(e) min(abs(e), b/2), e = q_tar - q | b |
 | lower torque ceiling | clip to (1 - s) L - clip to L | s |
+| armature error (dynamics residual) | dI * qddot | dI |
 
-Not in the library yet: armature error (it does not show in the actuator torque residual; it
-needs the dynamics residual of a replay, `omx_lib.sysid.replay`).
+A fit's held-out RMSE before/after is that of the residual columns the effect acts on (its joint,
+or every actuator column for the delay); the acceptance interval, the practical threshold and the
+BIC are on the whole residual.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import torch
@@ -35,9 +40,9 @@ import torch
 from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, stop_cap_nm, torque_limit_nm
 from omx_lib.sysid.mcap_log import JointLog
-from omx_lib.sysid.replay import noise_floor
+from omx_lib.sysid.replay import dynamics_noise_floor, dynamics_residual, noise_floor
 
-EFFECT_NAMES = ("torque_gain", "friction", "delay", "encoder_bias", "backlash", "torque_ceiling")
+EFFECT_NAMES = ("torque_gain", "friction", "delay", "encoder_bias", "backlash", "torque_ceiling", "armature")
 MAX_DELAY_SAMPLES = 20
 FRICTION_FIT_MIN_CAP_NM = 5.0
 
@@ -52,6 +57,13 @@ class Signals:
     qdot: np.ndarray
     effort: np.ndarray
     dt_s: float
+    qacc: np.ndarray  # smoothed, as the dynamics residual used it
+    dynamics: np.ndarray  # dynamics residual, 0 on the rows where it does not hold
+    dynamics_valid: np.ndarray  # (T,)
+
+    def residual(self, params: ActuatorParams) -> np.ndarray:
+        """(T, 2J): the actuator torque residual of the nominal model, then the dynamics residual."""
+        return np.concatenate([self.effort - nominal_torque(self, params)[0], self.dynamics], axis=1)
 
 
 def nominal_torque(s: Signals, params: ActuatorParams, command: np.ndarray | None = None):
@@ -80,8 +92,9 @@ class Candidate:
     effect: str
     joint: int | None
     names: tuple[str, ...]
-    # (residual (T, J), training rows) -> (parameters, the residual the effect predicts (T, J))
+    # (residual (T, 2J), training rows) -> (parameters, the residual the effect predicts (T, 2J))
     fit: Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
+    columns: list[int] = field(default_factory=list)  # residual columns it acts on
 
 
 def _linear(features: np.ndarray, i: int, shape: tuple[int, int], rows: np.ndarray | None = None):
@@ -102,7 +115,9 @@ def candidates(s: Signals, params: ActuatorParams) -> list[Candidate]:
     tau, tau_c, limit = nominal_torque(s, params)
     clipped = np.clip(tau_c, -limit, limit)
     err = s.command - s.q
-    shape = tau.shape
+    nj = len(s.joints)
+    shape = (tau.shape[0], 2 * nj)
+    qacc = s.qacc * s.dynamics_valid[:, None]
     out = []
     for i, jj in enumerate(s.joints):
         kp = g1.KP[jj]
@@ -116,7 +131,11 @@ def candidates(s: Signals, params: ActuatorParams) -> list[Candidate]:
             Candidate("backlash", i, ("b_rad",), _backlash_fit(err[:, i], kp, i)),
             Candidate("torque_ceiling", i, ("s",), _ceiling_fit(tau_c, limit, i)),
         ]
-    out.append(Candidate("delay", None, ("d_samples",), _delay_fit(s, params, tau)))
+        for c in out[-5:]:
+            c.columns = [i]
+        dyn = _linear(qacc[:, i : i + 1], nj + i, shape, rows=s.dynamics_valid)
+        out.append(Candidate("armature", i, ("dI_kg_m2",), dyn, columns=[nj + i]))
+    out.append(Candidate("delay", None, ("d_samples",), _delay_fit(s, params, tau), columns=list(range(nj))))
     return out
 
 
@@ -153,7 +172,8 @@ def _delay_fit(s: Signals, params: ActuatorParams, tau: np.ndarray):
 
     def predicted(d: int) -> np.ndarray:
         if d not in preds:
-            preds[d] = nominal_torque(_delayed(s, d), params)[0] - tau
+            change = nominal_torque(_delayed(s, d), params)[0] - tau
+            preds[d] = np.concatenate([change, np.zeros_like(change)], axis=1)
         return preds[d]
 
     def fit(r: np.ndarray, train: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -184,13 +204,17 @@ class Identification:
     accepted: list[Fit] = field(default_factory=list)
     ranking: list[list[tuple[str, str | None, float]]] = field(default_factory=list)  # per loop: (effect, joint, score)
     rejected: list[Fit] = field(default_factory=list)
-    heldout_rmse_nominal: dict[str, float] = field(default_factory=dict)
-    heldout_rmse_final: dict[str, float] = field(default_factory=dict)
-    unexplained: dict[str, dict[str, float]] = field(default_factory=dict)
+    # per residual ("actuator", "dynamics"), per joint
+    heldout_rmse_nominal: dict[str, dict[str, float]] = field(default_factory=dict)
+    heldout_rmse_final: dict[str, dict[str, float]] = field(default_factory=dict)
+    unexplained: dict[str, dict[str, dict[str, float]]] = field(default_factory=dict)
     joints: list[str] = field(default_factory=list)
-    residual_nominal: np.ndarray | None = None  # (T, J) torque residual of the nominal model
-    residual_final: np.ndarray | None = None  # (T, J) after the accepted effects
+    residual_nominal: np.ndarray | None = None  # (T, 2J) residuals of the nominal model
+    residual_final: np.ndarray | None = None  # (T, 2J) after the accepted effects
     train_rows: int = 0
+
+
+RESIDUALS = ("actuator", "dynamics")
 
 
 def signals(log: JointLog, joints: list[str]) -> Signals:
@@ -198,8 +222,24 @@ def signals(log: JointLog, joints: list[str]) -> Signals:
     model_index = [g1.JOINT_NAMES.index(j) for j in joints]
     f = lambda x: np.asarray(x[:, index], np.float64)  # noqa: E731
     return Signals(
-        model_index, f(log.command_position), f(log.position), f(log.velocity), f(log.effort), 1.0 / log.control_rate_hz
-    )
+        model_index, f(log.command_position), f(log.position), f(log.velocity), f(log.effort), 1.0 / log.control_rate_hz,
+        **_dynamics(log, index),
+    )  # fmt: skip
+
+
+def _dynamics(log: JointLog, index: list[int], encoder_bias_rad: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """The dynamics fields of `Signals`; with the accepted encoder biases taken out of q first (a
+    biased q puts gravity-torque errors into the inverse dynamics that no armature explains)."""
+    if encoder_bias_rad is not None:
+        log = replace(log, position=log.position - encoder_bias_rad.astype(log.position.dtype))
+    dyn = dynamics_residual(log)
+    dynamics = dyn.torque_nm[:, index] * dyn.valid[:, None]
+    return {"qacc": dyn.qacc_rad_s2[:, index], "dynamics": dynamics, "dynamics_valid": dyn.valid}
+
+
+def _per_joint(r: np.ndarray, rows: np.ndarray, names: list[str]) -> dict[str, dict[str, float]]:
+    nj = len(names)
+    return {ch: {nm: _rmse(r[rows, k * nj + i]) for i, nm in enumerate(names)} for k, ch in enumerate(RESIDUALS)}
 
 
 def _rmse(x: np.ndarray) -> float:
@@ -226,7 +266,7 @@ def _delayed(s: Signals, d: int) -> Signals:
     if d == 0:
         return s
     late = np.concatenate([np.repeat(s.command[:1], d, axis=0), s.command[: s.command.shape[0] - d]])
-    return Signals(s.joints, late, s.q, s.qdot, s.effort, s.dt_s)
+    return replace(s, command=late)
 
 
 def _backfit(pool: dict, keys: list, r_base: np.ndarray, train: np.ndarray, passes: int = 3) -> dict:
@@ -258,16 +298,17 @@ def identify(
     held = ~train
     rng = np.random.default_rng(seed)
     names = [g1.JOINT_NAMES[j] for j in s0.joints]
-    r0 = s0.effort - nominal_torque(s0, params)[0]
-    out = Identification(heldout_rmse_nominal={nm: _rmse(r0[held, i]) for i, nm in enumerate(names)}, joints=names)
+    r0 = s0.residual(params)
+    out = Identification(heldout_rmse_nominal=_per_joint(r0, held, names), joints=names)
     out.residual_nominal, out.train_rows = r0, int(train.sum())
     delay, additive, k_total = 0, [], 0
+    bias = np.zeros(len(log.joint_names))  # accepted encoder biases, model joint order
     chosen: dict[tuple, Fit] = {}
 
     def current():
         s = _delayed(s0, delay)
         pool = {(c.effect, c.joint): c for c in candidates(s, params)}
-        r_base = s.effort - nominal_torque(s, params)[0]
+        r_base = s.residual(params)
         fits = _backfit(pool, additive, r_base, train)
         return pool, fits, r_base - sum((f[1] for f in fits.values()), np.zeros_like(r_base))
 
@@ -293,18 +334,18 @@ def identify(
                 joint=None if c.joint is None else names[c.joint],
                 params=dict(zip(c.names, map(float, theta), strict=True)),
                 ci95=_param_ci(c, r, train, rng),
-                heldout_rmse_before=_rmse(r[held]),
-                heldout_rmse_after=_rmse(after[held]),
+                heldout_rmse_before=_rmse(r[held][:, c.columns]),
+                heldout_rmse_after=_rmse(after[held][:, c.columns]),
                 drop_ci95=(lo, hi),
                 bic_before=_bic(r[train], k_total),
                 bic_after=_bic(after[train], k_total + len(c.names)),
                 accepted=False,
                 diagnostic=explained,
             )
-            drop = fit.heldout_rmse_before - fit.heldout_rmse_after
+            drop = _rmse(r[held]) - _rmse(after[held])
             # Beyond its interval clearing zero and the BIC, the drop must be a practical one: on
             # thousands of samples a 0.1 % improvement is "significant" but not an effect.
-            relevant = drop > min_relative_drop * fit.heldout_rmse_before
+            relevant = drop > min_relative_drop * _rmse(r[held])
             fit.accepted = lo > 0 and relevant and fit.bic_after < fit.bic_before
             if fit.accepted:
                 accepted = (key, c, fit)
@@ -320,22 +361,31 @@ def identify(
             delay = int(fit.params["d_samples"])
         else:
             additive.append(key)
+        if c.effect == "encoder_bias":
+            bias[s0.joints[c.joint]] = fit.params["b_rad"]
+            s0 = replace(s0, **_dynamics(log, [log.joint_names.index(j) for j in joints], bias))
     # Report the jointly refitted values of the additive effects.
     _, fits, r = current()
     for key in additive:
         chosen[key].params = dict(zip(chosen[key].params, map(float, fits[key][0]), strict=True))
-    out.heldout_rmse_final = {nm: _rmse(r[held, i]) for i, nm in enumerate(names)}
+    out.heldout_rmse_final = _per_joint(r, held, names)
     out.residual_final = r
-    floor = noise_floor(s0.effort)
-    tau = nominal_torque(s0, params)[0]
-    for i, nm in enumerate(names):
-        x = r[:, i]
-        ac1 = float(np.corrcoef(x[:-1], x[1:])[0, 1]) if np.std(x) > 0 else 0.0
-        inputs = {"q": s0.q[:, i], "qdot": s0.qdot[:, i], "tau": tau[:, i]}
-        corr = {k: abs(float(np.corrcoef(x, v)[0, 1])) if np.std(v) > 0 and np.std(x) > 0 else 0.0 for k, v in inputs.items()}
-        out.unexplained[nm] = {"rmse_over_noise_floor": _rmse(x) / max(float(floor[i]), 1e-9), "lag1_autocorr": ac1} | {
-            f"corr_{k}": v for k, v in corr.items()
-        }
+    nj = len(names)
+    floors = {"actuator": noise_floor(s0.effort), "dynamics": dynamics_noise_floor(log)[s0.joints]}
+    inputs = {"actuator": {"q": s0.q, "qdot": s0.qdot, "tau": nominal_torque(s0, params)[0]}, "dynamics": {"qacc": s0.qacc}}
+    valid = {"actuator": np.ones(n, dtype=bool), "dynamics": s0.dynamics_valid}
+    for k, ch in enumerate(RESIDUALS):
+        out.unexplained[ch] = {}
+        for i, nm in enumerate(names):
+            rows = valid[ch]
+            x = r[rows, k * nj + i]
+            ac1 = float(np.corrcoef(x[:-1], x[1:])[0, 1]) if np.std(x) > 0 else 0.0
+            corr = {
+                f"corr_{name}": abs(float(np.corrcoef(x, v[rows, i])[0, 1])) if np.std(v[rows, i]) > 0 and np.std(x) > 0 else 0.0
+                for name, v in inputs[ch].items()
+            }
+            out.unexplained[ch][nm] = {"rmse_over_noise_floor": _rmse(x) / max(float(floors[ch][i]), 1e-9), "lag1_autocorr": ac1}
+            out.unexplained[ch][nm] |= corr
     return out
 
 

@@ -30,6 +30,9 @@ from mcap_protobuf.schema import build_file_descriptor_set
 
 from omx_lib.errors import InputError
 from omx_lib.io import atomic_path
+from omx_lib.robot import g1
+
+MAX_NAN_SHARE = 0.01  # more samples with NaN than this (or two in a row) is a broken log, not a glitch
 
 IMU_SCHEMA = {
     "type": "object",
@@ -69,6 +72,7 @@ class JointLog:
     base_pose: np.ndarray | None = None  # (T, 7) position xyz, quaternion w x y z
     metadata: dict[str, str] = field(default_factory=dict)  # e.g. synthetic, injected effects
     truncated: bool = False  # the file ended mid-record: these are the samples before the cut
+    dropped_samples: int = 0  # isolated samples with NaN/inf that reading removed (t_s keeps the gap)
 
     @property
     def num_samples(self) -> int:
@@ -210,32 +214,63 @@ def read_log(path: Path) -> JointLog:
                 raise InputError(path, f"not a readable MCAP log ({e})") from None
     if meta is None or names is None:
         raise InputError(path, "no 'omx' metadata record (robot, base_mode, control_rate_hz, joint_names)")
+    for topic in times:
+        if topic not in channels.values():
+            raise InputError(path, f"no {topic} channel: a joint log needs /joint_states and /joint_commands")
+    if sorted(names) != sorted(g1.JOINT_NAMES):
+        unknown = sorted(set(names) - set(g1.JOINT_NAMES))
+        missing = sorted(set(g1.JOINT_NAMES) - set(names))
+        raise InputError(path, f"joint names do not match the G1's: unknown {unknown[:3]}, missing {missing[:3]}")
     n = min(len(times["/joint_states"]), len(times["/joint_commands"]))
     if n < 2:
         raise InputError(path, f"only {n} joint samples")
+    for topic, stamps in times.items():
+        back = np.flatnonzero(np.diff(np.asarray(stamps[:n], np.int64)) <= 0)
+        if back.size:
+            raise InputError(path, f"{topic}: timestamps not increasing at sample {back[0] + 1} (of {n})")
     t0 = times["/joint_commands"][0]
     state = cols["state"].array()[:n]
+    command = cols["command"].array()[:n]
     j = len(names)
     imu = cols["imu"].array()[:n] if "imu" in cols else None
     pose = cols["pose"].array()[:n] if "pose" in cols else None
+    keep = _finite_rows(path, state, command)
+    # Columns in the robot model's joint order, whatever order the log used.
+    order = [names.index(name) for name in g1.JOINT_NAMES]
+    by_model = lambda x: x[keep][:, order]  # noqa: E731
+    kp, kd = (np.asarray(json.loads(gains.get(k, "[]")), np.float32) for k in ("kp", "kd"))
     extra = {k: v for k, v in meta.items() if k not in ("robot", "base_mode", "control_rate_hz", "joint_names")}
     return JointLog(
-        joint_names=names,
-        t_s=(np.asarray(times["/joint_commands"][:n], np.float64) - t0) / 1e9,
-        position=state[:, :j],
-        velocity=state[:, j : 2 * j],
-        effort=state[:, 2 * j :],
-        command_position=cols["command"].array()[:n, :j],
-        kp=np.asarray(json.loads(gains.get("kp", "[]")), np.float32),
-        kd=np.asarray(json.loads(gains.get("kd", "[]")), np.float32),
+        joint_names=list(g1.JOINT_NAMES),
+        t_s=((np.asarray(times["/joint_commands"][:n], np.float64) - t0) / 1e9)[keep],
+        position=by_model(state[:, :j]),
+        velocity=by_model(state[:, j : 2 * j]),
+        effort=by_model(state[:, 2 * j :]),
+        command_position=by_model(command[:, :j]),
+        kp=kp[order] if kp.size == j else kp,
+        kd=kd[order] if kd.size == j else kd,
         control_rate_hz=float(meta["control_rate_hz"]),
         base_mode=meta["base_mode"],
         robot=meta["robot"],
-        imu_angular_velocity=imu,
-        base_pose=pose,
+        imu_angular_velocity=imu[keep] if imu is not None else None,
+        base_pose=pose[keep] if pose is not None else None,
         metadata=extra,
         truncated=truncated,
+        dropped_samples=int((~keep).sum()),
     )
+
+
+def _finite_rows(path: Path, state: np.ndarray, command: np.ndarray) -> np.ndarray:
+    """(T,) rows to keep: isolated samples with NaN/inf are dropped (and reported), more are an error."""
+    bad = ~(np.isfinite(state).all(1) & np.isfinite(command).all(1))
+    if not bad.any():
+        return ~bad
+    runs = bad[1:] & bad[:-1]
+    if bad.mean() > MAX_NAN_SHARE or runs.any():
+        first = int(np.flatnonzero(bad)[0])
+        raise InputError(path, f"{int(bad.sum())} samples with NaN/inf from sample {first} (not isolated glitches)")
+    print(f"warning: {path}: dropped {int(bad.sum())} isolated samples with NaN/inf")
+    return ~bad
 
 
 def _read_joint_message(topic: str, data: bytes, names: list[str], cols: dict[str, _Columns], path: Path) -> None:

@@ -2,6 +2,9 @@
 
 - `replay_fixed_base`: open loop, the logged PD targets drive the nominal actuator model on the
   fixed-base G1 from the first measured state; residual = measured - simulated, per joint.
+- `dynamics_residual`: inverse dynamics of the fixed-base model on the measured motion; residual =
+  measured effort - M(q) qddot - bias(q, qdot), per joint. It is blind to actuator effects (the
+  effort is the torque the joint got) and shows what the rigid-body model gets wrong (armature).
 - `noise_floor`: per-joint white-noise level of a measured signal, estimated from the data alone
   (second differences of a smooth signal are dominated by its noise: std(d2) / sqrt(6)).
 """
@@ -12,6 +15,8 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
+from scipy.ndimage import binary_dilation
+from scipy.signal import savgol_coeffs, savgol_filter
 
 from omx_lib.sim.actuator import ActuatorParams
 from omx_lib.sysid.benchlog import Effects, fixed_base_model, true_torque
@@ -64,6 +69,62 @@ def replay_fixed_base(log: JointLog, params: ActuatorParams, effects: Effects | 
         sim_velocity=qd,
         sim_torque=tau,
     )
+
+
+# Savitzky-Golay smoothing of velocity and effort before differentiating: 21 samples (42 ms at
+# 500 Hz, cubic) keep a 6 Hz chirp intact and cut the differentiated velocity noise ~20x.
+SMOOTHING_SAMPLES = 21
+
+
+@dataclass
+class DynamicsResidual:
+    """(T, 29) inverse-dynamics torque residual and the joint accelerations it was computed with;
+    `valid` (T,) marks the rows it holds on: away from joint-limit contacts (whose soft-constraint
+    forces do not survive smoothing) and from the log's ends."""
+
+    torque_nm: np.ndarray
+    qacc_rad_s2: np.ndarray
+    valid: np.ndarray
+
+
+def dynamics_residual(log: JointLog, window: int = SMOOTHING_SAMPLES) -> DynamicsResidual:
+    if log.base_mode != "fixed":
+        raise ValueError(f"the inverse-dynamics residual needs a fixed-base (hoisted) log, this one is '{log.base_mode}'")
+    model = fixed_base_model(log.control_rate_hz, np.zeros(len(log.joint_names)))
+    data = mujoco.MjData(model)
+    velocity = savgol_filter(log.velocity.astype(np.float64), window, 3, axis=0)
+    effort = savgol_filter(log.effort.astype(np.float64), window, 3, axis=0)
+    # Forward differences: MuJoCo's semi-implicit Euler step is qdot[k+1] = qdot[k] + dt qddot[k].
+    qacc = np.zeros_like(velocity)
+    qacc[:-1] = np.diff(velocity, axis=0) * log.control_rate_hz
+    qacc[-1] = qacc[-2]
+    inverse = np.zeros_like(velocity)
+    constrained = np.zeros(log.num_samples, dtype=bool)
+    for k in range(log.num_samples):
+        data.qpos[:], data.qvel[:], data.qacc[:] = log.position[k], velocity[k], qacc[k]
+        mujoco.mj_inverse(model, data)
+        inverse[k] = data.qfrc_inverse
+        constrained[k] = data.nefc > 0
+    valid = ~binary_dilation(constrained, iterations=window)
+    valid[:window] = valid[-window:] = False
+    return DynamicsResidual(torque_nm=effort - inverse, qacc_rad_s2=qacc, valid=valid)
+
+
+def dynamics_noise_floor(log: JointLog, window: int = SMOOTHING_SAMPLES) -> np.ndarray:
+    """(29,) std of the dynamics residual that white effort and velocity noise alone would give:
+    the smoothing kernel's gain on the effort noise, and the smoothed-difference kernel's gain on
+    the velocity noise times the joint's own inertia (diagonal of M at the log's mean pose)."""
+    model = fixed_base_model(log.control_rate_hz, np.zeros(len(log.joint_names)))
+    data = mujoco.MjData(model)
+    data.qpos[:] = log.position.mean(axis=0)
+    mujoco.mj_forward(model, data)
+    inertia = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, inertia)
+    smooth = savgol_coeffs(window, 3)
+    difference = (np.append(smooth, 0.0) - np.insert(smooth, 0, 0.0)) * log.control_rate_hz
+    effort_part = noise_floor(log.effort) * np.linalg.norm(smooth)
+    velocity_part = np.diag(inertia) * noise_floor(log.velocity) * np.linalg.norm(difference)
+    return np.hypot(effort_part, velocity_part)
 
 
 def noise_floor(signal: np.ndarray) -> np.ndarray:
