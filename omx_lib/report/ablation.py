@@ -49,6 +49,8 @@ def ablation_markdown(runs: list[tuple[str, dict, dict]], synthetic: bool) -> st
         lines.append("| None (base only) " + metrics_cells(runs[0][2][CONDITION]["base"]))
     for name, params, metrics in runs:
         flags = "+".join(k.upper() for k in ("mc", "adr", "ps") if params.get(k)) or "residual, no mechanism"
+        if params.get("actuator", "nominal") != "nominal":
+            flags += f", {params['actuator']} actuator"
         lines.append(f"| {name} ({flags}) " + metrics_cells(metrics[CONDITION]["posttrained"]))
     if not runs:
         lines.append("| (no experiments: run `bash tools/ablation.sh`) | | | | | | | |")
