@@ -189,10 +189,13 @@ stages:
   bench_log:
     cmd: python -m pipeline.bench_log
     deps:
+      - models/experts/${bench_log.tracking.motion}
+      - data/retargeted/${bench_log.tracking.motion}.npz
       - pipeline/bench_log.py
       - omx_lib/sysid/benchlog.py
       - omx_lib/sysid/mcap_log.py
-      - omx_lib/sim/actuator.py
+      - omx_lib/sim
+      - omx_lib/train/dagger.py
       - omx_lib/robot
     params:
       - bench_log

@@ -1,22 +1,36 @@
-"""Stage bench_log: the default measured input, a **synthetic** hoisted bench log -> data/measured/.
+"""Stage bench_log: the default measured input, **synthetic** logs -> data/measured/.
 
-The G1 model generates it (omx_lib/sysid/benchlog.py) with the effects in params `bench_log.effects`,
-which the nominal model does not declare; the file name and its metadata say synthetic. Real logs
-with the same MCAP schema drop into data/measured/ beside it.
+The G1 model generates them (omx_lib/sysid/benchlog.py) with the effects in params `bench_log.effects`,
+which the nominal model does not declare: a hoisted bench log of one joint group and, when the expert
+of `bench_log.tracking.motion` exists, an on-ground (floating-base) log of that expert tracking its
+motion. File names and metadata say synthetic. Real logs with the same MCAP schema drop in beside them.
 """
 
 from __future__ import annotations
 
+import json
 from dataclasses import fields
 from pathlib import Path
 
 from omx_lib.errors import InputError
+from omx_lib.motion.canonical import load_canonical
 from omx_lib.robot import g1
-from omx_lib.sysid.benchlog import JOINT_GROUPS, BenchConfig, Effects, generate_bench_log
+from omx_lib.sim.config import EnvConfig
+from omx_lib.sysid.benchlog import (
+    JOINT_GROUPS,
+    BenchConfig,
+    Effects,
+    TrackingLogConfig,
+    generate_bench_log,
+    generate_tracking_log,
+)
 from omx_lib.sysid.mcap_log import write_log
+from omx_lib.train.dagger import load_expert
+from omx_lib.train.ppo import PpoConfig
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
 
 OUT_DIR = Path("data/measured")
+EXPERTS_DIR = Path("models/experts")
 
 
 def effects_from_params(values: dict) -> Effects:
@@ -36,6 +50,10 @@ def effects_from_params(values: dict) -> Effects:
 def main() -> None:
     values = dict(section(load_params(), "bench_log"))
     effects = effects_from_params(values.pop("effects", {}) or {})
+    tracking: TrackingLogConfig | None = None
+    if values.get("tracking"):
+        tracking = typed_config(TrackingLogConfig, values.pop("tracking"), "bench_log.tracking")
+    values.pop("tracking", None)
     cfg: BenchConfig = typed_config(BenchConfig, values, "bench_log")
     if cfg.group not in JOINT_GROUPS:
         raise InputError(PARAMS_FILE, f"bench_log.group: '{cfg.group}' is not one of {sorted(JOINT_GROUPS)}")
@@ -43,6 +61,24 @@ def main() -> None:
     path = OUT_DIR / f"bench_synthetic_{cfg.group}.mcap"
     write_log(path, log)
     print(f"wrote {path}: {log.num_samples} samples at {cfg.rate_hz:.0f} Hz (synthetic)")
+    if tracking is not None:
+        write_tracking_log(tracking, effects)
+
+
+def write_tracking_log(cfg: TrackingLogConfig, effects: Effects) -> None:
+    folder = EXPERTS_DIR / cfg.motion
+    if not (folder / "checkpoint.pt").exists():
+        print(f"no expert for '{cfg.motion}' in {folder}: no on-ground log")
+        return
+    ppo = PpoConfig()
+    expert = load_expert(folder / "checkpoint.pt", list(ppo.hidden_dims), ppo.activation, 160)
+    env = json.loads((folder / "config.json").read_text())["env"]
+    motion = load_canonical(Path("data/retargeted") / f"{cfg.motion}.npz")
+    env_cfg = EnvConfig(action_prior=env["action_prior"])
+    log = generate_tracking_log(lambda obs: expert(obs["actor"]), motion, env_cfg, cfg, effects)
+    path = OUT_DIR / f"tracking_synthetic_{cfg.motion}.mcap"
+    write_log(path, log)
+    print(f"wrote {path}: {log.num_samples} samples at {log.control_rate_hz:.0f} Hz, floating base (synthetic)")
 
 
 if __name__ == "__main__":

@@ -1,8 +1,10 @@
 """Stage sysid: data/measured/*.mcap -> models/actuator/identified.yaml and reports/sysid.md.
 
-Hoisted logs only (base_mode fixed): floating-base logs need windowed replays, not built yet, and
-are refused with a clear message. The joints studied are the log's excited group (from the bench
-metadata) or params `sysid.joints` for real logs.
+Hoisted (fixed-base) logs: actuator and dynamics residuals, open-loop replay. Floating-base logs:
+the actuator residual (the contact forces that the dynamics residual would need are not measured)
+and windowed replays from the measured state. Each log's replay error is reported with the nominal
+and with the identified model. The joints studied are params `sysid.joints`, else a bench log's
+excited group, else (on-ground logs) both legs.
 """
 
 from __future__ import annotations
@@ -13,15 +15,17 @@ import subprocess
 from dataclasses import asdict
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 from omx_lib.errors import InputError
 from omx_lib.io import write_text
 from omx_lib.report.sysid import residual_figure, sysid_markdown
 from omx_lib.sim.actuator import ActuatorParams
-from omx_lib.sysid.benchlog import JOINT_GROUPS
-from omx_lib.sysid.identify import identify
-from omx_lib.sysid.mcap_log import read_log
+from omx_lib.sysid.benchlog import JOINT_GROUPS, Effects
+from omx_lib.sysid.identify import effects_from_fits, identify
+from omx_lib.sysid.mcap_log import JointLog, read_log
+from omx_lib.sysid.replay import replay_fixed_base, replay_windows
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section
 
 IN_DIR = Path("data/measured")
@@ -43,11 +47,15 @@ def main() -> None:
     reports, records = [], []
     for path in logs:
         log = read_log(path)
-        if log.base_mode != "fixed":
-            raise InputError(path, f"base_mode '{log.base_mode}': only hoisted (fixed-base) logs are identified so far")
+        if log.base_mode not in ("fixed", "floating"):
+            raise InputError(path, f"base_mode '{log.base_mode}' is neither 'fixed' (hoisted) nor 'floating'")
+        if log.base_mode == "floating" and (log.base_pose is None or log.imu_angular_velocity is None):
+            raise InputError(path, "a floating-base log needs /base_pose and /imu for the windowed replays")
         joints = cfg.get("joints") or []
         if not joints and "bench" in log.metadata:
             joints = list(JOINT_GROUPS[json.loads(log.metadata["bench"])["group"]])
+        if not joints and "tracking" in log.metadata:
+            joints = list(JOINT_GROUPS["left_leg"] + JOINT_GROUPS["right_leg"])
         if not joints:
             raise InputError(PARAMS_FILE, f"sysid.joints: name the joints to study in {path.name}")
         res = identify(
@@ -55,7 +63,8 @@ def main() -> None:
             max_effects=int(cfg.get("max_effects", 6)), seed=int(cfg.get("seed", 0)),
         )  # fmt: skip
         synthetic = log.metadata.get("synthetic") == "true"
-        reports.append((path.name, synthetic, res))
+        replay = replay_errors(log, joints, params, res)
+        reports.append((path.name, synthetic, res, replay))
         residual_figure(res, log.t_s, REPORT.parent / "figures" / f"sysid_{path.stem}.png")
         records.append(
             {
@@ -70,12 +79,29 @@ def main() -> None:
                 ],
                 "heldout_rmse_nm": {"nominal": res.heldout_rmse_nominal, "identified": res.heldout_rmse_final},
                 "unexplained": res.unexplained,
+                "replay_rmse": replay,
             }
         )
         print(f"{path.name}: accepted {[(f.effect, f.joint) for f in res.accepted]}")
     text = yaml.safe_dump({"commit": _commit(), "nominal": "paper actuator table", "logs": records}, sort_keys=False)
     write_text(OUT, text)
     write_text(REPORT, sysid_markdown(reports))
+
+
+def replay_errors(log: JointLog, joints: list[str], params: ActuatorParams, res) -> dict[str, dict[str, float]]:
+    """RMS position (mrad) and velocity (rad/s) replay error over `joints`: nominal vs identified model
+    (and, for a synthetic log, the plant it was generated with)."""
+    replay = replay_fixed_base if log.base_mode == "fixed" else replay_windows
+    cols = [log.joint_names.index(j) for j in joints]
+    out: dict[str, dict[str, float]] = {"position_mrad": {}, "velocity_rad_s": {}}
+    models = {"nominal": None, "identified": effects_from_fits(res.accepted)}
+    if "injected_effects" in log.metadata:  # a synthetic log: the true plant's replay is the floor
+        models["injected"] = Effects(**json.loads(log.metadata["injected_effects"]))
+    for model, effects in models.items():
+        r = replay(log, params, effects)
+        out["position_mrad"][model] = float(1000 * np.sqrt(np.mean(r.position_rad[:, cols] ** 2)))
+        out["velocity_rad_s"][model] = float(np.sqrt(np.mean(r.velocity_rad_s[:, cols] ** 2)))
+    return out
 
 
 if __name__ == "__main__":

@@ -13,10 +13,10 @@ def _overall(per_joint: dict[str, float]) -> float:
     return float(np.sqrt(np.mean(np.square(list(per_joint.values())))))
 
 
-def sysid_markdown(logs: list[tuple[str, bool, Identification]]) -> str:
+def sysid_markdown(logs: list[tuple[str, bool, Identification, dict]]) -> str:
     lines = ["# System identification: residual -> missing effect -> fitted effect", ""]
-    for name, synthetic, res in logs:
-        lines += [f"## `{name}`" + (" (**synthetic** bench log)" if synthetic else ""), ""]
+    for name, synthetic, res, replay in logs:
+        lines += [f"## `{name}`" + (" (**synthetic** log)" if synthetic else ""), ""]
         lines += [
             "Residuals (N m): *actuator*, measured effort minus the nominal actuator model on the measured state;",
             "*dynamics*, measured effort minus the inverse dynamics of the measured motion (smoothed, off joint-limit",
@@ -64,6 +64,18 @@ def sysid_markdown(logs: list[tuple[str, bool, Identification]]) -> str:
                 f"({100 * (1 - after / before):.0f} % lower)."
             )
         lines += ["", "Unexplained structure (residual > 2 noise floors): " + (", ".join(structured) or "none") + "."]
+        pos, vel = replay["position_mrad"], replay["velocity_rad_s"]
+        kind = "open loop" if "dynamics" in res.unexplained else "0.2 s windows from the measured state (floating base)"
+        lines += [
+            "",
+            f"Replay of the logged targets ({kind}), RMS error over the studied joints:",
+            "",
+            "| model | position (mrad) | velocity (rad/s) |",
+            "|---|---|---|",
+        ]
+        lines += [f"| {model} | {pos[model]:.2f} | {vel[model]:.3f} |" for model in pos]
+        if "injected" in pos:
+            lines.append("(`injected`: the plant the synthetic log was generated with, i.e. the floor a perfect fit reaches.)")
         lines += ["", f"![residuals](figures/sysid_{name.removesuffix('.mcap')}.png)", ""]
     return "\n".join(lines) + "\n"
 

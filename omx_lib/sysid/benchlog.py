@@ -1,6 +1,7 @@
-"""Synthetic "measured" bench logs: the hoisted (fixed-base) G1 driven by a per-joint-group chirp
-excitation through a *true* actuator that differs from the nominal model by declared effects,
-with sensor noise. Logs are labelled synthetic in their metadata (and file names).
+"""Synthetic "measured" logs: the hoisted (fixed-base) G1 driven by a per-joint-group chirp
+excitation, or the G1 on the ground tracking a motion with an expert policy (floating base), through
+a *true* actuator that differs from the nominal model by declared effects, with sensor noise. Logs
+are labelled synthetic in their metadata (and file names).
 
 Effects the nominal model does not declare (parameters per joint, 0 = absent):
 
@@ -15,23 +16,28 @@ Effects the nominal model does not declare (parameters per joint, 0 = absent):
 | lower torque ceiling | `torque_ceiling_scale` | the envelope scaled by (1 - s) |
 | position-dependent spring (outside the library) | `spring_nm_rad` | tau -= k (q - q0) |
 
-The simulation runs at the log rate (one physics step per sample), so `delay_samples` is in log
-samples. The logged effort is the actuator's net joint torque (after the envelope, gain and
-friction), as the model applies it.
+Hoisted logs: the simulation runs at the log rate (one physics step per sample), so
+`delay_samples` is in log samples. On-ground logs: the tracking env (5 ms physics, 50 Hz control)
+with the true actuator as its torque model, one sample per control step (state and torque at the
+step's first substep); armature and delay are not injected there. The logged effort is the
+actuator's net joint torque (after the envelope, gain and friction), as the model applies it.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field, replace
 
 import mujoco
 import numpy as np
 import torch
 
+from omx_lib.motion.canonical import Motion
 from omx_lib.robot import g1
 from omx_lib.robot.model import g1_spec
 from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, stop_cap_nm, torque_limit_nm
+from omx_lib.sim.config import EnvConfig, TerminationConfig
 from omx_lib.sysid.mcap_log import JointLog
 
 JOINT_GROUPS: dict[str, tuple[str, ...]] = {
@@ -155,3 +161,90 @@ def generate_bench_log(cfg: BenchConfig, effects: Effects) -> JointLog:
         base_mode="fixed",
         metadata={"synthetic": "true", "bench": json.dumps(asdict(cfg)), "injected_effects": json.dumps(asdict(effects))},
     )
+
+
+@dataclass(frozen=True)
+class TrackingLogConfig:
+    motion: str = "walk"  # the expert motion's name (for the metadata)
+    duration_s: float = 10.0  # at most; the log ends where the episode ends (fall or motion end)
+    position_noise_rad: float = 2e-4
+    velocity_noise_rad_s: float = 0.02
+    effort_noise_nm: float = 0.1
+    gyro_noise_rad_s: float = 0.005
+    base_position_noise_m: float = 0.001  # a motion-capture grade base pose
+    seed: int = 0
+
+
+class TruePlant:
+    """The true actuator as the env's per-substep torque model (one world); remembers each
+    substep's (target, q, qdot, torque) so that the log can hold what the joints really got."""
+
+    def __init__(self, effects: Effects, params: ActuatorParams, dt_s: float) -> None:
+        self.effects, self.params, self.dt_s = effects, params, dt_s
+        self.substeps: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
+
+    def __call__(self, target: torch.Tensor, q: torch.Tensor, qdot: torch.Tensor) -> torch.Tensor:
+        t, qq, qd = (x[0].double().numpy() for x in (target, q, qdot))
+        tau = true_torque(self.effects, self.params, t, qq, qd, self.dt_s)
+        self.substeps.append((t, qq, qd, tau))
+        return torch.from_numpy(tau).float()[None]
+
+
+def generate_tracking_log(
+    policy: Callable[[dict[str, torch.Tensor]], torch.Tensor],
+    motion: Motion,
+    env_cfg: EnvConfig,
+    cfg: TrackingLogConfig,
+    effects: Effects,
+) -> JointLog:
+    """The floating-base G1 tracking `motion` from its first frame with `policy` (an expert's
+    actor on the env's observations), the true actuator in the loop; the noisy log of one
+    continuous episode. Terminations are off: a robot that falls goes on being logged (a real log
+    does not teleport back), until the motion or `duration_s` ends."""
+    from omx_lib.sim.env import TrackingEnv
+
+    effects = replace(effects, delay_samples=0, armature_kg_m2={})  # not injected on the ground (see above)
+    never = TerminationConfig(anchor_z_m=1e9, anchor_gravity=1e9, end_effector_z_m=1e9)
+    env_cfg = replace(
+        env_cfg, num_envs=1, actuator_model=True, randomize=False, observation_noise=False, adaptive_sampling=False,
+        terminations=never,
+    )  # fmt: skip
+    env = TrackingEnv(env_cfg, [motion])
+    plant = TruePlant(effects, ActuatorParams.g1_nominal(), env_cfg.sim_dt_s)
+    env.backend.torque_model = plant  # the true plant instead of the nominal actuator model
+    ids = torch.zeros(1, dtype=torch.long)
+    obs = env.start_episodes(ids, ids, ids, ids + motion.num_frames - 1)
+    rows, poses, gyros = [], [], []
+    for _ in range(round(cfg.duration_s / env_cfg.control_dt_s)):
+        state = env.backend.state()
+        poses.append(state.qpos[0, :7].double().numpy())
+        gyros.append(state.qvel[0, 3:6].double().numpy())
+        first = len(plant.substeps)
+        with torch.inference_mode():
+            obs, _, terminated, time_out, _ = env.step(policy(obs))
+        rows.append(plant.substeps[first])
+        if bool(terminated[0] | time_out[0]):
+            break
+    rng = np.random.default_rng(cfg.seed)
+    target, q, qdot, tau = (np.array([r[k] for r in rows]) for k in range(4))
+    noisy = lambda x, s: (x + rng.normal(0, s, x.shape)).astype(np.float32)  # noqa: E731
+    pose = np.array(poses)
+    pose[:, :3] += rng.normal(0, cfg.base_position_noise_m, pose[:, :3].shape)
+    return JointLog(
+        joint_names=list(g1.JOINT_NAMES),
+        t_s=np.arange(len(rows)) * env_cfg.control_dt_s,
+        position=noisy(q + effects.vector("encoder_bias_rad"), cfg.position_noise_rad),
+        velocity=noisy(qdot, cfg.velocity_noise_rad_s),
+        effort=noisy(tau, cfg.effort_noise_nm),
+        command_position=target.astype(np.float32),
+        kp=g1.KP.astype(np.float32),
+        kd=g1.KD.astype(np.float32),
+        control_rate_hz=1.0 / env_cfg.control_dt_s,
+        base_mode="floating",
+        imu_angular_velocity=noisy(np.array(gyros), cfg.gyro_noise_rad_s),
+        base_pose=pose.astype(np.float32),
+        metadata={
+            "synthetic": "true", "tracking": json.dumps(asdict(cfg)),
+            "injected_effects": json.dumps(asdict(effects)),
+        },
+    )  # fmt: skip

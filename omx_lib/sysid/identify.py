@@ -38,7 +38,9 @@ import numpy as np
 import torch
 
 from omx_lib.robot import g1
+from omx_lib.robot.model import SIM_DT_S
 from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, stop_cap_nm, torque_limit_nm
+from omx_lib.sysid.benchlog import Effects
 from omx_lib.sysid.mcap_log import JointLog
 from omx_lib.sysid.replay import dynamics_noise_floor, dynamics_residual, noise_floor
 
@@ -56,7 +58,7 @@ class Signals:
     q: np.ndarray
     qdot: np.ndarray
     effort: np.ndarray
-    dt_s: float
+    dt_s: float  # the step the actuator model's friction cap is taken over (see `signals`)
     qacc: np.ndarray  # smoothed, as the dynamics residual used it
     dynamics: np.ndarray  # dynamics residual, 0 on the rows where it does not hold
     dynamics_valid: np.ndarray  # (T,)
@@ -222,14 +224,22 @@ def signals(log: JointLog, joints: list[str]) -> Signals:
     model_index = [g1.JOINT_NAMES.index(j) for j in joints]
     f = lambda x: np.asarray(x[:, index], np.float64)  # noqa: E731
     return Signals(
-        model_index, f(log.command_position), f(log.position), f(log.velocity), f(log.effort), 1.0 / log.control_rate_hz,
+        # The friction cap of `omx_lib.sim.actuator` belongs to the physics step: the log's own
+        # step for hoisted logs simulated at the log rate, the 5 ms physics for slower (on-ground) logs.
+        model_index, f(log.command_position), f(log.position), f(log.velocity), f(log.effort),
+        min(1.0 / log.control_rate_hz, SIM_DT_S),
         **_dynamics(log, index),
     )  # fmt: skip
 
 
 def _dynamics(log: JointLog, index: list[int], encoder_bias_rad: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """The dynamics fields of `Signals`; with the accepted encoder biases taken out of q first (a
-    biased q puts gravity-torque errors into the inverse dynamics that no armature explains)."""
+    biased q puts gravity-torque errors into the inverse dynamics that no armature explains).
+    Floating-base logs have no dynamics residual (the contact forces are not measured): all rows
+    invalid, and only the actuator residual is examined."""
+    if log.base_mode != "fixed":
+        zeros = np.zeros((log.num_samples, len(index)))
+        return {"qacc": zeros, "dynamics": zeros, "dynamics_valid": np.zeros(log.num_samples, dtype=bool)}
     if encoder_bias_rad is not None:
         log = replace(log, position=log.position - encoder_bias_rad.astype(log.position.dtype))
     dyn = dynamics_residual(log)
@@ -237,9 +247,33 @@ def _dynamics(log: JointLog, index: list[int], encoder_bias_rad: np.ndarray | No
     return {"qacc": dyn.qacc_rad_s2[:, index], "dynamics": dynamics, "dynamics_valid": dyn.valid}
 
 
-def _per_joint(r: np.ndarray, rows: np.ndarray, names: list[str]) -> dict[str, dict[str, float]]:
+def _per_joint(r: np.ndarray, rows: np.ndarray, names: list[str], channels: tuple[str, ...]) -> dict[str, dict[str, float]]:
     nj = len(names)
-    return {ch: {nm: _rmse(r[rows, k * nj + i]) for i, nm in enumerate(names)} for k, ch in enumerate(RESIDUALS)}
+    return {ch: {nm: _rmse(r[rows, k * nj + i]) for i, nm in enumerate(names)} for k, ch in enumerate(channels)}
+
+
+def effects_from_fits(fits: list[Fit]) -> Effects:
+    """The accepted fits as plant effects (`omx_lib.sysid.benchlog.Effects`), e.g. to replay a log
+    through the identified model."""
+    per_joint: dict[str, dict[str, float]] = {}
+    delay = 0
+    for f in fits:
+        if f.effect == "delay":
+            delay = int(f.params["d_samples"])
+            continue
+        for name, value in _EFFECT_FIELDS[f.effect](f.params).items():
+            per_joint.setdefault(name, {})[f.joint] = value
+    return Effects(delay_samples=delay, **per_joint)
+
+
+_EFFECT_FIELDS: dict[str, Callable[[dict[str, float]], dict[str, float]]] = {
+    "torque_gain": lambda p: {"torque_gain": p["g"]},
+    "friction": lambda p: {"coulomb_nm": p["Fc_nm"], "viscous_nm_s_rad": p["Fv_nm_s_rad"]},
+    "encoder_bias": lambda p: {"encoder_bias_rad": p["b_rad"]},
+    "backlash": lambda p: {"backlash_rad": p["b_rad"]},
+    "torque_ceiling": lambda p: {"torque_ceiling_scale": p["s"]},
+    "armature": lambda p: {"armature_kg_m2": p["dI_kg_m2"]},
+}
 
 
 def _rmse(x: np.ndarray) -> float:
@@ -299,7 +333,8 @@ def identify(
     rng = np.random.default_rng(seed)
     names = [g1.JOINT_NAMES[j] for j in s0.joints]
     r0 = s0.residual(params)
-    out = Identification(heldout_rmse_nominal=_per_joint(r0, held, names), joints=names)
+    channels = RESIDUALS if s0.dynamics_valid.any() else RESIDUALS[:1]
+    out = Identification(heldout_rmse_nominal=_per_joint(r0, held, names, channels), joints=names)
     out.residual_nominal, out.train_rows = r0, int(train.sum())
     delay, additive, k_total = 0, [], 0
     bias = np.zeros(len(log.joint_names))  # accepted encoder biases, model joint order
@@ -368,13 +403,17 @@ def identify(
     _, fits, r = current()
     for key in additive:
         chosen[key].params = dict(zip(chosen[key].params, map(float, fits[key][0]), strict=True))
-    out.heldout_rmse_final = _per_joint(r, held, names)
+    out.heldout_rmse_final = _per_joint(r, held, names, channels)
     out.residual_final = r
     nj = len(names)
-    floors = {"actuator": noise_floor(s0.effort), "dynamics": dynamics_noise_floor(log)[s0.joints]}
+    # The actuator residual's white part, from its own second differences (the effort itself is not
+    # smooth enough at on-ground control rates for that estimate).
+    floors = {"actuator": noise_floor(r[:, :nj])}
+    if "dynamics" in channels:
+        floors["dynamics"] = dynamics_noise_floor(log)[s0.joints]
     inputs = {"actuator": {"q": s0.q, "qdot": s0.qdot, "tau": nominal_torque(s0, params)[0]}, "dynamics": {"qacc": s0.qacc}}
     valid = {"actuator": np.ones(n, dtype=bool), "dynamics": s0.dynamics_valid}
-    for k, ch in enumerate(RESIDUALS):
+    for k, ch in enumerate(channels):
         out.unexplained[ch] = {}
         for i, nm in enumerate(names):
             rows = valid[ch]

@@ -5,6 +5,9 @@
 - `dynamics_residual`: inverse dynamics of the fixed-base model on the measured motion; residual =
   measured effort - M(q) qddot - bias(q, qdot), per joint. It is blind to actuator effects (the
   effort is the torque the joint got) and shows what the rigid-body model gets wrong (armature).
+- `replay_windows`: floating-base logs, whose base the model cannot replay open loop for long (it
+  falls its own way): short windows, each re-initialized from the measured state (base pose, its
+  velocity from the pose track, the gyro, the joints), run open loop on the logged targets.
 - `noise_floor`: per-joint white-noise level of a measured signal, estimated from the data alone
   (second differences of a smooth signal are dominated by its noise: std(d2) / sqrt(6)).
 """
@@ -18,6 +21,7 @@ import numpy as np
 from scipy.ndimage import binary_dilation
 from scipy.signal import savgol_coeffs, savgol_filter
 
+from omx_lib.robot.model import SIM_DT_S, g1_model
 from omx_lib.sim.actuator import ActuatorParams
 from omx_lib.sysid.benchlog import Effects, fixed_base_model, true_torque
 from omx_lib.sysid.mcap_log import JointLog
@@ -66,6 +70,46 @@ def replay_fixed_base(log: JointLog, params: ActuatorParams, effects: Effects | 
         velocity_rad_s=log.velocity - qd,
         torque_nm=log.effort - tau,
         sim_position=q_measured_model,
+        sim_velocity=qd,
+        sim_torque=tau,
+    )
+
+
+def replay_windows(log: JointLog, params: ActuatorParams, effects: Effects | None = None, window_s: float = 0.2) -> Residuals:
+    """Floating-base replay: windows of `window_s`, each from the measured state at its first
+    sample, the logged targets held per sample through the model (physics at 5 ms, on a flat
+    floor); residuals measured - simulated at every sample (zero at the window starts)."""
+    if log.base_mode != "floating" or log.base_pose is None or log.imu_angular_velocity is None:
+        raise ValueError("windowed replay needs a floating-base log with /base_pose and /imu")
+    effects = effects or Effects()
+    model = g1_model(torque_actuators=True)
+    data = mujoco.MjData(model)
+    substeps = max(1, round(1.0 / (log.control_rate_hz * SIM_DT_S)))
+    bias = effects.vector("encoder_bias_rad")
+    n = log.num_samples
+    window = max(2, round(window_s * log.control_rate_hz))
+    pose = log.base_pose.astype(np.float64)
+    # Base velocity from the pose track (central differences), world frame.
+    base_vel = np.gradient(pose[:, :3], axis=0) * log.control_rate_hz
+    q, qd, tau = np.zeros((n, 29)), np.zeros((n, 29)), np.zeros((n, 29))
+    for start in range(0, n, window):
+        data.qpos[:7], data.qpos[7:] = pose[start], log.position[start] - bias
+        data.qvel[:3], data.qvel[3:6], data.qvel[6:] = base_vel[start], log.imu_angular_velocity[start], log.velocity[start]
+        mujoco.mj_forward(model, data)
+        for k in range(start, min(start + window, n)):
+            q[k], qd[k] = data.qpos[7:], data.qvel[6:]
+            active = log.command_position[max(k - effects.delay_samples, start)].astype(np.float64)
+            for sub in range(substeps):
+                torque = true_torque(effects, params, active, data.qpos[7:].copy(), data.qvel[6:].copy(), SIM_DT_S)
+                if sub == 0:
+                    tau[k] = torque
+                data.ctrl[:] = torque
+                mujoco.mj_step(model, data)
+    return Residuals(
+        position_rad=log.position - (q + bias),
+        velocity_rad_s=log.velocity - qd,
+        torque_nm=log.effort - tau,
+        sim_position=q + bias,
         sim_velocity=qd,
         sim_torque=tau,
     )
