@@ -220,3 +220,5 @@ stages:
     plots:
       - reports/figures/sysid_bench_synthetic_left_leg.png:
           cache: false
+      - reports/figures/sysid_tracking_synthetic_${bench_log.tracking.motion}.png:
+          cache: false

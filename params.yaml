@@ -105,6 +105,7 @@ posttrain:
   actuator: nominal  # the actuator model's parameters: nominal (paper's table)
   num_envs: 64
   iterations: 100
+  max_train_minutes: 0.0  # > 0: stop training after this wall time (the GPU profile sets it)
   backend: batch
   device: cpu
   init_noise_std: 0.1  # the residual explores around the base policy's action

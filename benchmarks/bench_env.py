@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/bench_env.py --backend batch --envs 64 256 --steps 200
     python3 benchmarks/bench_env.py --backend warp --device cuda:0 --envs 4096 --steps 500   # on the GPU
+    ... --configs moderate posttrain   # also the post-training env: actuator model + aggressive column (terrain)
 
 'raw' steps the backend alone with constant PD targets (decimation 4 substeps per control step);
 'env' runs TrackingEnv.step with an actor MLP [512, 256, 128] choosing the actions (observations,
@@ -22,8 +23,12 @@ import time
 import torch
 
 from omx_lib.motion.canonical import load_canonical
-from omx_lib.sim.config import EnvConfig
+from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, EnvConfig
 from omx_lib.sim.env import TrackingEnv, observation_dims
+
+
+# The experts' env, and the post-training env (actuator model every substep, rough terrain, delays).
+CONFIGS = {"moderate": {}, "posttrain": {"actuator_model": True, "randomization": AGGRESSIVE_RANDOMIZATION}}
 
 
 def _sync(device: torch.device) -> None:
@@ -94,14 +99,16 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=200)
     ap.add_argument("--threads", type=int, default=1, help="torch threads (the physics has its own)")
     ap.add_argument("--motion", default="data/retargeted/walk.npz", help="canonical motion (run dvc repro first)")
+    ap.add_argument("--configs", nargs="+", default=["moderate"], choices=list(CONFIGS))
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     motion = load_canonical(args.motion)
     gpu = torch.cuda.get_device_name(0) if torch.cuda.is_available() else "none"
     print(f"# {platform.node()}, {os.cpu_count()} cores, GPU {gpu}, {time.strftime('%Y-%m-%d %H:%M')}, backend {args.backend}")
     for n in args.envs:
-        cfg = EnvConfig(num_envs=n, backend=args.backend, device=args.device)
-        print(json.dumps(bench(cfg, motion, args.steps)), flush=True)
+        for name in args.configs:
+            cfg = EnvConfig(num_envs=n, backend=args.backend, device=args.device, **CONFIGS[name])
+            print(json.dumps({"config": name} | bench(cfg, motion, args.steps)), flush=True)
 
 
 if __name__ == "__main__":

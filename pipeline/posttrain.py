@@ -51,6 +51,7 @@ class PosttrainStageConfig:
     actuator: str = "nominal"
     num_envs: int = 64
     iterations: int = 100
+    max_train_minutes: float = 0.0  # stop training early after this wall time (0: run all iterations)
     backend: str = "batch"
     device: str = "cpu"
     init_noise_std: float = 0.1
@@ -91,6 +92,14 @@ def env_config(
     return replace(base, rewards=RewardConfig(knee_power_weight=cfg.knee_power_weight if ps else 0.0))
 
 
+def _curve_row(iteration: int, steps_per_iteration: int, vec, start_s: float) -> dict:
+    """The training-curve row after `iteration` iterations; restarts the episode statistics."""
+    row = {"iteration": iteration, "env_steps": iteration * steps_per_iteration} | vec.stats.summary()
+    row["wall_s"] = round(time.time() - start_s, 1)
+    vec.stats.clear()
+    return row
+
+
 def main() -> None:
     params = load_params()
     cfg: PosttrainStageConfig = typed_config(PosttrainStageConfig, section(params, "posttrain"), "posttrain")
@@ -113,10 +122,12 @@ def main() -> None:
     start = time.time()
     for it in range(cfg.iterations):
         runner.learn(1)
+        if cfg.max_train_minutes and time.time() - start > 60.0 * cfg.max_train_minutes:
+            print(f"residual: stopping at iteration {it + 1}, the {cfg.max_train_minutes} min budget is spent")
+            curve.append(_curve_row(it + 1, cfg.num_envs * ppo.num_steps_per_env, vec, start))
+            break
         if (it + 1) % 10 == 0 or it + 1 == cfg.iterations:
-            row = {"iteration": it + 1, "env_steps": (it + 1) * cfg.num_envs * ppo.num_steps_per_env} | vec.stats.summary()
-            row["wall_s"] = round(time.time() - start, 1)
-            vec.stats.clear()
+            row = _curve_row(it + 1, cfg.num_envs * ppo.num_steps_per_env, vec, start)
             curve.append(row)
             ret, length_s, wall_s = row["return"], row["length_s"], row["wall_s"]
             print(f"residual it {it + 1:4d}  return {ret:7.3f}  episode {length_s:5.2f} s  ({wall_s:.0f} s)", flush=True)

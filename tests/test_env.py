@@ -181,6 +181,13 @@ def test_diverged_world_is_reset_and_counted_and_nan_action_stops(walk):
     assert env.nan_resets == 1
     assert torch.isfinite(obs["actor"]).all() and torch.isfinite(env.backend.state().qvel).all()
     assert torch.isfinite(reward).all()
+    # Finite but blown up (a world flying off at 2 km/s): reset and counted too.
+    state = env.backend.state()
+    qvel = state.qvel.clone()
+    qvel[2, :3] = 2000.0
+    env.backend.set_state(torch.ones(env.num_envs, dtype=torch.bool), state.qpos, qvel)
+    _, _, terminated, _, _ = env.step(torch.zeros(env.num_envs, 29))
+    assert terminated[2] and not terminated[[0, 1, 3]].any() and env.nan_resets == 2
     bad = torch.zeros(env.num_envs, 29)
     bad[0, 0] = float("nan")
     with pytest.raises(FloatingPointError, match="NaN"):

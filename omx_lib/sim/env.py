@@ -43,6 +43,8 @@ from omx_lib.sim.obs_layout import ACTOR_TERMS, History, proprio
 from omx_lib.sim.terrain import terrain_heights_m
 from omx_lib.sim.tmath import quat_apply_inverse
 
+DIVERGED_SPEED = 1000.0  # rad/s or m/s; the G1's joints stay below ~40 rad/s, a fall below ~10 m/s
+
 CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = (
     ("body_pos_b", 3 * len(TRACKED_BODIES)),
     ("body_ori_b", 6 * len(TRACKED_BODIES)),
@@ -318,6 +320,9 @@ class TrackingEnv:
         self.episode_length_buf += 1
         self.frame += 1
         f = self.tracking_frame()
+        # Speeds far beyond any joint's or the base's physical range: the physics blew up (seen on
+        # rough terrain with the actuator model: 25 k rad/s) though MuJoCo did not flag it.
+        diverged = diverged | (f.robot.qvel.abs() > DIVERGED_SPEED).any(-1)
         self.last_step_state = (f.robot, f.ref)
         reward, terms = self._reward(f)
         reward = torch.where(diverged, torch.zeros_like(reward), reward)
