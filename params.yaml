@@ -105,6 +105,7 @@ posttrain:
   actuator: nominal  # the actuator model's parameters: nominal (paper's table)
   num_envs: 64
   iterations: 100
+  max_train_minutes: 0.0  # > 0: stop training after this wall time (the GPU profile sets it)
   backend: batch
   device: cpu
   init_noise_std: 0.1  # the residual explores around the base policy's action
@@ -128,6 +129,9 @@ bench_log:
     coulomb_nm: {left_hip_pitch_joint: 1.5}
     delay_samples: 3
     armature_kg_m2: {left_ankle_pitch_joint: 0.0036}  # +50 % of the two 5020 rotors' reflected inertia
+  # On-ground log of this motion's expert tracking it (falls included), same effects except armature
+  # and delay; written when the expert exists.
+  tracking: {motion: walk, duration_s: 10.0, seed: 0}
 
 sysid:
   joints: []  # empty: the excited group named in a bench log's metadata
