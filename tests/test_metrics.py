@@ -66,3 +66,10 @@ def test_failed_episode_is_not_a_success():
     torso = _torso()
     m = episode_metrics(z, z, torso, torso, z, z, DT, timed_out=False)
     assert not m.success and math.isclose(m.mpjpe_mm, 0.0, abs_tol=1e-6)
+
+
+def test_mean_over_motions_averages_metrics_and_sums_counts():
+    from omx_lib.eval.rollout import mean_over_motions
+
+    per_motion = {"walk": {"mpjpe_mm": 40.0, "episodes": 10, "clips": 1}, "squat": {"mpjpe_mm": 60.0, "episodes": 30, "clips": 3}}
+    assert mean_over_motions(per_motion) == {"mpjpe_mm": 50.0, "episodes": 40, "clips": 4}

@@ -1,4 +1,4 @@
-commit: a4e4e724c24790f9dfd5511d164d5afaa1145068
+commit: e5af9b186390569d129e08c9d34051707293cf65
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap

@@ -49,10 +49,15 @@ def average(episodes: list[EpisodeMetrics], clips: int, **actuation: float) -> T
     )
 
 
+COUNTS = ("episodes", "clips")
+
+
 def mean_over_motions(per_motion: dict[str, dict[str, float]]) -> dict[str, float]:
-    """Each metric averaged over the motions (every motion weighs the same, whatever its length)."""
+    """Each metric averaged over the motions (every motion weighs the same, whatever its length);
+    the counts of episodes and clips summed."""
     keys = next(iter(per_motion.values())).keys()
-    return {k: sum(m[k] for m in per_motion.values()) / len(per_motion) for k in keys}
+    total = {k: sum(m[k] for m in per_motion.values()) for k in keys}
+    return {k: v if k in COUNTS else v / len(per_motion) for k, v in total.items()}
 
 
 @torch.inference_mode()
