@@ -17,7 +17,8 @@ REPORT = Path("reports/ablation.md")
 def main() -> None:
     cmd = [sys.executable, "-m", "dvc", "exp", "show", "--json"]
     out = subprocess.run(cmd, capture_output=True, text=True, check=True).stdout
-    runs = sorted(experiments(json.loads(out)), key=lambda r: r[0])
+    # The paper's order: fewer mechanisms first (+MC, +MC+ADR, Full), then by name.
+    runs = sorted(experiments(json.loads(out)), key=lambda r: (sum(bool(r[1].get(k)) for k in ("mc", "adr", "ps")), r[0]))
     params = load_params()
     synthetic = experts_are_synthetic(params)
     write_text(REPORT, ablation_markdown(runs, synthetic))

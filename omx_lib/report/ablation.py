@@ -36,8 +36,8 @@ def ablation_markdown(runs: list[tuple[str, dict, dict]], synthetic: bool) -> st
     lines += [
         "Every row is evaluated under the actuator model and the aggressive randomization (standard termination",
         "thresholds), on every clip of the expert motions with the same seeds; `None` is the flow base policy",
-        "alone (from the first experiment's evaluation), the others base + residual trained with the named",
-        "mechanisms: MC = motor",
+        "alone (from the first experiment with that actuator: an identified actuator is another plant, so its",
+        "runs get their own base row), the others base + residual trained with the named mechanisms: MC = motor",
         "constraints (torque-speed envelope, friction), ADR = aggressive randomization + relaxed terminations,",
         "PS = knee negative-power penalty. Clipped = share of physics substeps in which the envelope cut some",
         "joint's PD torque; knee braking = share of control steps with a knee braking beyond 150 W.",
@@ -45,13 +45,15 @@ def ablation_markdown(runs: list[tuple[str, dict, dict]], synthetic: bool) -> st
         "| variant " + METRICS_HEADER,
         "|---|---|---|---|---|---|---|---|",
     ]
-    if runs:
-        lines.append("| None (base only) " + metrics_cells(runs[0][2][CONDITION]["base"]))
+    based: set[str] = set()
     for name, params, metrics in runs:
+        actuator = params.get("actuator", "nominal")
+        suffix = "" if actuator == "nominal" else f", {actuator} actuator"
+        if actuator not in based:
+            based.add(actuator)
+            lines.append(f"| None (base only{suffix}) " + metrics_cells(metrics[CONDITION]["base"]))
         flags = "+".join(k.upper() for k in ("mc", "adr", "ps") if params.get(k)) or "residual, no mechanism"
-        if params.get("actuator", "nominal") != "nominal":
-            flags += f", {params['actuator']} actuator"
-        lines.append(f"| {name} ({flags}) " + metrics_cells(metrics[CONDITION]["posttrained"]))
+        lines.append(f"| {name} ({flags}{suffix}) " + metrics_cells(metrics[CONDITION]["posttrained"]))
     if not runs:
         lines.append("| (no experiments: run `bash tools/ablation.sh`) | | | | | | | |")
     return "\n".join(lines) + "\n"
