@@ -1,6 +1,7 @@
 """Measured-log MCAP: write and streaming read of a long log; peak memory of the read.
 
     .venv/bin/python benchmarks/bench_mcap.py --minutes 10 --rate 500
+    ... --baseline /tmp/old_mcap_log.py   # also read the same file with another version of the reader
 
 The log is synthetic random data in the real schema (29 joints: /joint_states and /joint_commands
 as foxglove.JointStates, /imu JSON). Peak memory is the Python heap's (tracemalloc) during
@@ -10,10 +11,12 @@ as foxglove.JointStates, /imu JSON). Peak memory is the Python heap's (tracemall
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import platform
 import resource
+import sys
 import tempfile
 import time
 import tracemalloc
@@ -29,6 +32,7 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--minutes", type=float, default=10.0)
     ap.add_argument("--rate", type=float, default=500.0)
+    ap.add_argument("--baseline", type=Path, help="another mcap_log.py whose read_log reads the same file first")
     args = ap.parse_args()
     n = round(args.minutes * 60 * args.rate)
     rng = np.random.default_rng(0)
@@ -48,18 +52,27 @@ def main() -> None:
         write_log(path, log)
         write_s = time.perf_counter() - t0
         del log
-        tracemalloc.start()
-        t0 = time.perf_counter()
-        back = read_log(path)
-        read_s = time.perf_counter() - t0
-        _, peak = tracemalloc.get_traced_memory()
-        tracemalloc.stop()
-        rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3
-        print(json.dumps({
-            "samples": back.num_samples, "file_mb": round(path.stat().st_size / 1e6), "write_s": round(write_s, 1),
-            "read_s": round(read_s, 1), "read_samples_s": round(back.num_samples / read_s),
-            "read_peak_heap_mb": round(peak / 1e6), "process_peak_rss_mb": round(rss_mb),
-        }))  # fmt: skip
+        readers = {"current": read_log}
+        if args.baseline:
+            spec = importlib.util.spec_from_file_location("baseline_mcap_log", args.baseline)
+            module = importlib.util.module_from_spec(spec)
+            sys.modules[spec.name] = module  # its dataclasses look their module up there
+            spec.loader.exec_module(module)
+            readers = {f"baseline {args.baseline.name}": module.read_log} | readers
+        for name, reader in readers.items():
+            tracemalloc.start()
+            t0 = time.perf_counter()
+            back = reader(path)
+            read_s = time.perf_counter() - t0
+            _, peak = tracemalloc.get_traced_memory()
+            tracemalloc.stop()
+            rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3
+            print(json.dumps({
+                "reader": name, "samples": back.num_samples, "file_mb": round(path.stat().st_size / 1e6),
+                "write_s": round(write_s, 1), "read_s": round(read_s, 1), "read_samples_s": round(back.num_samples / read_s),
+                "read_peak_heap_mb": round(peak / 1e6), "process_peak_rss_mb": round(rss_mb),
+            }), flush=True)  # fmt: skip
+            del back
 
 
 if __name__ == "__main__":

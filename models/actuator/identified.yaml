@@ -1,4 +1,4 @@
-commit: e5af9b186390569d129e08c9d34051707293cf65
+commit: 03bb6c7987c966f7b97a1bf1e7e2a8c759001c5b
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
@@ -150,27 +150,27 @@ logs:
         corr_tau: 0.005238400145664713
     dynamics:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.0070886230305256
+        rmse_over_noise_floor: 1.0070898224833476
         lag1_autocorr: 0.21672606953722776
         corr_qacc: 0.034861531322190484
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.079238029272646
+        rmse_over_noise_floor: 1.0792386774721359
         lag1_autocorr: 0.25673485306957516
         corr_qacc: 0.018910904515892626
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.6051473897385626
+        rmse_over_noise_floor: 1.6051512650811905
         lag1_autocorr: 0.2876589871728892
         corr_qacc: 0.005508888445321782
       left_knee_joint:
-        rmse_over_noise_floor: 1.5770917781785376
+        rmse_over_noise_floor: 1.5770922212199514
         lag1_autocorr: 0.23646098702742638
         corr_qacc: 0.016691120415609665
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.8115267192991796
+        rmse_over_noise_floor: 0.8115265256698116
         lag1_autocorr: 0.6922814255985115
         corr_qacc: 0.12070320608113337
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.7533148955952842
+        rmse_over_noise_floor: 0.7533147883056667
         lag1_autocorr: 0.8531793971359382
         corr_qacc: 0.05989054455332968
   replay_rmse:

@@ -235,9 +235,14 @@ def read_log(path: Path) -> JointLog:
     imu = cols["imu"].array()[:n] if "imu" in cols else None
     pose = cols["pose"].array()[:n] if "pose" in cols else None
     keep = _finite_rows(path, state, command)
-    # Columns in the robot model's joint order, whatever order the log used.
+    # Columns in the robot model's joint order, whatever order the log used (copies only when needed:
+    # a 10-minute log's arrays are ~35 MB each).
     order = [names.index(name) for name in g1.JOINT_NAMES]
-    by_model = lambda x: x[keep][:, order]  # noqa: E731
+
+    def by_model(x: np.ndarray) -> np.ndarray:
+        x = x if keep.all() else x[keep]
+        return x if order == list(range(j)) else x[:, order]
+
     kp, kd = (np.asarray(json.loads(gains.get(k, "[]")), np.float32) for k in ("kp", "kd"))
     extra = {k: v for k, v in meta.items() if k not in ("robot", "base_mode", "control_rate_hz", "joint_names")}
     return JointLog(
