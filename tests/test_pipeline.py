@@ -149,8 +149,10 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     params["motions"]["jump"]["set"] = "hard"
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     third = _run(["dvc", "repro"], workdir, tmp_path)
-    # experts_report reads the motion table (for the synthetic caption) but walk's expert stays cached.
-    assert _stages_run(third.stdout) == {"retarget@jump", "score@jump", "difficulty_report", "experts_report", "distill_report"}
+    # The reports read the motion table (for the synthetic caption) but walk's expert stays cached.
+    assert _stages_run(third.stdout) == {
+        "retarget@jump", "score@jump", "difficulty_report", "experts_report", "distill_report", "posttrain_report",
+    }  # fmt: skip
     assert "| jump | hard |" in (workdir / "reports" / "difficulty.md").read_text()
 
     params["expert"]["iterations"] = 3
@@ -158,7 +160,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     fourth = _run(["dvc", "repro"], workdir, tmp_path)
     assert _stages_run(fourth.stdout) == {
         "train_expert@walk", "experts_report", "distill@flow", "distill@mlp_unified", "distill_report", "posttrain",
-        "posttrain_report",
+        "posttrain_report", "bench_log", "sysid",  # the on-ground log is the walk expert's
     }  # fmt: skip
     assert "resuming at iteration 2" in fourth.stdout
 
