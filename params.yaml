@@ -51,7 +51,7 @@ expert:
   iterations: 200
   backend: batch
   device: cpu
-  action_prior: true
+  action_prior: false  # true: PD target q_ref + alpha a (learns faster, not the paper's q0 + alpha a)
   adaptive_sampling: true
   seed: 0
   eval_rollouts: 10

@@ -33,7 +33,7 @@ class ExpertStageConfig:
     iterations: int = 300
     backend: str = "batch"
     device: str = "cpu"
-    action_prior: bool = True
+    action_prior: bool = False
     adaptive_sampling: bool = True
     seed: int = 0
     eval_rollouts: int = 10

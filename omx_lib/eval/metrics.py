@@ -47,7 +47,7 @@ def dacc_mm_per_frame2(robot_vel_w: torch.Tensor, ref_vel_w: torch.Tensor, dt_s:
     err = torch.linalg.norm(acc_ref - acc_rob, dim=-1).mean(-1)
     keep = ~reset_step[1:]
     if not keep.any():
-        return 0.0
+        return float("nan")
     return float(1000.0 * dt_s**2 * err[keep].mean())
 
 

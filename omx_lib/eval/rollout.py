@@ -42,7 +42,8 @@ def average(episodes: list[EpisodeMetrics], clips: int, **actuation: float) -> T
         success_rate=float(np.mean([e.success for e in episodes])),
         mpjpe_mm=float(np.mean([e.mpjpe_mm for e in episodes])),
         dvel_mm_per_frame=float(np.mean([e.dvel_mm_per_frame for e in episodes])),
-        dacc_mm_per_frame2=float(np.mean([e.dacc_mm_per_frame2 for e in episodes])),
+        # A one-step episode has no acceleration error (NaN): it counts for success and MPJPE only.
+        dacc_mm_per_frame2=float(np.nanmean([e.dacc_mm_per_frame2 for e in episodes])),
         episodes=len(episodes),
         clips=clips,
         **actuation,
@@ -131,10 +132,9 @@ def _evaluate(
             if not alive.any():
                 break
         stacked = {k: torch.stack(v).cpu() for k, v in log.items()}
+        # Every episode counts, however short (the paper's success rate is over all episodes).
         for i in range(rollouts):
             n = int(steps[i])
-            if n < 2:
-                continue
             s = {k: v[:n, i] for k, v in stacked.items()}
             episodes.append(
                 episode_metrics(

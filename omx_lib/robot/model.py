@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import re
 from functools import lru_cache
 from pathlib import Path
 
@@ -13,6 +14,12 @@ from omx_lib.robot import g1
 
 SIM_DT_S = 0.005  # paper / BeyondMimic: 200 Hz physics, decimation 4 -> 50 Hz control
 _G1_XML_IN_MJLAB = Path("asset_zoo/robots/unitree_g1/xmls/g1.xml")
+
+# mjlab's G1 tracking task (`FULL_COLLISION`): every collision geom collides, self-collisions
+# included, as the paper trains with full collisions; the sole capsules get condim 3, priority 1
+# (their friction decides a foot-floor contact) and friction 0.6, every other geom condim 1.
+FOOT_GEOM_PATTERN = re.compile(r"^(left|right)_foot[1-7]_collision$")
+FOOT_FRICTION = 0.6
 
 
 @lru_cache(maxsize=1)
@@ -38,7 +45,8 @@ def g1_spec(
     ground_heights_m: np.ndarray | None = None,
     ground_cell_m: float = 0.05,
 ) -> mujoco.MjSpec:
-    """The G1 MjSpec with the paper's armature per joint, optionally a floor and actuators.
+    """The G1 MjSpec with the paper's armature per joint and mjlab's tracking-task collisions
+    (`FULL_COLLISION`, see `FOOT_GEOM_PATTERN`), optionally a floor and actuators.
 
     The floor is a plane, or with `ground_heights_m` ((rows, cols) metres >= 0, cells of
     `ground_cell_m`, centred on the origin) a height field whose zero level is z = 0.
@@ -49,6 +57,7 @@ def g1_spec(
     """
     spec = mujoco.MjSpec.from_file(str(g1_xml_path()))
     spec.option.timestep = SIM_DT_S
+    _full_collision(spec)
     for name, armature in zip(g1.JOINT_NAMES, g1.ARMATURE, strict=True):
         spec.joint(name).armature = float(armature)
     floor_contact = {"condim": 3, "friction": [1.0, 0.005, 0.0001]}
@@ -76,6 +85,23 @@ def g1_spec(
             act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
             act.forcerange = [-float(tau), float(tau)]
     return spec
+
+
+def _full_collision(spec: mujoco.MjSpec) -> None:
+    for geom in spec.geoms:
+        if not geom.name.endswith("_collision"):
+            continue
+        geom.contype, geom.conaffinity = 1, 1
+        if FOOT_GEOM_PATTERN.match(geom.name):
+            geom.condim, geom.priority = 3, 1
+            geom.friction = [FOOT_FRICTION, geom.friction[1], geom.friction[2]]
+        else:
+            geom.condim = 1
+
+
+def foot_geom_ids(model: mujoco.MjModel) -> list[int]:
+    """Ids of the sole capsules: the geoms whose friction decides the feet's contacts."""
+    return [i for i in range(model.ngeom) if FOOT_GEOM_PATTERN.match(model.geom(i).name)]
 
 
 def g1_model(

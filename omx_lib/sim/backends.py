@@ -39,6 +39,7 @@ TorqueModel = Callable[[torch.Tensor, torch.Tensor, torch.Tensor], torch.Tensor]
 
 
 class PhysicsBackend(Protocol):
+    model: mujoco.MjModel
     num_envs: int
     device: torch.device
 
@@ -55,8 +56,8 @@ class PhysicsBackend(Protocol):
         """Worlds where the (N,) mask is set take rows of the (N, nq) qpos and (N, nv) qvel; their
         kinematics and body velocities are recomputed (contact forces are left to the next step)."""
 
-    def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
-        """Sliding friction coefficient of every geom of the given worlds (one value per world)."""
+    def set_friction(self, env_ids: torch.Tensor, geom_ids: list[int], friction: torch.Tensor) -> None:
+        """Sliding friction coefficient of the given geoms in the given worlds (one value per world)."""
 
     def set_body_com(self, env_ids: torch.Tensor, body_id: int, com_local: torch.Tensor) -> None:
         """Local centre-of-mass position (m) of one body in the given worlds."""
@@ -153,9 +154,8 @@ class BatchBackend:
         self._qvel[ids] = qvel[ids].double().numpy()
         self.batch.forward(ids=ids, stage=mujoco.mjtStage.mjSTAGE_VEL)
 
-    def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
-        ids = env_ids.numpy()
-        self._friction[ids, :, 0] = friction.double().numpy()[:, None]
+    def set_friction(self, env_ids: torch.Tensor, geom_ids: list[int], friction: torch.Tensor) -> None:
+        self._friction[np.ix_(env_ids.numpy(), geom_ids, [0])] = friction.double().numpy()[:, None, None]
 
     def set_body_com(self, env_ids: torch.Tensor, body_id: int, com_local: torch.Tensor) -> None:
         self._ipos[env_ids.numpy(), body_id] = com_local.double().numpy()
@@ -284,8 +284,9 @@ class WarpBackend:
         self._qvel.copy_(torch.where(m, qvel.to(self.device, torch.float32), self._qvel))
         self._launch("kinematics", self._kinematics)
 
-    def set_friction(self, env_ids: torch.Tensor, friction: torch.Tensor) -> None:
-        self._friction[env_ids.to(self.device), :, 0] = friction.to(self.device, torch.float32)[:, None]
+    def set_friction(self, env_ids: torch.Tensor, geom_ids: list[int], friction: torch.Tensor) -> None:
+        rows, cols = env_ids.to(self.device)[:, None], torch.tensor(geom_ids, device=self.device)[None, :]
+        self._friction[rows, cols, 0] = friction.to(self.device, torch.float32)[:, None]
 
     def set_body_com(self, env_ids: torch.Tensor, body_id: int, com_local: torch.Tensor) -> None:
         self._ipos[env_ids.to(self.device), body_id] = com_local.to(self.device, torch.float32)

@@ -66,7 +66,8 @@ class RandomizationConfig:
     com_offset_x_m: float = 0.025
     com_offset_yz_m: float = 0.05
     # MuJoCo has one Coulomb coefficient per geom, not a static and a dynamic one: it is drawn from
-    # the paper's dynamic-friction range, the one that governs sliding.
+    # the paper's dynamic-friction range, the one that governs sliding, for the sole capsules (as
+    # mjlab's foot_friction event; their priority makes theirs the contact's friction).
     friction_range: tuple[float, float] = (0.3, 1.2)
     action_delay_ms: tuple[float, float] = (0.0, 15.0)
     default_calibration_rad: float = 0.01

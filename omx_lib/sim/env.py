@@ -34,7 +34,7 @@ import torch
 
 from omx_lib.motion.canonical import Motion
 from omx_lib.robot import g1
-from omx_lib.robot.model import g1_model
+from omx_lib.robot.model import foot_geom_ids, g1_model
 from omx_lib.sim import mdp
 from omx_lib.sim.actuator import ActuatorModel, ActuatorParams
 from omx_lib.sim.backends import BatchBackend, PhysicsBackend, WarpBackend
@@ -188,7 +188,8 @@ class TrackingEnv:
         r, dev, n = self.cfg.randomization, self.device, self.num_envs
         ids = torch.arange(n, device=dev)
         lo, hi = r.friction_range
-        self.backend.set_friction(ids, lo + (hi - lo) * torch.rand(n, generator=self.gen, device=dev))
+        feet = foot_geom_ids(self.backend.model)
+        self.backend.set_friction(ids, feet, lo + (hi - lo) * torch.rand(n, generator=self.gen, device=dev))
         half = torch.tensor([r.com_offset_x_m, r.com_offset_yz_m, r.com_offset_yz_m], device=dev)
         self.backend.set_body_com(ids, self.torso_body_id, self.torso_com_nominal + _uniform(self.gen, n, half, dev))
         lo, hi = r.restitution_range
