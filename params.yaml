@@ -47,6 +47,9 @@ expert_motions: [walk, squat]
 # PPO tracking experts (pipeline/train_expert.py ExpertStageConfig); the GPU profile (README)
 # raises num_envs and iterations and switches the backend to mujoco_warp.
 expert:
+  # shipped: use the committed GPU-trained expert of a motion (models/shipped_experts/<motion>/, its
+  # provenance.json says how it was made) when there is one, else train; train: always train here.
+  source: shipped
   num_envs: 64
   iterations: 200
   backend: batch

@@ -11,7 +11,6 @@ experts' own evaluation).
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import shutil
 import time
@@ -23,6 +22,7 @@ import torch
 from omx_lib.errors import InputError
 from omx_lib.eval.rollout import evaluate_motion, mean_over_motions
 from omx_lib.io import write_atomic, write_csv, write_json
+from omx_lib.layout import EXPERTS_DIR, STUDENT_DIRS
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.export import export_student_onnx
 from omx_lib.policy.flow import PAPER_FLOW, FlowPolicy, FlowPolicyConfig, FlowSampler, parameter_count
@@ -33,11 +33,10 @@ from omx_lib.sim.obs_layout import HISTORY_STEPS, student_inputs
 from omx_lib.train.dagger import DaggerConfig, ExpertPanel, collect_round, load_expert, round_summary, train_on_rounds
 from omx_lib.train.dagger_data import write_round
 from omx_lib.train.ppo import PpoConfig
+from omx_lib.train.resume import config_fingerprint
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
 
-STUDENTS = {"flow": Path("models/flow"), "mlp_unified": Path("models/mlp_unified")}
 DATA_DIR = Path("data/dagger")
-EXPERTS_DIR = Path("models/experts")
 FLOW_PRESETS = {"small": FlowPolicyConfig(), "paper": PAPER_FLOW}
 
 
@@ -87,16 +86,9 @@ def _expert_env(motions: list[str]) -> dict:
     return envs[motions[0]]
 
 
-def _fingerprint(keyed: dict, files: list[Path]) -> str:
-    h = hashlib.sha256(json.dumps(keyed, sort_keys=True, default=str).encode())
-    for f in files:
-        h.update(f.read_bytes())
-    return h.hexdigest()[:16]
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("student", choices=sorted(STUDENTS))
+    ap.add_argument("student", choices=sorted(STUDENT_DIRS))
     args = ap.parse_args()
     params = load_params()
     values = dict(section(params, "dagger"))
@@ -113,7 +105,7 @@ def main() -> None:
     torch.set_num_threads(cfg.torch_threads)
     torch.manual_seed(dagger.seed)
 
-    out, data_dir = STUDENTS[args.student], DATA_DIR / args.student
+    out, data_dir = STUDENT_DIRS[args.student], DATA_DIR / args.student
     expert_env = _expert_env(motions)
     motion_files = [Path("data/retargeted") / f"{m}.npz" for m in motions]
     library = [load_canonical(f) for f in motion_files]
@@ -135,7 +127,7 @@ def main() -> None:
     keyed = {"student": args.student, "student_cfg": student_cfg, "dagger": asdict(dagger), "env": asdict(env_cfg)}
     # What a checkpoint must match to be resumed: everything but the number of rounds.
     resumable = keyed | {"dagger": asdict(dagger) | {"rounds": None}}
-    fingerprint = _fingerprint(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
+    fingerprint = config_fingerprint(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
     checkpoint = out / "checkpoint.pt"
     curve: list[dict] = []
     start_round = 0

@@ -7,9 +7,9 @@ import json
 from pathlib import Path
 
 from omx_lib.io import write_text
+from omx_lib.layout import EXPERTS_DIR, STUDENT_DIRS
 from omx_lib.report.distill import distill_figure, distill_markdown
 from pipeline.common import experts_are_synthetic, load_params, main_guard
-from pipeline.distill import STUDENTS
 
 REPORT = Path("reports/distill.md")
 FIGURE = Path("reports/figures/distill_curves.png")
@@ -18,9 +18,9 @@ FIGURE = Path("reports/figures/distill_curves.png")
 def main() -> None:
     params = load_params()
     names = params.get("expert_motions") or []
-    experts = {n: json.loads((Path("models/experts") / n / "metrics.json").read_text()) for n in names}
+    experts = {n: json.loads((EXPERTS_DIR / n / "metrics.json").read_text()) for n in names}
     students, curves = {}, {}
-    for name, folder in STUDENTS.items():
+    for name, folder in STUDENT_DIRS.items():
         record = json.loads((folder / "metrics.json").read_text())
         record["parameters"] = json.loads((folder / "config.json").read_text())["parameters"]
         students[name] = record

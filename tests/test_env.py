@@ -227,7 +227,7 @@ def test_same_seed_same_trajectory_on_the_cpu_backend(walk):
 
 
 def test_termination_scale_relaxes_every_threshold(walk):
-    from pipeline.train_expert import ExpertStageConfig, termination_scale
+    from omx_lib.train.expert import ExpertStageConfig, termination_scale
 
     env = TrackingEnv(QUIET, [walk])
     env.reset()

@@ -1,0 +1,193 @@
+"""The expert runner: one PPO tracking expert per motion, trained here or taken from a shipped
+(GPU-trained, committed) checkpoint, then evaluated and exported.
+
+Training resumes from `checkpoint.pt` when the stage config (minus its budget) and the motion are
+unchanged. A shipped expert (`models/shipped_experts/<motion>/`: checkpoint and provenance) is
+used as it is when `source` is "shipped"; its recorded env fingerprint is compared with the
+current env's, and every difference is returned for the stage and the reports to state.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, fields, replace
+from pathlib import Path
+
+import torch
+
+from omx_lib.motion.canonical import Motion
+from omx_lib.sim.config import EnvConfig
+from omx_lib.sim.env import TrackingEnv
+from omx_lib.sim.fingerprint import env_fingerprint, fingerprint_changes
+from omx_lib.train.ppo import PpoConfig, load_checkpoint, make_runner, save_checkpoint
+from omx_lib.train.resume import config_fingerprint
+
+
+@dataclass(frozen=True)
+class ExpertStageConfig:
+    num_envs: int = 64
+    iterations: int = 300
+    backend: str = "batch"
+    device: str = "cpu"
+    action_prior: bool = False  # True: PD target q_ref + alpha a instead of the paper's q0 + alpha a
+    adaptive_sampling: bool = True
+    seed: int = 0
+    eval_rollouts: int = 10
+    log_every: int = 10
+    checkpoint_every: int = 25
+    torch_threads: int = 1
+    init_noise_std: float = 1.0  # BeyondMimic's; smaller starts with less action-rate penalty
+    max_train_minutes: float = 0.0  # stop training early after this wall time (0: run all iterations)
+    # Termination curriculum: thresholds start at this multiple of the paper's and reach them
+    # linearly after `termination_curriculum_iterations` (0: off). Evaluation always uses the paper's.
+    termination_curriculum_iterations: int = 0
+    termination_curriculum_start_scale: float = 1.5
+    # "shipped": use the committed GPU-trained expert of the motion when there is one; "train": train here.
+    source: str = "shipped"
+
+    def env_config(self) -> EnvConfig:
+        return EnvConfig(
+            num_envs=self.num_envs,
+            backend=self.backend,
+            device=self.device,
+            action_prior=self.action_prior,
+            adaptive_sampling=self.adaptive_sampling,
+            seed=self.seed,
+            action_check_every=PpoConfig.num_steps_per_env,
+        )
+
+    def ppo_config(self) -> PpoConfig:
+        return PpoConfig(init_noise_std=self.init_noise_std)
+
+
+# Budget and evaluation knobs do not change what a checkpoint holds, so they do not stop a resume.
+NOT_RESUME_KEYS = ("iterations", "eval_rollouts", "max_train_minutes", "source")
+
+
+def termination_scale(cfg: ExpertStageConfig, iteration: int) -> float:
+    if cfg.termination_curriculum_iterations <= 0:
+        return 1.0
+    progress = min(1.0, iteration / cfg.termination_curriculum_iterations)
+    return cfg.termination_curriculum_start_scale + (1.0 - cfg.termination_curriculum_start_scale) * progress
+
+
+@dataclass
+class TrainedExpert:
+    runner: object  # rsl_rl OnPolicyRunner
+    env_cfg: EnvConfig
+    curve: list[dict]
+    train_wall_s: float
+    source: str  # "trained" or "shipped"
+    provenance: dict | None = None  # of a shipped expert
+    env_changes: list[str] | None = None  # shipped: how the current env differs from its training env
+
+
+def train(cfg: ExpertStageConfig, name: str, motion: Motion, motion_file: Path, checkpoint: Path) -> TrainedExpert:
+    """Train (or resume) the expert of one motion; `checkpoint` is written every
+    `checkpoint_every` iterations and at the end."""
+    env_cfg, ppo = cfg.env_config(), cfg.ppo_config()
+    torch.manual_seed(cfg.seed)
+    runner, vec = make_runner(TrackingEnv(env_cfg, [motion]), ppo)
+    fingerprint = config_fingerprint({k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}, [motion_file])
+    curve: list[dict] = []
+    earlier_wall_s = 0.0  # training time of the runs this one resumes
+    if checkpoint.exists():
+        extra = load_checkpoint(runner, checkpoint)
+        if extra.get("fingerprint") == fingerprint:
+            curve = extra["curve"]
+            earlier_wall_s = extra.get("train_wall_s", 0.0)
+            print(f"{name}: resuming at iteration {runner.current_learning_iteration}")
+        else:
+            runner, vec = make_runner(TrackingEnv(env_cfg, [motion]), ppo)
+    start = time.time()
+    done_steps = runner.current_learning_iteration
+    env = vec.env
+
+    def save(wall_s: float) -> None:
+        save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve, "train_wall_s": wall_s})
+
+    for it in range(done_steps, cfg.iterations):
+        env.termination_scale = termination_scale(cfg, it)
+        runner.learn(1)
+        runner.current_learning_iteration = it + 1
+        if (it + 1) % cfg.log_every == 0 or it + 1 == cfg.iterations:
+            row = {"iteration": it + 1, "env_steps": (it + 1) * cfg.num_envs * ppo.num_steps_per_env} | vec.stats.summary()
+            row["nan_resets"] = int(env.nan_resets)
+            row["wall_s"] = round(earlier_wall_s + time.time() - start, 1)
+            curve.append(row)
+            vec.stats.clear()
+            print(
+                f"{name} it {row['iteration']:5d}  return {row['return']:8.3f}  "
+                f"episode {row['length_s']:5.2f} s  success {row['success']:.2f}  ({row['wall_s']:.0f} s)",
+                flush=True,
+            )
+        if (it + 1) % cfg.checkpoint_every == 0:
+            save(earlier_wall_s + time.time() - start)
+        if cfg.max_train_minutes and time.time() - start > 60.0 * cfg.max_train_minutes:
+            print(f"{name}: stopping at iteration {it + 1}, the {cfg.max_train_minutes} min budget is spent")
+            break
+    train_wall_s = earlier_wall_s + time.time() - start
+    # A finished expert resumed only for evaluation keeps its checkpoint byte for byte, so that
+    # the distillation stages downstream (which fingerprint it) stay cached.
+    if runner.current_learning_iteration > done_steps or not checkpoint.exists():
+        save(train_wall_s)
+    else:
+        train_wall_s = earlier_wall_s
+    return TrainedExpert(runner, env_cfg, curve, train_wall_s, "trained")
+
+
+def load_shipped(cfg: ExpertStageConfig, motion: Motion, shipped: Path, checkpoint: Path) -> TrainedExpert:
+    """The shipped expert in `shipped/` (checkpoint.pt, provenance.json), copied to `checkpoint`
+    byte for byte and loaded into a runner over this stage's env placement (CPU by default)."""
+    provenance = json.loads((shipped / "provenance.json").read_text())
+    trained_env = EnvConfig(**_env_fields(provenance["env"]))
+    env_cfg = replace(trained_env, num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, nthread=0)
+    changes = fingerprint_changes(provenance["env_fingerprint"], env_fingerprint(trained_env, motion))
+    if env_cfg.action_prior != cfg.action_prior:
+        changes.append(f"trained with action_prior={trained_env.action_prior}, the params say {cfg.action_prior}")
+    shutil.copyfile(shipped / "checkpoint.pt", checkpoint)
+    runner, _ = make_runner(TrackingEnv(env_cfg, [motion]), cfg.ppo_config())
+    extra = load_checkpoint(runner, checkpoint)
+    return TrainedExpert(runner, env_cfg, extra["curve"], extra.get("train_wall_s", 0.0), "shipped", provenance, changes)
+
+
+def _env_fields(recorded: dict) -> dict:
+    """EnvConfig keyword arguments from a recorded `asdict(EnvConfig)`: nested configs rebuilt,
+    unknown (newer or older) keys dropped."""
+    known = {f.name: f for f in fields(EnvConfig)}
+    out = {}
+    for key, value in recorded.items():
+        if key not in known:
+            continue
+        default = getattr(EnvConfig(), key)
+        out[key] = _rebuild(type(default), value) if hasattr(default, "__dataclass_fields__") else value
+    return out
+
+
+def _rebuild(cls: type, value: dict) -> object:
+    kwargs = {}
+    for f in fields(cls):
+        if f.name not in value:
+            continue
+        default = getattr(cls(), f.name)
+        v = value[f.name]
+        if hasattr(default, "__dataclass_fields__"):
+            v = _rebuild(type(default), v)
+        elif isinstance(default, tuple):
+            v = tuple(v)
+        kwargs[f.name] = v
+    return cls(**kwargs)
+
+
+def inference_policy(expert: TrainedExpert) -> Callable[[dict[str, torch.Tensor]], torch.Tensor]:
+    from tensordict import TensorDict
+
+    policy = expert.runner.get_inference_policy(device=str(expert.env_cfg.device))
+
+    def act(obs: dict[str, torch.Tensor]) -> torch.Tensor:
+        return policy(TensorDict(obs, batch_size=[next(iter(obs.values())).shape[0]]))
+
+    return act

@@ -1,0 +1,49 @@
+"""Each DVC stage depends on exactly the project files its script imports (tools/stage_deps.py)."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import yaml
+
+from tests.conftest import REPO
+
+sys.path.insert(0, str(REPO / "tools"))
+import stage_deps  # noqa: E402
+
+
+def test_every_stage_depends_on_exactly_its_import_closure():
+    dvc = yaml.safe_load((REPO / "dvc.yaml").read_text())
+    assert stage_deps.differences(dvc) == []
+
+
+def test_the_closure_follows_imports_inside_functions_and_package_inits(tmp_path: Path):
+    (tmp_path / "pipeline").mkdir()
+    (tmp_path / "omx_lib" / "sub").mkdir(parents=True)
+    for f in ("pipeline/__init__.py", "omx_lib/__init__.py", "omx_lib/sub/__init__.py", "omx_lib/unused.py"):
+        (tmp_path / f).write_text("")
+    (tmp_path / "pipeline" / "stage.py").write_text("import numpy\nfrom omx_lib.sub import leaf\n")
+    (tmp_path / "omx_lib" / "sub" / "leaf.py").write_text("def f():\n    from omx_lib import late\n    return late\n")
+    (tmp_path / "omx_lib" / "late.py").write_text("")
+    deps = stage_deps.code_deps("python -m pipeline.stage --x 1", tmp_path)
+    assert deps == [
+        "omx_lib/__init__.py", "omx_lib/late.py", "omx_lib/sub/__init__.py", "omx_lib/sub/leaf.py",
+        "pipeline/__init__.py", "pipeline/stage.py",
+    ]  # fmt: skip
+
+
+def test_a_missing_or_extra_code_dep_is_reported(tmp_path: Path):
+    (tmp_path / "pipeline").mkdir()
+    (tmp_path / "pipeline" / "__init__.py").write_text("")
+    (tmp_path / "pipeline" / "a.py").write_text("")
+    (tmp_path / "pipeline" / "b.py").write_text("")
+    dvc = {"stages": {"s": {"foreach": ["x"], "do": {"cmd": "python -m pipeline.a ${item}", "deps": ["data/in", "pipeline/b.py"]}}}}
+    assert stage_deps.differences(dvc, tmp_path) == [
+        "s: imports pipeline/__init__.py but does not depend on it",
+        "s: imports pipeline/a.py but does not depend on it",
+        "s: depends on pipeline/b.py but does not import it",
+    ]
+    fixed = stage_deps.rewrite(dvc, tmp_path)
+    assert fixed["stages"]["s"]["do"]["deps"] == ["data/in", "pipeline/__init__.py", "pipeline/a.py"]
+    assert stage_deps.differences(fixed, tmp_path) == []
