@@ -143,7 +143,7 @@ def load_shipped(cfg: ExpertStageConfig, motion: Motion, shipped: Path, checkpoi
     """The shipped expert in `shipped/` (checkpoint.pt, provenance.json), copied to `checkpoint`
     byte for byte and loaded into a runner over this stage's env placement (CPU by default)."""
     provenance = json.loads((shipped / "provenance.json").read_text())
-    trained_env = EnvConfig(**_env_fields(provenance["env"]))
+    trained_env = EnvConfig(**env_config_fields(provenance["env"]))
     env_cfg = replace(trained_env, num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, nthread=0)
     changes = fingerprint_changes(provenance["env_fingerprint"], env_fingerprint(trained_env, motion))
     if env_cfg.action_prior != cfg.action_prior:
@@ -154,7 +154,7 @@ def load_shipped(cfg: ExpertStageConfig, motion: Motion, shipped: Path, checkpoi
     return TrainedExpert(runner, env_cfg, extra["curve"], extra.get("train_wall_s", 0.0), "shipped", provenance, changes)
 
 
-def _env_fields(recorded: dict) -> dict:
+def env_config_fields(recorded: dict) -> dict:
     """EnvConfig keyword arguments from a recorded `asdict(EnvConfig)`: nested configs rebuilt,
     unknown (newer or older) keys dropped."""
     known = {f.name: f for f in fields(EnvConfig)}

@@ -1,0 +1,84 @@
+"""Commit a GPU-trained expert for the default run: a `tools/gpu_experts.py` run folder ->
+models/shipped_experts/<motion>/ (checkpoint.pt, curve.csv, provenance.json).
+
+    python tools/ship_expert.py .gpu_runs/walk --gpu "NVIDIA H100 80GB HBM3" --commit 1d993d7 --date 2026-12-15
+
+The provenance records the commit, date and GPU of the run, the stage, env and PPO config it was
+trained with (from its config.json), the GPU evaluation (its metrics.json), steps and minutes to
+50 % and 90 % training success, and the env fingerprint of its training env, computed here on
+the CPU with the current code (ship from the commit the run used).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import shutil
+from pathlib import Path
+
+from omx_lib.io import write_json
+from omx_lib.layout import SHIPPED_EXPERTS_DIR
+from omx_lib.motion.canonical import load_canonical
+from omx_lib.sim.config import EnvConfig
+from omx_lib.sim.fingerprint import env_fingerprint
+from omx_lib.train.expert import env_config_fields
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def steps_to(curve: list[dict], share: float, sustained: int = 3) -> dict | None:
+    """First logged iteration from which the training success stays at `share` or above for
+    `sustained` logged rows (one row alone can be a few episodes started near the clip's end)."""
+    success = [float(row["success"]) for row in curve]
+    for i, row in enumerate(curve[: len(curve) - sustained + 1]):
+        if all(s >= share for s in success[i : i + sustained]):
+            return {"iteration": int(row["iteration"]), "env_steps": int(row["env_steps"]), "wall_s": float(row["wall_s"])}
+    return None
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run", type=Path)
+    ap.add_argument("--gpu", required=True)
+    ap.add_argument("--commit", required=True)
+    ap.add_argument("--date", required=True)
+    args = ap.parse_args()
+    [expert_dir] = sorted((args.run / "models" / "experts").iterdir())
+    motion = expert_dir.name
+    config = json.loads((expert_dir / "config.json").read_text())
+    metrics = json.loads((expert_dir / "metrics.json").read_text())
+    with open(expert_dir / "curve.csv") as f:
+        curve = list(csv.DictReader(f))
+    env = EnvConfig(**env_config_fields(config["env"]))
+    reference = load_canonical(ROOT / "data" / "retargeted" / f"{motion}.npz")
+    minutes = metrics["train_wall_s"] / 60.0
+    summary = (
+        f"{args.gpu}, {args.date}, commit {args.commit}: {metrics['iterations']} iterations, "
+        f"{metrics['env_steps'] / 1e6:.1f} M env steps in {minutes:.1f} min; GPU evaluation "
+        f"{metrics['success_rate']:.0%} success over {metrics['episodes']} episodes, MPJPE {metrics['mpjpe_mm']:.1f} mm"
+    )
+    provenance = {
+        "summary": summary,
+        "motion": motion,
+        "commit": args.commit,
+        "date": args.date,
+        "gpu": args.gpu,
+        "stage": config["stage"],
+        "env": config["env"],
+        "ppo": config["ppo"],
+        "env_steps_per_iteration": config["stage"]["num_envs"] * config["ppo"]["num_steps_per_env"],
+        "gpu_metrics": metrics,
+        "steps_to_success": {"50%": steps_to(curve, 0.5), "90%": steps_to(curve, 0.9)},
+        "env_fingerprint": env_fingerprint(env, reference),
+    }
+    dest = ROOT / SHIPPED_EXPERTS_DIR / motion
+    dest.mkdir(parents=True, exist_ok=True)
+    shutil.copyfile(expert_dir / "checkpoint.pt", dest / "checkpoint.pt")
+    shutil.copyfile(expert_dir / "curve.csv", dest / "curve.csv")
+    write_json(dest / "provenance.json", provenance)
+    print(f"shipped {motion}: {summary}")
+
+
+if __name__ == "__main__":
+    main()
