@@ -141,6 +141,9 @@ stages:
           cache: false
       - models/experts/${item}/curve.csv:
           cache: false
+      - models/experts/${item}/timing.json:
+          cache: false
+          persist: true
       metrics:
       - models/experts/${item}/metrics.json:
           cache: false
@@ -184,6 +187,7 @@ stages:
       - omx_lib/policy/__init__.py
       - omx_lib/policy/export.py
       - omx_lib/policy/flow.py
+      - omx_lib/policy/loaders.py
       - omx_lib/policy/mlp.py
       - omx_lib/robot/__init__.py
       - omx_lib/robot/g1.py
@@ -219,6 +223,8 @@ stages:
       - models/${item}/config.json:
           cache: false
       - models/${item}/curve.csv:
+          cache: false
+      - models/${item}/timing.json:
           cache: false
       metrics:
       - models/${item}/metrics.json:
@@ -270,6 +276,8 @@ stages:
     - omx_lib/motion/quat.py
     - omx_lib/policy/__init__.py
     - omx_lib/policy/flow.py
+    - omx_lib/policy/loaders.py
+    - omx_lib/policy/mlp.py
     - omx_lib/robot/__init__.py
     - omx_lib/robot/g1.py
     - omx_lib/robot/model.py
@@ -296,6 +304,8 @@ stages:
     - models/residual/config.json:
         cache: false
     - models/residual/curve.csv:
+        cache: false
+    - models/residual/timing.json:
         cache: false
     metrics:
     - models/residual/metrics.json:
@@ -328,10 +338,14 @@ stages:
     - omx_lib/__init__.py
     - omx_lib/errors.py
     - omx_lib/io.py
+    - omx_lib/layout.py
     - omx_lib/motion/__init__.py
     - omx_lib/motion/canonical.py
-    - omx_lib/motion/clips.py
     - omx_lib/motion/quat.py
+    - omx_lib/policy/__init__.py
+    - omx_lib/policy/flow.py
+    - omx_lib/policy/loaders.py
+    - omx_lib/policy/mlp.py
     - omx_lib/robot/__init__.py
     - omx_lib/robot/g1.py
     - omx_lib/robot/model.py
@@ -348,8 +362,6 @@ stages:
     - omx_lib/sysid/benchlog.py
     - omx_lib/sysid/mcap_log.py
     - omx_lib/train/__init__.py
-    - omx_lib/train/dagger.py
-    - omx_lib/train/dagger_data.py
     - omx_lib/train/ppo.py
     - pipeline/__init__.py
     - pipeline/bench_log.py

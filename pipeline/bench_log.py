@@ -13,7 +13,9 @@ from dataclasses import fields
 from pathlib import Path
 
 from omx_lib.errors import InputError
+from omx_lib.layout import EXPERTS_DIR
 from omx_lib.motion.canonical import load_canonical
+from omx_lib.policy.loaders import load_expert
 from omx_lib.robot import g1
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sysid.benchlog import (
@@ -25,12 +27,9 @@ from omx_lib.sysid.benchlog import (
     generate_tracking_log,
 )
 from omx_lib.sysid.mcap_log import write_log
-from omx_lib.train.dagger import load_expert
-from omx_lib.train.ppo import PpoConfig
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
 
 OUT_DIR = Path("data/measured")
-EXPERTS_DIR = Path("models/experts")
 
 
 def effects_from_params(values: dict) -> Effects:
@@ -70,8 +69,7 @@ def write_tracking_log(cfg: TrackingLogConfig, effects: Effects) -> None:
     if not (folder / "checkpoint.pt").exists():
         print(f"no expert for '{cfg.motion}' in {folder}: no on-ground log")
         return
-    ppo = PpoConfig()
-    expert = load_expert(folder / "checkpoint.pt", list(ppo.hidden_dims), ppo.activation, 160)
+    expert = load_expert(folder)
     env = json.loads((folder / "config.json").read_text())["env"]
     motion = load_canonical(Path("data/retargeted") / f"{cfg.motion}.npz")
     env_cfg = EnvConfig(action_prior=env["action_prior"])

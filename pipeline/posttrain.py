@@ -16,7 +16,6 @@ residual, on every clip of every expert motion with the same seeds -> metrics.js
 from __future__ import annotations
 
 import json
-import time
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
@@ -27,12 +26,11 @@ from omx_lib.errors import InputError
 from omx_lib.eval.rollout import evaluate_motion, mean_over_motions
 from omx_lib.io import write_csv, write_json
 from omx_lib.motion.canonical import load_canonical
-from omx_lib.policy.flow import FlowPolicy, FlowPolicyConfig
+from omx_lib.policy.loaders import load_flow
 from omx_lib.sim.actuator import ActuatorParams, identified_params
-from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, RELAXED_TERMINATIONS, EnvConfig, RewardConfig, TerminationConfig
+from omx_lib.sim.config import EnvConfig, TerminationConfig, post_training
 from omx_lib.sim.env import TrackingEnv
-from omx_lib.sim.obs_layout import HISTORY_STEPS
-from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_runner
+from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_runner, train_residual
 from omx_lib.train.ppo import save_checkpoint
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
 
@@ -61,14 +59,6 @@ class PosttrainStageConfig:
     torch_threads: int = 1
 
 
-def load_flow(folder: Path, device: str) -> FlowPolicy:
-    config = json.loads((folder / "config.json").read_text())["student_cfg"]
-    cfg = FlowPolicyConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in config.items()})
-    policy = FlowPolicy(cfg)
-    policy.load_state_dict(torch.load(folder / "checkpoint.pt", map_location=device, weights_only=False)["student"])
-    return policy.to(device)
-
-
 def actuator(cfg: PosttrainStageConfig) -> tuple[ActuatorParams | None, float]:
     """The actuator parameters (None: nominal) and the identified command delay (ms) to add."""
     if cfg.actuator == "nominal":
@@ -76,28 +66,6 @@ def actuator(cfg: PosttrainStageConfig) -> tuple[ActuatorParams | None, float]:
     if not IDENTIFIED.exists():
         raise InputError(IDENTIFIED, "posttrain.actuator is 'identified' but there is no identified model (run the sysid stage)")
     return identified_params(yaml.safe_load(IDENTIFIED.read_text())["logs"], cfg.device)
-
-
-def env_config(
-    cfg: PosttrainStageConfig, action_prior: bool, mc: bool, adr: bool, ps: bool, extra_delay_ms: float = 0.0
-) -> EnvConfig:
-    base = EnvConfig(
-        num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, action_prior=action_prior, history_steps=HISTORY_STEPS,
-        seed=cfg.seed, actuator_model=mc, action_check_every=RESIDUAL_PPO.num_steps_per_env,
-    )  # fmt: skip
-    if adr:
-        base = replace(base, randomization=AGGRESSIVE_RANDOMIZATION, terminations=RELAXED_TERMINATIONS)
-    lo, hi = base.randomization.action_delay_ms
-    base = replace(base, randomization=replace(base.randomization, action_delay_ms=(lo + extra_delay_ms, hi + extra_delay_ms)))
-    return replace(base, rewards=RewardConfig(knee_power_weight=cfg.knee_power_weight if ps else 0.0))
-
-
-def _curve_row(iteration: int, steps_per_iteration: int, vec, start_s: float) -> dict:
-    """The training-curve row after `iteration` iterations; restarts the episode statistics."""
-    row = {"iteration": iteration, "env_steps": iteration * steps_per_iteration} | vec.stats.summary()
-    row["wall_s"] = round(time.time() - start_s, 1)
-    vec.stats.clear()
-    return row
 
 
 def main() -> None:
@@ -114,24 +82,16 @@ def main() -> None:
     flow_env = json.loads((FLOW_DIR / "config.json").read_text())["env"]
     base = load_flow(FLOW_DIR, cfg.device)
     params, extra_delay_ms = actuator(cfg)
-    train_cfg = env_config(cfg, flow_env["action_prior"], cfg.mc, cfg.adr, cfg.ps, extra_delay_ms)
+    placement = {"num_envs": cfg.num_envs, "backend": cfg.backend, "device": cfg.device, "seed": cfg.seed}
+    placement["action_check_every"] = RESIDUAL_PPO.num_steps_per_env
+    prior, knee_w = flow_env["action_prior"], cfg.knee_power_weight
+    train_cfg = post_training(prior, cfg.mc, cfg.adr, cfg.ps, knee_w, extra_delay_ms, **placement)
     env = ResidualEnv(TrackingEnv(train_cfg, library, actuator_params=params), base)
     ppo = replace(RESIDUAL_PPO, init_noise_std=cfg.init_noise_std)
     runner, vec = make_residual_runner(env, ppo)
-    curve: list[dict] = []
-    start = time.time()
-    for it in range(cfg.iterations):
-        runner.learn(1)
-        if cfg.max_train_minutes and time.time() - start > 60.0 * cfg.max_train_minutes:
-            print(f"residual: stopping at iteration {it + 1}, the {cfg.max_train_minutes} min budget is spent")
-            curve.append(_curve_row(it + 1, cfg.num_envs * ppo.num_steps_per_env, vec, start))
-            break
-        if (it + 1) % 10 == 0 or it + 1 == cfg.iterations:
-            row = _curve_row(it + 1, cfg.num_envs * ppo.num_steps_per_env, vec, start)
-            curve.append(row)
-            ret, length_s, wall_s = row["return"], row["length_s"], row["wall_s"]
-            print(f"residual it {it + 1:4d}  return {ret:7.3f}  episode {length_s:5.2f} s  ({wall_s:.0f} s)", flush=True)
+    curve, timing = train_residual(runner, vec, cfg.iterations, cfg.max_train_minutes, cfg.num_envs * ppo.num_steps_per_env)
     OUT_DIR.mkdir(parents=True, exist_ok=True)
+    write_json(OUT_DIR / "timing.json", timing)
     save_checkpoint(runner, OUT_DIR / "checkpoint.pt", {"config": asdict(cfg)})
 
     residual = runner.get_inference_policy(device=cfg.device)
@@ -149,7 +109,7 @@ def main() -> None:
 
     eval_cfgs, results = {}, {}
     for condition, aggressive in EVAL_CONDITIONS.items():
-        eval_cfg = env_config(cfg, flow_env["action_prior"], mc=True, adr=aggressive, ps=True, extra_delay_ms=extra_delay_ms)
+        eval_cfg = post_training(prior, True, aggressive, True, knee_w, extra_delay_ms, **placement)
         eval_cfgs[condition] = eval_cfg = replace(eval_cfg, terminations=TerminationConfig())
         results[condition] = {"base": {}, "posttrained": {}}
         for m, motion in zip(motions, library, strict=True):

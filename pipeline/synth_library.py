@@ -6,9 +6,8 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from omx_lib.motion.synthetic import generate, library
-
 from omx_lib.motion.bvh import write_bvh
+from omx_lib.motion.synthetic import generate, library
 from pipeline.common import load_params, main_guard, section
 
 OUT_DIR = Path("data/raw/synthetic")

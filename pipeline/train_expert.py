@@ -2,9 +2,10 @@
 
 With `expert.source: shipped` and a committed GPU-trained expert in models/shipped_experts/<motion>/,
 that expert is used (and said so, with any difference between its training env and today's);
-otherwise the expert is trained here. Writes checkpoint.pt (kept between runs, so an interrupted
-stage resumes where it stopped), policy.onnx, config.json, curve.csv (one row per logged
-iteration) and metrics.json (success, MPJPE, dvel, dacc over the motion's 10 s clips).
+otherwise the expert is trained here. Writes checkpoint.pt and timing.json (kept between runs, so
+an interrupted stage resumes where it stopped), policy.onnx, config.json, curve.csv (one row per
+logged iteration) and metrics.json (success, MPJPE, dvel, dacc over the motion's 10 s clips). Only
+timing.json holds wall-clock times: every other output is the same bytes on every run.
 """
 
 from __future__ import annotations
@@ -39,12 +40,12 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     shipped = SHIPPED_EXPERTS_DIR / args.name
     if cfg.source == "shipped" and (shipped / "checkpoint.pt").exists():
-        expert = load_shipped(cfg, motion, shipped, out / "checkpoint.pt")
+        expert = load_shipped(cfg, motion, shipped, out)
         print(f"{args.name}: using the shipped expert ({expert.provenance['summary']})")
         for change in expert.env_changes:
             print(f"{args.name}: WARNING: {change}; retrain with expert.source: train")
     else:
-        expert = train(cfg, args.name, motion, motion_file, out / "checkpoint.pt")
+        expert = train(cfg, args.name, motion, motion_file, out)
     metrics = evaluate_motion(motion, inference_policy(expert), expert.env_cfg, rollouts=cfg.eval_rollouts, seed=cfg.seed + 1)
     export_onnx(expert.runner, out / "policy.onnx")
     write_csv(out / "curve.csv", expert.curve)
@@ -54,10 +55,12 @@ def main() -> None:
     iterations = expert.runner.current_learning_iteration
     steps_per_iteration = (expert.provenance or {}).get("env_steps_per_iteration", cfg.num_envs * ppo.num_steps_per_env)
     record = {"motion": args.name, "iterations": iterations, "env_steps": iterations * steps_per_iteration}
-    record |= {"source": expert.source, "train_wall_s": round(expert.train_wall_s, 1)}
+    record["source"] = expert.source
     if expert.provenance is not None:
         record |= {"shipped": expert.provenance["summary"], "env_changes": expert.env_changes}
     write_json(out / "metrics.json", record | metrics.as_dict())
+    if expert.source == "shipped":
+        write_json(out / "timing.json", expert.timing)
     print(f"{args.name}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm over {metrics.episodes} episodes")
 
 

@@ -5,7 +5,7 @@ overrides:
   expert.device: cuda:0
   expert.num_envs: 4096
   expert.iterations: 100000  # the time budget (max_train_minutes) stops training
-  expert.init_noise_std: 1.0  # BeyondMimic's
+  expert.init_noise_std: 0.5  # BeyondMimic: 1.0; at 1.0 the action-rate penalty of the noise (-5.8/s) outweighs the tracking reward (<= 5/s) and PPO first learns to end episodes (benchmarks/RESULTS.md)
   expert.log_every: 5
   expert.checkpoint_every: 25
   expert.torch_threads: 2

@@ -10,11 +10,12 @@ import torch
 from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
+from omx_lib.policy.loaders import load_expert
 from omx_lib.policy.mlp import MlpPolicy, MlpPolicyConfig
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import HISTORY_STEPS, PROPRIO_COLUMNS, proprio
-from omx_lib.train.dagger import DaggerConfig, ExpertPanel, collect_round, load_expert
+from omx_lib.train.dagger import DaggerConfig, ExpertPanel, collect_round
 from omx_lib.train.dagger_data import (
     SCHEMA_VERSION,
     Rows,
@@ -121,10 +122,9 @@ def test_collected_round_stores_expert_labels_and_the_env_history(squat, tmp_pat
     expert_env = TrackingEnv(EnvConfig(num_envs=8, action_prior=True), [squat])
     runner, _ = make_runner(expert_env, PpoConfig(num_steps_per_env=8))
     runner.learn(1)
-    save_checkpoint(runner, tmp_path / "expert.pt", {})
+    save_checkpoint(runner, tmp_path / "checkpoint.pt", {})
     export_onnx(runner, tmp_path / "expert.onnx")
-    ppo = PpoConfig()
-    expert = load_expert(tmp_path / "expert.pt", list(ppo.hidden_dims), ppo.activation, 160)
+    expert = load_expert(tmp_path)
 
     torch.manual_seed(0)
     student = _RecordingStudent()

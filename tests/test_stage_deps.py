@@ -10,7 +10,7 @@ import yaml
 from tests.conftest import REPO
 
 sys.path.insert(0, str(REPO / "tools"))
-import stage_deps  # noqa: E402
+import stage_deps
 
 
 def test_every_stage_depends_on_exactly_its_import_closure():
@@ -38,7 +38,8 @@ def test_a_missing_or_extra_code_dep_is_reported(tmp_path: Path):
     (tmp_path / "pipeline" / "__init__.py").write_text("")
     (tmp_path / "pipeline" / "a.py").write_text("")
     (tmp_path / "pipeline" / "b.py").write_text("")
-    dvc = {"stages": {"s": {"foreach": ["x"], "do": {"cmd": "python -m pipeline.a ${item}", "deps": ["data/in", "pipeline/b.py"]}}}}
+    body = {"cmd": "python -m pipeline.a ${item}", "deps": ["data/in", "pipeline/b.py"]}
+    dvc = {"stages": {"s": {"foreach": ["x"], "do": body}}}
     assert stage_deps.differences(dvc, tmp_path) == [
         "s: imports pipeline/__init__.py but does not depend on it",
         "s: imports pipeline/a.py but does not depend on it",

@@ -27,13 +27,13 @@ from omx_lib.train.expert import env_config_fields
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def steps_to(curve: list[dict], share: float, sustained: int = 3) -> dict | None:
+def steps_to(curve: list[dict], row_wall_s: list[float], share: float, sustained: int = 3) -> dict | None:
     """First logged iteration from which the training success stays at `share` or above for
     `sustained` logged rows (one row alone can be a few episodes started near the clip's end)."""
     success = [float(row["success"]) for row in curve]
     for i, row in enumerate(curve[: len(curve) - sustained + 1]):
         if all(s >= share for s in success[i : i + sustained]):
-            return {"iteration": int(row["iteration"]), "env_steps": int(row["env_steps"]), "wall_s": float(row["wall_s"])}
+            return {"iteration": int(row["iteration"]), "env_steps": int(row["env_steps"]), "wall_s": row_wall_s[i]}
     return None
 
 
@@ -48,11 +48,12 @@ def main() -> None:
     motion = expert_dir.name
     config = json.loads((expert_dir / "config.json").read_text())
     metrics = json.loads((expert_dir / "metrics.json").read_text())
+    timing = json.loads((expert_dir / "timing.json").read_text())
     with open(expert_dir / "curve.csv") as f:
         curve = list(csv.DictReader(f))
     env = EnvConfig(**env_config_fields(config["env"]))
     reference = load_canonical(ROOT / "data" / "retargeted" / f"{motion}.npz")
-    minutes = metrics["train_wall_s"] / 60.0
+    minutes = timing["train_wall_s"] / 60.0
     summary = (
         f"{args.gpu}, {args.date}, commit {args.commit}: {metrics['iterations']} iterations, "
         f"{metrics['env_steps'] / 1e6:.1f} M env steps in {minutes:.1f} min; GPU evaluation "
@@ -69,7 +70,8 @@ def main() -> None:
         "ppo": config["ppo"],
         "env_steps_per_iteration": config["stage"]["num_envs"] * config["ppo"]["num_steps_per_env"],
         "gpu_metrics": metrics,
-        "steps_to_success": {"50%": steps_to(curve, 0.5), "90%": steps_to(curve, 0.9)},
+        "timing": timing,
+        "steps_to_success": {f"{s:.0%}": steps_to(curve, timing["row_wall_s"], s) for s in (0.5, 0.9)},
         "env_fingerprint": env_fingerprint(env, reference),
     }
     dest = ROOT / SHIPPED_EXPERTS_DIR / motion

@@ -14,13 +14,12 @@ def experts_markdown(records: list[dict], synthetic: bool) -> str:
         "its motion with 10 rollouts under the training noise and base randomization; success = the episode",
         "ran to its time-out under the training terminations. MPJPE is root-relative after torso alignment.",
         "",
-        "| motion | iterations | env steps | train wall (s) | success | MPJPE (mm) | Δvel (mm/frame) "
-        "| Δacc (mm/frame²) | episodes |",
+        "| motion | source | iterations | env steps | success | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | episodes |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in records:
         lines.append(
-            f"| {r['motion']} | {r['iterations']} | {r['env_steps']:,} | {r['train_wall_s']:.0f} | {r['success_rate']:.2f} "
+            f"| {r['motion']} | {r.get('source', 'trained')} | {r['iterations']} | {r['env_steps']:,} | {r['success_rate']:.2f} "
             f"| {r['mpjpe_mm']:.1f} | {r['dvel_mm_per_frame']:.2f} | {r['dacc_mm_per_frame2']:.2f} | {r['episodes']} |"
         )
     return "\n".join(lines) + "\n"

@@ -45,7 +45,7 @@ def posttrain_markdown(metrics: dict, curve: list[dict], synthetic: bool) -> str
         first, last = curve[0], curve[-1]
         lines += [
             "",
-            f"Training: {last['iteration']:.0f} iterations, {last['env_steps']:.0f} env steps, {last['wall_s']:.0f} s; "
+            f"Training: {last['iteration']:.0f} iterations, {last['env_steps']:.0f} env steps; "
             f"mean return {first['return']:.3f} (first {first['iteration']:.0f} iterations) → {last['return']:.3f} "
             f"(last), episode {first['length_s']:.2f} → {last['length_s']:.2f} s.",
         ]

@@ -8,7 +8,7 @@ BeyondMimic's and the field's comment says so.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from omx_lib.robot import g1
 from omx_lib.sim.terrain import TerrainConfig
@@ -146,3 +146,36 @@ class EnvConfig:
     @property
     def max_episode_steps(self) -> int:
         return round(self.episode_length_s / self.control_dt_s)
+
+
+# ---- named variants: the env each stage runs (mjlab's G1FlatEnvCfg / _PLAY style) ------------
+# `placement` is where and how the env runs: num_envs, backend, device, nthread, action_check_every.
+
+
+def expert_training(action_prior: bool, adaptive_sampling: bool = True, seed: int = 0, **placement) -> EnvConfig:
+    """Teacher training: moderate randomization and noise, the paper's terminations."""
+    return EnvConfig(action_prior=action_prior, adaptive_sampling=adaptive_sampling, seed=seed, **placement)
+
+
+def distillation(action_prior: bool, seed: int = 0, **placement) -> EnvConfig:
+    """DAgger rollouts: the teachers' env with the student's history group, every phase alike."""
+    from omx_lib.sim.obs_layout import HISTORY_STEPS
+
+    return EnvConfig(action_prior=action_prior, adaptive_sampling=False, history_steps=HISTORY_STEPS, seed=seed, **placement)
+
+
+def post_training(
+    action_prior: bool, mc: bool, adr: bool, ps: bool, knee_power_weight: float = -10.0, extra_delay_ms: float = 0.0,
+    seed: int = 0, **placement,
+) -> EnvConfig:  # fmt: skip
+    """Residual post-training (paper Table 4's switches): `mc` the actuator model, `adr` the
+    aggressive column with the relaxed terminations, `ps` the knee power penalty; `extra_delay_ms`
+    (an identified command delay) shifts the delay range."""
+    from omx_lib.sim.obs_layout import HISTORY_STEPS
+
+    base = EnvConfig(action_prior=action_prior, history_steps=HISTORY_STEPS, seed=seed, actuator_model=mc, **placement)
+    if adr:
+        base = replace(base, randomization=AGGRESSIVE_RANDOMIZATION, terminations=RELAXED_TERMINATIONS)
+    lo, hi = base.randomization.action_delay_ms
+    base = replace(base, randomization=replace(base.randomization, action_delay_ms=(lo + extra_delay_ms, hi + extra_delay_ms)))
+    return replace(base, rewards=RewardConfig(knee_power_weight=knee_power_weight if ps else 0.0))

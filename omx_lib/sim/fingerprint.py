@@ -73,7 +73,10 @@ def fingerprint_changes(recorded: dict, current: dict) -> list[str]:
     if recorded.get("config") != current["config"]:
         changes.append("env config differs")
     old, new = recorded.get("probe") or [], current["probe"]
-    if len(old) != len(new) or not all(math.isclose(a, b, rel_tol=PROBE_RTOL, abs_tol=PROBE_RTOL) for a, b in zip(old, new)):
+    same = len(old) == len(new) and all(
+        math.isclose(a, b, rel_tol=PROBE_RTOL, abs_tol=PROBE_RTOL) for a, b in zip(old, new, strict=True)
+    )
+    if not same:
         where = "code" if recorded.get("code") != current["code"] else "machine"
         changes.append(f"env behaviour differs (probe rollout moved; {where} changed)")
     return changes

@@ -23,6 +23,7 @@ ACTOR_TERMS: tuple[tuple[str, int], ...] = (
     ("joint_vel", 29),
     ("last_action", 29),
 )
+ACTOR_DIM = sum(size for _, size in ACTOR_TERMS)
 PROPRIO_TERMS = ("joint_pos_rel", "joint_vel", "base_ang_vel_b", "last_action")
 COMMAND_TERMS = ("anchor_ori_b", "ref_joint_pos", "ref_joint_vel")
 HISTORY_STEPS = 15

@@ -8,13 +8,14 @@ rounds the expert may act instead of the student with probability beta (a beta m
 
 from __future__ import annotations
 
+import shutil
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
 import numpy as np
 import torch
-from tensordict import TensorDict
 from torch import nn
 
 from omx_lib.motion.clips import CLIP_LENGTH_S
@@ -45,20 +46,6 @@ class Student(Protocol):
     def loss(
         self, proprio: torch.Tensor, command: torch.Tensor, history: torch.Tensor, expert_action: torch.Tensor
     ) -> torch.Tensor: ...
-
-
-def load_expert(checkpoint: Path, hidden_dims: list[int], activation: str, obs_dim: int) -> nn.Module:
-    """The deterministic actor of an rsl-rl expert checkpoint (normalizer + MLP), as rsl-rl builds it."""
-    from rsl_rl.models import MLPModel
-
-    obs = TensorDict({"actor": torch.zeros(1, obs_dim)}, batch_size=[1])
-    model = MLPModel(
-        obs, {"actor": ["actor"]}, "actor", 29, hidden_dims, activation, obs_normalization=True,
-        distribution_cfg={"class_name": "GaussianDistribution", "init_std": 1.0},
-    )  # fmt: skip
-    state = torch.load(checkpoint, map_location="cpu", weights_only=False)
-    model.load_state_dict(state["actor_state_dict"])
-    return model.as_jit().eval()
 
 
 class ExpertPanel:
@@ -176,3 +163,67 @@ def round_summary(rows: Rows) -> dict[str, float]:
         "mean_episode_steps": float(rows.step[ended].mean() + 1) if ended.any() else float("nan"),
         "student_expert_rmse": float(gap),
     }
+
+
+@dataclass
+class DistillResult:
+    curve: list[dict]  # one row per round, no wall-clock fields
+    timing: dict  # collect_s and train_s per round (machine-dependent, kept apart)
+
+
+def distill(
+    env: TrackingEnv,
+    student: nn.Module,
+    experts: ExpertPanel,
+    motions: list[str],
+    cfg: DaggerConfig,
+    data_dir: Path,
+    checkpoint: Path,
+    fingerprint: str,
+    log_name: str,
+) -> DistillResult:
+    """Alg. 1 for `cfg.rounds` rounds: collect a round with the student acting (the expert with
+    probability beta), write it to `data_dir` as Parquet, train on the last `keep_rounds` rounds,
+    checkpoint. A checkpoint whose `fingerprint` matches resumes after its last round; rounds of
+    another configuration, or one interrupted before its checkpoint, are deleted first."""
+    from omx_lib.io import write_atomic
+    from omx_lib.train.dagger_data import write_round
+
+    optimizer = torch.optim.Adam(student.parameters(), lr=cfg.learning_rate)
+    curve: list[dict] = []
+    timing: dict = {"round": [], "collect_s": [], "train_s": []}  # the rounds this call ran
+    start_round = 0
+    if checkpoint.exists():
+        state = torch.load(checkpoint, weights_only=False)
+        if state["fingerprint"] == fingerprint:
+            student.load_state_dict(state["student"])
+            optimizer.load_state_dict(state["optimizer"])
+            start_round, curve = state["rounds_done"], state["curve"]
+            print(f"{log_name}: resuming after round {start_round}")
+    if start_round == 0 and data_dir.exists():
+        shutil.rmtree(data_dir)
+    for stale in data_dir.glob("round=*") if data_dir.exists() else []:
+        if int(stale.name.split("=")[1]) >= start_round:
+            shutil.rmtree(stale)
+    student.eval()
+    for r in range(start_round, cfg.rounds):
+        t0 = time.time()
+        rows, motion_of_row = collect_round(env, student, experts, cfg.steps_per_round, cfg.beta(r), cfg.seed * 10_000 + r)
+        write_round(data_dir, r, motions, motion_of_row, rows)
+        t_collect = time.time() - t0
+        kept = list(range(max(0, r + 1 - cfg.keep_rounds), r + 1))
+        loss = train_on_rounds(student, optimizer, data_dir, kept, cfg, seed=r)
+        row = {"round": r + 1, "beta": cfg.beta(r), **round_summary(rows), "loss": loss}
+        curve.append(row)
+        timing["round"].append(r + 1)
+        timing["collect_s"].append(round(t_collect, 1))
+        timing["train_s"].append(round(time.time() - t0 - t_collect, 1))
+        print(
+            f"{log_name} round {r + 1:3d}  loss {loss:.4f}  student-expert rmse {row['student_expert_rmse']:.3f}  "
+            f"episode {row['mean_episode_steps']:.0f} steps  ({t_collect:.0f} s + {timing['train_s'][-1]:.0f} s)",
+            flush=True,
+        )
+        state = {"fingerprint": fingerprint, "rounds_done": r + 1, "curve": curve}
+        state |= {"student": student.state_dict(), "optimizer": optimizer.state_dict()}
+        write_atomic(checkpoint, lambda p, s=state: torch.save(s, p))
+    return DistillResult(curve, timing)

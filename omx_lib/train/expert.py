@@ -18,8 +18,9 @@ from pathlib import Path
 
 import torch
 
+from omx_lib.io import write_json
 from omx_lib.motion.canonical import Motion
-from omx_lib.sim.config import EnvConfig
+from omx_lib.sim.config import EnvConfig, expert_training
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.fingerprint import env_fingerprint, fingerprint_changes
 from omx_lib.train.ppo import PpoConfig, load_checkpoint, make_runner, save_checkpoint
@@ -39,6 +40,7 @@ class ExpertStageConfig:
     log_every: int = 10
     checkpoint_every: int = 25
     torch_threads: int = 1
+    nthread: int = 0  # physics threads of the CPU backend (0: all cores)
     init_noise_std: float = 1.0  # BeyondMimic's; smaller starts with less action-rate penalty
     max_train_minutes: float = 0.0  # stop training early after this wall time (0: run all iterations)
     # Termination curriculum: thresholds start at this multiple of the paper's and reach them
@@ -49,22 +51,18 @@ class ExpertStageConfig:
     source: str = "shipped"
 
     def env_config(self) -> EnvConfig:
-        return EnvConfig(
-            num_envs=self.num_envs,
-            backend=self.backend,
-            device=self.device,
-            action_prior=self.action_prior,
-            adaptive_sampling=self.adaptive_sampling,
-            seed=self.seed,
+        return expert_training(
+            self.action_prior, self.adaptive_sampling, self.seed,
+            num_envs=self.num_envs, backend=self.backend, device=self.device, nthread=self.nthread,
             action_check_every=PpoConfig.num_steps_per_env,
-        )
+        )  # fmt: skip
 
     def ppo_config(self) -> PpoConfig:
         return PpoConfig(init_noise_std=self.init_noise_std)
 
 
-# Budget and evaluation knobs do not change what a checkpoint holds, so they do not stop a resume.
-NOT_RESUME_KEYS = ("iterations", "eval_rollouts", "max_train_minutes", "source")
+# Budget, evaluation and thread knobs do not change what a checkpoint holds, so they do not stop a resume.
+NOT_RESUME_KEYS = ("iterations", "eval_rollouts", "max_train_minutes", "source", "nthread", "torch_threads")
 
 
 def termination_scale(cfg: ExpertStageConfig, iteration: int) -> float:
@@ -78,80 +76,83 @@ def termination_scale(cfg: ExpertStageConfig, iteration: int) -> float:
 class TrainedExpert:
     runner: object  # rsl_rl OnPolicyRunner
     env_cfg: EnvConfig
-    curve: list[dict]
-    train_wall_s: float
+    curve: list[dict]  # one row per logged iteration; no wall-clock fields, so reruns are byte-identical
+    timing: dict  # train_wall_s and the wall time at each logged row (machine-dependent, kept apart)
     source: str  # "trained" or "shipped"
     provenance: dict | None = None  # of a shipped expert
     env_changes: list[str] | None = None  # shipped: how the current env differs from its training env
 
 
-def train(cfg: ExpertStageConfig, name: str, motion: Motion, motion_file: Path, checkpoint: Path) -> TrainedExpert:
-    """Train (or resume) the expert of one motion; `checkpoint` is written every
-    `checkpoint_every` iterations and at the end."""
+def train(cfg: ExpertStageConfig, name: str, motion: Motion, motion_file: Path, out: Path) -> TrainedExpert:
+    """Train (or resume) the expert of one motion in `out`: checkpoint.pt and timing.json are
+    written every `checkpoint_every` iterations and at the end."""
     env_cfg, ppo = cfg.env_config(), cfg.ppo_config()
+    checkpoint, timing_file = out / "checkpoint.pt", out / "timing.json"
     torch.manual_seed(cfg.seed)
     runner, vec = make_runner(TrackingEnv(env_cfg, [motion]), ppo)
     fingerprint = config_fingerprint({k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}, [motion_file])
     curve: list[dict] = []
-    earlier_wall_s = 0.0  # training time of the runs this one resumes
+    timing: dict = {"train_wall_s": 0.0, "row_wall_s": []}
     if checkpoint.exists():
         extra = load_checkpoint(runner, checkpoint)
         if extra.get("fingerprint") == fingerprint:
             curve = extra["curve"]
-            earlier_wall_s = extra.get("train_wall_s", 0.0)
+            if timing_file.exists():
+                timing = json.loads(timing_file.read_text())
             print(f"{name}: resuming at iteration {runner.current_learning_iteration}")
         else:
             runner, vec = make_runner(TrackingEnv(env_cfg, [motion]), ppo)
+    earlier_wall_s = timing["train_wall_s"]  # training time of the runs this one resumes
     start = time.time()
     done_steps = runner.current_learning_iteration
     env = vec.env
 
-    def save(wall_s: float) -> None:
-        save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve, "train_wall_s": wall_s})
+    def save() -> None:
+        save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve})
+        write_json(timing_file, timing)
 
     for it in range(done_steps, cfg.iterations):
         env.termination_scale = termination_scale(cfg, it)
         runner.learn(1)
         runner.current_learning_iteration = it + 1
+        timing["train_wall_s"] = round(earlier_wall_s + time.time() - start, 1)
         if (it + 1) % cfg.log_every == 0 or it + 1 == cfg.iterations:
             row = {"iteration": it + 1, "env_steps": (it + 1) * cfg.num_envs * ppo.num_steps_per_env} | vec.stats.summary()
             row["nan_resets"] = int(env.nan_resets)
-            row["wall_s"] = round(earlier_wall_s + time.time() - start, 1)
             curve.append(row)
+            timing["row_wall_s"].append(timing["train_wall_s"])
             vec.stats.clear()
             print(
                 f"{name} it {row['iteration']:5d}  return {row['return']:8.3f}  "
-                f"episode {row['length_s']:5.2f} s  success {row['success']:.2f}  ({row['wall_s']:.0f} s)",
+                f"episode {row['length_s']:5.2f} s  success {row['success']:.2f}  ({timing['train_wall_s']:.0f} s)",
                 flush=True,
             )
         if (it + 1) % cfg.checkpoint_every == 0:
-            save(earlier_wall_s + time.time() - start)
+            save()
         if cfg.max_train_minutes and time.time() - start > 60.0 * cfg.max_train_minutes:
             print(f"{name}: stopping at iteration {it + 1}, the {cfg.max_train_minutes} min budget is spent")
             break
-    train_wall_s = earlier_wall_s + time.time() - start
     # A finished expert resumed only for evaluation keeps its checkpoint byte for byte, so that
-    # the distillation stages downstream (which fingerprint it) stay cached.
+    # the distillation stages downstream stay cached.
     if runner.current_learning_iteration > done_steps or not checkpoint.exists():
-        save(train_wall_s)
-    else:
-        train_wall_s = earlier_wall_s
-    return TrainedExpert(runner, env_cfg, curve, train_wall_s, "trained")
+        save()
+    return TrainedExpert(runner, env_cfg, curve, timing, "trained")
 
 
-def load_shipped(cfg: ExpertStageConfig, motion: Motion, shipped: Path, checkpoint: Path) -> TrainedExpert:
-    """The shipped expert in `shipped/` (checkpoint.pt, provenance.json), copied to `checkpoint`
-    byte for byte and loaded into a runner over this stage's env placement (CPU by default)."""
+def load_shipped(cfg: ExpertStageConfig, motion: Motion, shipped: Path, out: Path) -> TrainedExpert:
+    """The shipped expert in `shipped/` (checkpoint.pt, provenance.json), copied to `out` byte for
+    byte and loaded into a runner over this stage's env placement (CPU by default)."""
     provenance = json.loads((shipped / "provenance.json").read_text())
     trained_env = EnvConfig(**env_config_fields(provenance["env"]))
-    env_cfg = replace(trained_env, num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, nthread=0)
+    env_cfg = replace(trained_env, num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, nthread=cfg.nthread)
     changes = fingerprint_changes(provenance["env_fingerprint"], env_fingerprint(trained_env, motion))
     if env_cfg.action_prior != cfg.action_prior:
         changes.append(f"trained with action_prior={trained_env.action_prior}, the params say {cfg.action_prior}")
-    shutil.copyfile(shipped / "checkpoint.pt", checkpoint)
+    shutil.copyfile(shipped / "checkpoint.pt", out / "checkpoint.pt")
     runner, _ = make_runner(TrackingEnv(env_cfg, [motion]), cfg.ppo_config())
-    extra = load_checkpoint(runner, checkpoint)
-    return TrainedExpert(runner, env_cfg, extra["curve"], extra.get("train_wall_s", 0.0), "shipped", provenance, changes)
+    extra = load_checkpoint(runner, out / "checkpoint.pt")
+    timing = provenance["timing"]
+    return TrainedExpert(runner, env_cfg, extra["curve"], timing, "shipped", provenance, changes)
 
 
 def env_config_fields(recorded: dict) -> dict:

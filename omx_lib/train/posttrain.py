@@ -90,3 +90,30 @@ def make_residual_runner(env: ResidualEnv, cfg: PpoConfig = RESIDUAL_PPO):
     torch.nn.init.zeros_(last.weight)
     torch.nn.init.zeros_(last.bias)
     return runner, vec
+
+
+def train_residual(runner, vec, iterations: int, max_train_minutes: float, steps_per_iteration: int) -> tuple[list[dict], dict]:
+    """PPO on the residual for `iterations` (or until `max_train_minutes`): the training curve, a
+    row every 10 iterations and at the end (no wall-clock fields), and the timing."""
+    import time
+
+    curve: list[dict] = []
+    start = time.time()
+
+    def log(iteration: int) -> None:
+        curve.append({"iteration": iteration, "env_steps": iteration * steps_per_iteration} | vec.stats.summary())
+        vec.stats.clear()
+        row = curve[-1]
+        wall_s = time.time() - start
+        ret, length_s = row["return"], row["length_s"]
+        print(f"residual it {iteration:4d}  return {ret:7.3f}  episode {length_s:5.2f} s  ({wall_s:.0f} s)", flush=True)
+
+    for it in range(iterations):
+        runner.learn(1)
+        if max_train_minutes and time.time() - start > 60.0 * max_train_minutes:
+            print(f"residual: stopping at iteration {it + 1}, the {max_train_minutes} min budget is spent")
+            log(it + 1)
+            break
+        if (it + 1) % 10 == 0 or it + 1 == iterations:
+            log(it + 1)
+    return curve, {"train_wall_s": round(time.time() - start, 1)}

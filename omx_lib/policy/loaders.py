@@ -1,0 +1,68 @@
+"""Policies from the pipeline's model folders, ready to act: the loaders every stage shares."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, replace
+from pathlib import Path
+
+import torch
+from tensordict import TensorDict
+from torch import nn
+
+from omx_lib.errors import InputError
+from omx_lib.policy.flow import PAPER_FLOW, FlowPolicy, FlowPolicyConfig, parameter_count
+from omx_lib.policy.mlp import MlpPolicy, MlpPolicyConfig, matched_hidden
+from omx_lib.sim.obs_layout import ACTOR_DIM
+from omx_lib.train.ppo import PpoConfig
+
+FLOW_PRESETS = {"small": FlowPolicyConfig(), "paper": PAPER_FLOW}
+
+
+def load_expert(folder: Path, device: str = "cpu") -> nn.Module:
+    """The deterministic actor of an expert folder's rsl-rl checkpoint (normalizer + MLP), as rsl-rl
+    builds it: actor observation (N, ACTOR_DIM) -> action (N, 29)."""
+    from rsl_rl.models import MLPModel
+
+    ppo = PpoConfig()
+    obs = TensorDict({"actor": torch.zeros(1, ACTOR_DIM)}, batch_size=[1])
+    model = MLPModel(
+        obs, {"actor": ["actor"]}, "actor", 29, list(ppo.hidden_dims), ppo.activation, obs_normalization=True,
+        distribution_cfg={"class_name": "GaussianDistribution", "init_std": 1.0},
+    )  # fmt: skip
+    state = torch.load(folder / "checkpoint.pt", map_location="cpu", weights_only=False)
+    model.load_state_dict(state["actor_state_dict"])
+    return model.as_jit().eval().to(device)
+
+
+def flow_config(values: dict, where: Path) -> FlowPolicyConfig:
+    """A flow policy config from params: a preset (small | paper) and any field overridden."""
+    values = dict(values)
+    preset = values.pop("preset", "small")
+    if preset not in FLOW_PRESETS:
+        raise InputError(where, f"flow.preset: '{preset}' is not one of {sorted(FLOW_PRESETS)}")
+    for key in ("token_mlp", "head_mlp"):
+        if key in values:
+            values[key] = tuple(values[key])
+    unknown = sorted(set(values) - set(asdict(FlowPolicyConfig())))
+    if unknown:
+        raise InputError(where, f"flow: unknown keys {unknown}")
+    return replace(FLOW_PRESETS[preset], **values)
+
+
+def build_student(kind: str, flow_cfg: FlowPolicyConfig, mlp_depth: int) -> tuple[nn.Module, dict]:
+    """A fresh student: the flow policy, or the MSE MLP with the flow policy's parameter count."""
+    flow = FlowPolicy(flow_cfg)
+    if kind == "flow":
+        return flow, asdict(flow_cfg)
+    cfg = MlpPolicyConfig(hidden=matched_hidden(MlpPolicyConfig(), parameter_count(flow), mlp_depth))
+    return MlpPolicy(cfg), asdict(cfg)
+
+
+def load_flow(folder: Path, device: str = "cpu") -> FlowPolicy:
+    """The distilled flow policy of a student folder (config.json + checkpoint.pt)."""
+    config = json.loads((folder / "config.json").read_text())["student_cfg"]
+    cfg = FlowPolicyConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in config.items()})
+    policy = FlowPolicy(cfg)
+    policy.load_state_dict(torch.load(folder / "checkpoint.pt", map_location=device, weights_only=False)["student"])
+    return policy.to(device)
