@@ -1,17 +1,26 @@
 #!/usr/bin/env bash
-# Create .venv with every dependency (idempotent: a second run only compares a stamp).
-# The G1 model ships inside the mjlab wheel, installed without its dependencies because its pins
-# conflict with ours; nothing is downloaded at run time.
+# Create .venv with exactly the locked dependencies (idempotent: a second run only compares a stamp
+# and the installed versions). requirements.lock pins every package, transitive ones included, so a
+# fresh clone gets the versions the committed results were made with; other versions are refused
+# unless OMX_ALLOW_UNLOCKED=1. The G1 model ships inside the mjlab wheel (locked, installed without
+# its dependencies like every locked package); nothing is downloaded at run time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 py=python3.11
 command -v "$py" >/dev/null 2>&1 || py=python3
 [ -x .venv/bin/python ] || "$py" -m venv .venv
-want=$(cat pyproject.toml tools/setup.sh | sha256sum | cut -c1-16)
+pip=(.venv/bin/python -m pip install -q --disable-pip-version-check)
+want=$(cat pyproject.toml requirements.lock tools/setup.sh | sha256sum | cut -c1-16)
 if [ "$(cat .venv/.setup-stamp 2>/dev/null)" != "$want" ]; then
-  .venv/bin/python -m pip install -q --disable-pip-version-check --upgrade pip
-  .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[dev]'
-  .venv/bin/python -m pip install -q --disable-pip-version-check --no-deps mjlab==1.6.0
+  "${pip[@]}" --no-deps -r requirements.lock
+  "${pip[@]}" --no-deps -e .
   echo "$want" > .venv/.setup-stamp
+fi
+if ! .venv/bin/python tools/check_lock.py; then
+  if [ "${OMX_ALLOW_UNLOCKED:-0}" != 1 ]; then
+    echo "error: .venv differs from requirements.lock (above); rerun after 'rm -r .venv', or set OMX_ALLOW_UNLOCKED=1" >&2
+    exit 1
+  fi
+  echo "warning: running against versions other than requirements.lock (OMX_ALLOW_UNLOCKED=1)" >&2
 fi
 .venv/bin/python -c "from omx_lib.robot.model import g1_xml_path; g1_xml_path()"

@@ -1,0 +1,32 @@
+"""requirements.lock pins what setup installs; the check names every package that differs."""
+
+from __future__ import annotations
+
+import sys
+
+from tests.conftest import REPO
+
+sys.path.insert(0, str(REPO / "tools"))
+import check_lock  # noqa: E402
+
+
+def test_the_lock_pins_the_direct_dependencies_at_pyprojects_versions():
+    import tomllib
+
+    locked = check_lock.pins((REPO / "requirements.lock").read_text().splitlines())
+    direct = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["dependencies"]
+    for requirement in direct:
+        name, version = requirement.split("==")
+        assert locked[name.lower().replace("_", "-")].split("+")[0] == version, requirement
+
+
+def test_a_different_missing_or_extra_package_is_reported():
+    locked = check_lock.pins(["# comment", "numpy==2.4.6", "torch==2.13.0+cpu", "Foo_Bar==1.0"])
+    assert locked == {"numpy": "2.4.6", "torch": "2.13.0+cpu", "foo-bar": "1.0"}
+    installed = {"numpy": "2.4.5", "foo-bar": "1.0", "extra": "0.1"}
+    assert check_lock.differences(locked, installed) == [
+        "numpy: locked 2.4.6, installed 2.4.5",
+        "torch: locked 2.13.0+cpu, installed nothing",
+        "extra: installed 0.1, not in the lock",
+    ]
+    assert check_lock.differences(locked, dict(locked)) == []
