@@ -155,6 +155,7 @@ stages:
     - omx_lib/errors.py
     - omx_lib/io.py
     - omx_lib/report/__init__.py
+    - omx_lib/report/common.py
     - omx_lib/report/experts.py
     - pipeline/__init__.py
     - pipeline/common.py
@@ -244,8 +245,8 @@ stages:
     - omx_lib/io.py
     - omx_lib/layout.py
     - omx_lib/report/__init__.py
+    - omx_lib/report/common.py
     - omx_lib/report/distill.py
-    - omx_lib/report/experts.py
     - pipeline/__init__.py
     - pipeline/common.py
     - pipeline/distill_report.py
@@ -319,7 +320,7 @@ stages:
     - omx_lib/errors.py
     - omx_lib/io.py
     - omx_lib/report/__init__.py
-    - omx_lib/report/experts.py
+    - omx_lib/report/common.py
     - omx_lib/report/posttrain.py
     - pipeline/__init__.py
     - pipeline/common.py
@@ -329,6 +330,26 @@ stages:
     - motions
     outs:
     - reports/posttrain.md:
+        cache: false
+  ablation_report:
+    cmd: python -m pipeline.ablation_report
+    deps:
+    - reports/ablation
+    - omx_lib/__init__.py
+    - omx_lib/errors.py
+    - omx_lib/io.py
+    - omx_lib/report/__init__.py
+    - omx_lib/report/ablation.py
+    - omx_lib/report/common.py
+    - omx_lib/report/posttrain.py
+    - pipeline/__init__.py
+    - pipeline/ablation_report.py
+    - pipeline/common.py
+    params:
+    - expert_motions
+    - motions
+    outs:
+    - reports/ablation.md:
         cache: false
   bench_log:
     cmd: python -m pipeline.bench_log

@@ -47,7 +47,8 @@ def workdir(tmp_path: Path) -> Path:
     work = tmp_path / "work"
     for f in files:
         # Pipeline results are left behind so that every run here starts from source alone.
-        if f.startswith(("data/", "reports/", "models/")) or f == "dvc.lock":
+        # (the READMEs of the input folders `models/shipped_experts` and `reports/ablation` stay).
+        if f.startswith(("data/", "reports/", "models/")) and not f.endswith("/README.md") or f == "dvc.lock":
             continue
         if (REPO / f).is_file():
             (work / f).parent.mkdir(parents=True, exist_ok=True)
@@ -102,7 +103,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     params = yaml.safe_load((workdir / "params.yaml").read_text())
     params["motions"] = {k: params["motions"][k] for k in ("walk", "jump")}
     params["expert_motions"] = ["walk"]
-    params["expert"] |= {"num_envs": 8, "iterations": 2, "eval_rollouts": 2, "log_every": 1}
+    params["expert"] |= {"num_envs": 8, "iterations": 2, "eval_rollouts": 2, "log_every": 1, "source": "train"}
     params["dagger"] |= {"num_envs": 4, "rounds": 2, "steps_per_round": 20, "epochs": 1, "batch_size": 32, "eval_rollouts": 2}
     params["posttrain"] |= {"num_envs": 4, "iterations": 2, "eval_rollouts": 2}
     params["bench_log"] |= {"duration_s": 3.0}
@@ -125,10 +126,11 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
         "distill_report",
         "posttrain",
         "posttrain_report",
+        "ablation_report",
         "bench_log",
         "sysid",
     }
-    assert "| walk | 2 |" in (workdir / "reports" / "experts.md").read_text()
+    assert "| walk | trained | 2 |" in (workdir / "reports" / "experts.md").read_text()
     posttrain = (workdir / "reports" / "posttrain.md").read_text()
     assert "synthetic" in posttrain and posttrain.count("| base only |") == 2 and posttrain.count("| base + residual |") == 2
     distill = (workdir / "reports" / "distill.md").read_text()
@@ -152,6 +154,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     # The reports read the motion table (for the synthetic caption) but walk's expert stays cached.
     assert _stages_run(third.stdout) == {
         "retarget@jump", "score@jump", "difficulty_report", "experts_report", "distill_report", "posttrain_report",
+        "ablation_report",
     }  # fmt: skip
     assert "| jump | hard |" in (workdir / "reports" / "difficulty.md").read_text()
 
@@ -176,10 +179,18 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     # An ablation experiment reruns only the post-training stage.
     exp = _run(["dvc", "exp", "run", "-n", "no-adr", "-S", "posttrain.adr=false"], workdir, tmp_path)
     assert _stages_run(exp.stdout) == {"posttrain", "posttrain_report"}
-    report = _run([sys.executable, "-m", "pipeline.ablation_report"], workdir, tmp_path)
-    assert "from 1 experiments" in report.stdout
+    _run([sys.executable, "-m", "pipeline.ablation_record", "no-adr"], workdir, tmp_path)
+    record = yaml.safe_load((workdir / "reports" / "ablation" / "no-adr.json").read_text())
+    assert record["params"]["adr"] is False and record["metrics"]["flags"]["adr"] is False
+    _run(["git", "checkout", "--", "params.yaml", "dvc.lock"], workdir, tmp_path)
+    _run(["dvc", "checkout", "-q"], workdir, tmp_path)
+    report = _run(["dvc", "repro", "ablation_report"], workdir, tmp_path)
+    assert _stages_run(report.stdout) == {"ablation_report"}
     ablation = (workdir / "reports" / "ablation.md").read_text()
-    assert "| None (base only) |" in ablation and "| no-adr (MC+PS) |" in ablation
+    assert "| None (base only) |" in ablation and f"| no-adr (MC+PS) | {record['commit']} |" in ablation
+    # The report is a function of the recorded files: rendering again gives the same bytes.
+    _run([sys.executable, "-m", "pipeline.ablation_report"], workdir, tmp_path)
+    assert (workdir / "reports" / "ablation.md").read_text() == ablation
 
 
 @pytest.mark.slow

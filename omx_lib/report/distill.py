@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from omx_lib.report.experts import SYNTHETIC_CAPTION
+from omx_lib.report.common import header
 
 METRICS = ("success_rate", "mpjpe_mm", "dvel_mm_per_frame", "dacc_mm_per_frame2", "episodes")
 
@@ -16,9 +16,9 @@ def _row(motion: str, policy: str, m: dict) -> str:
 
 def distill_markdown(experts: dict[str, dict], students: dict[str, dict], curves: dict[str, list[dict]], synthetic: bool) -> str:
     """`experts`: motion -> expert metrics.json; `students`: name -> distill metrics.json; `curves`: name -> curve rows."""
-    lines = ["# Distillation: experts -> one policy", ""]
-    if synthetic:
-        lines += [SYNTHETIC_CAPTION, ""]
+    rates = [e["success_rate"] for e in experts.values()]
+    rates += [m["success_rate"] for r in students.values() for m in r["motions"].values()]
+    lines = header("Distillation: experts -> one policy", synthetic, rates)
     lines += [
         "Students learn from every expert by DAgger (Alg. 1: the student acts, each visited state is labelled",
         "by its motion's expert). `flow`: the flow-matching policy (Transformer state encoder, 5 Euler steps);",

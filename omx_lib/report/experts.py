@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-SYNTHETIC_CAPTION = "Motions are from the **synthetic** default library unless their source says otherwise."
+from omx_lib.report.common import header
 
 
 def experts_markdown(records: list[dict], synthetic: bool) -> str:
-    lines = ["# Tracking experts", ""]
-    if synthetic:
-        lines += [SYNTHETIC_CAPTION, ""]
+    lines = header("Tracking experts", synthetic, [r["success_rate"] for r in records])
     lines += [
         "One PPO expert per motion (rsl-rl, actor/critic MLP [512, 256, 128]), evaluated on every 10 s clip of",
         "its motion with 10 rollouts under the training noise and base randomization; success = the episode",

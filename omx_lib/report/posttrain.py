@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from omx_lib.report.experts import SYNTHETIC_CAPTION
+from omx_lib.report.common import header
 
 METRICS_HEADER = (
     "| success | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | torque clipped (% substeps) "
@@ -24,9 +24,8 @@ def metrics_cells(m: dict) -> str:
 
 def posttrain_markdown(metrics: dict, curve: list[dict], synthetic: bool) -> str:
     flags = "+".join(k.upper() for k, on in metrics["flags"].items() if on) or "no mechanism"
-    lines = ["# Actuation-aware post-training: base policy vs base + residual", ""]
-    if synthetic:
-        lines += [SYNTHETIC_CAPTION, ""]
+    rates = [metrics[c][p]["success_rate"] for c in CONDITIONS for p in ("base", "posttrained")]
+    lines = header("Actuation-aware post-training: base policy vs base + residual", synthetic, rates)
     lines += [
         f"Residual trained with {flags} (MC = motor constraints, ADR = aggressive randomization + relaxed",
         "terminations, PS = knee negative-power penalty). Both policies are evaluated on every clip of every",

@@ -1,0 +1,31 @@
+"""Record the post-training experiment in the workspace: reports/ablation/<name>.json with its
+posttrain params, its metrics (models/residual/metrics.json) and the commit it ran on. Run by
+tools/ablation.sh after each `dvc exp run`; the files are committed, so the ablation report can be
+rendered (and checked) from the repository alone."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+from pathlib import Path
+
+from omx_lib.io import write_json
+from pipeline.common import load_params, main_guard, section
+
+RECORDS = Path("reports/ablation")
+METRICS = Path("models/residual/metrics.json")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("name")
+    args = ap.parse_args()
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
+    record = {"name": args.name, "commit": commit, "params": section(load_params(), "posttrain")}
+    write_json(RECORDS / f"{args.name}.json", record | {"metrics": json.loads(METRICS.read_text())})
+    print(f"wrote {RECORDS / args.name}.json")
+
+
+if __name__ == "__main__":
+    main_guard(main)
