@@ -7,7 +7,7 @@ import sys
 from tests.conftest import REPO
 
 sys.path.insert(0, str(REPO / "tools"))
-import check_lock  # noqa: E402
+import check_lock
 
 
 def test_the_lock_pins_the_direct_dependencies_at_pyprojects_versions():

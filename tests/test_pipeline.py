@@ -48,7 +48,7 @@ def workdir(tmp_path: Path) -> Path:
     for f in files:
         # Pipeline results are left behind so that every run here starts from source alone.
         # (the READMEs of the input folders `models/shipped_experts` and `reports/ablation` stay).
-        if f.startswith(("data/", "reports/", "models/")) and not f.endswith("/README.md") or f == "dvc.lock":
+        if (f.startswith(("data/", "reports/", "models/")) and not f.endswith("/README.md")) or f == "dvc.lock":
             continue
         if (REPO / f).is_file():
             (work / f).parent.mkdir(parents=True, exist_ok=True)

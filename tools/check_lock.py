@@ -1,6 +1,6 @@
 """Compare the installed packages with requirements.lock: exit 1 and list every difference.
 
-    python tools/check_lock.py            # uses `pip freeze` of this interpreter
+python tools/check_lock.py            # uses `pip freeze` of this interpreter
 """
 
 from __future__ import annotations
@@ -24,12 +24,15 @@ def pins(lines: list[str]) -> dict[str, str]:
 
 
 def differences(locked: dict[str, str], installed: dict[str, str]) -> list[str]:
-    diff = [f"{n}: locked {v}, installed {installed.get(n, 'nothing')}" for n, v in sorted(locked.items()) if installed.get(n) != v]
+    diff = [
+        f"{n}: locked {v}, installed {installed.get(n, 'nothing')}" for n, v in sorted(locked.items()) if installed.get(n) != v
+    ]
     return diff + [f"{n}: installed {v}, not in the lock" for n, v in sorted(installed.items()) if n not in locked]
 
 
 def main() -> None:
-    freeze = subprocess.run([sys.executable, "-m", "pip", "freeze", "--exclude-editable"], capture_output=True, text=True, check=True)
+    cmd = [sys.executable, "-m", "pip", "freeze", "--exclude-editable"]
+    freeze = subprocess.run(cmd, capture_output=True, text=True, check=True)
     diff = differences(pins(LOCK.read_text().splitlines()), pins(freeze.stdout.splitlines()))
     for line in diff:
         print(f"error: {LOCK.name}: {line}", file=sys.stderr)

@@ -19,5 +19,5 @@ def all_fail_banner(success_rates: list[float]) -> list[str]:
 
 
 def header(title: str, synthetic: bool, success_rates: list[float]) -> list[str]:
-    lines = [f"# {title}", ""] + all_fail_banner(success_rates)
+    lines = [f"# {title}", "", *all_fail_banner(success_rates)]
     return lines + ([SYNTHETIC_CAPTION, ""] if synthetic else [])
