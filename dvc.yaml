@@ -111,6 +111,8 @@ stages:
       - omx_lib/motion/canonical.py
       - omx_lib/motion/clips.py
       - omx_lib/motion/quat.py
+      - omx_lib/policy/__init__.py
+      - omx_lib/policy/metadata.py
       - omx_lib/robot/__init__.py
       - omx_lib/robot/g1.py
       - omx_lib/robot/model.py
@@ -189,6 +191,7 @@ stages:
       - omx_lib/policy/export.py
       - omx_lib/policy/flow.py
       - omx_lib/policy/loaders.py
+      - omx_lib/policy/metadata.py
       - omx_lib/policy/mlp.py
       - omx_lib/robot/__init__.py
       - omx_lib/robot/g1.py

@@ -25,6 +25,7 @@ from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.export import export_student_onnx
 from omx_lib.policy.flow import FlowSampler, parameter_count
 from omx_lib.policy.loaders import build_student, flow_config, load_expert
+from omx_lib.policy.metadata import STUDENT_INPUTS, policy_metadata
 from omx_lib.sim.config import distillation
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import student_inputs
@@ -97,7 +98,9 @@ def main() -> None:
         per_motion[m] = metrics.as_dict()
         print(f"{args.student} on {m}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm")
     module = FlowSampler(student) if args.student == "flow" else student
-    export_student_onnx(module, out / "policy.onnx", with_noise=args.student == "flow")
+    inputs = STUDENT_INPUTS + ([("noise", [])] if args.student == "flow" else [])
+    meta = policy_metadata(args.student, env_cfg, inputs, {k: params.get(k) for k in ("dagger", "flow", "mlp_unified")})
+    export_student_onnx(module, out / "policy.onnx", with_noise=args.student == "flow", metadata=meta)
     write_csv(out / "curve.csv", result.curve)
     write_json(out / "timing.json", result.timing)
     write_json(out / "config.json", keyed | {"motions": motions, "parameters": parameter_count(student)})

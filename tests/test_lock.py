@@ -30,3 +30,19 @@ def test_a_different_missing_or_extra_package_is_reported():
         "extra: installed 0.1, not in the lock",
     ]
     assert check_lock.differences(locked, dict(locked)) == []
+
+
+def test_reproduction_check_lists_changed_missing_and_extra_outputs_but_not_timing():
+    import check_reproduction
+
+    def lock(**outs: str) -> dict:
+        return {"stages": {"s": {"outs": [{"path": p.replace("__", "/"), "md5": m} for p, m in outs.items()]}}}
+
+    committed = lock(a__x="1", a__timing_json="2", b="3", gone="4")
+    current = lock(a__x="1", a__timing_json="9", b="5", new="6")
+    for d in (committed, current):
+        for o in d["stages"]["s"]["outs"]:
+            o["path"] = o["path"].replace("timing_json", "timing.json")
+    diff, skipped = check_reproduction.compare(committed, current)
+    assert skipped == ["a/timing.json"]
+    assert diff == ["b: md5 5 here, 3 committed", "gone: committed but not produced", "new: produced but not committed"]

@@ -11,9 +11,12 @@ from omx_lib.io import write_atomic
 from omx_lib.sim.obs_layout import COMMAND_DIM, HISTORY_STEPS, PROPRIO_DIM
 
 
-def export_student_onnx(module: nn.Module, dest: Path, with_noise: bool, action_dim: int = 29) -> None:
+def export_student_onnx(
+    module: nn.Module, dest: Path, with_noise: bool, metadata: dict[str, str] | None = None, action_dim: int = 29
+) -> None:
     """Export `module(proprio, command, history[, noise]) -> action`; the flow sampler takes its
-    initial noise as an input, so the graph is deterministic and the caller draws N(0, I)."""
+    initial noise as an input, so the graph is deterministic and the caller draws N(0, I).
+    `metadata` (`omx_lib.policy.metadata`) goes into the file's metadata_props."""
     b = 2
     args = [torch.zeros(b, PROPRIO_DIM), torch.zeros(b, COMMAND_DIM), torch.zeros(b, HISTORY_STEPS, PROPRIO_DIM)]
     names = ["proprio", "command", "history"]
@@ -30,3 +33,7 @@ def export_student_onnx(module: nn.Module, dest: Path, with_noise: bool, action_
         )  # fmt: skip
 
     write_atomic(dest, write)
+    if metadata:
+        from omx_lib.policy.metadata import embed
+
+        embed(dest, metadata)

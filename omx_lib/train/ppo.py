@@ -145,9 +145,10 @@ def load_checkpoint(runner: OnPolicyRunner, path: Path) -> dict:
     return state["extra"]
 
 
-def export_onnx(runner: OnPolicyRunner, dest: Path) -> None:
+def export_onnx(runner: OnPolicyRunner, dest: Path, metadata: dict[str, str] | None = None) -> None:
     """The actor's deterministic policy as one self-contained ONNX file (rsl-rl's exporter writes
-    the weights beside it as external data; they are folded back in)."""
+    the weights beside it as external data; they are folded back in), with `metadata`
+    (`omx_lib.policy.metadata`) in its metadata_props."""
     import tempfile
 
     import onnx
@@ -157,4 +158,6 @@ def export_onnx(runner: OnPolicyRunner, dest: Path) -> None:
     with tempfile.TemporaryDirectory() as tmp:
         runner.export_policy_to_onnx(tmp, "policy.onnx")
         model = onnx.load(str(Path(tmp) / "policy.onnx"))
+    for key, value in (metadata or {}).items():
+        model.metadata_props.add(key=key, value=value)
     write_atomic(dest, lambda p: onnx.save_model(model, str(p), save_as_external_data=False))

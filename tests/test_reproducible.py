@@ -1,0 +1,52 @@
+"""Same seed, same bytes: stages rerun in separate processes, one beside a CPU-burning process and
+with another PYTHONHASHSEED, write identical checkpoints, curves, metrics and ONNX files."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+from omx_lib.motion.bvh import human_from_clip
+from omx_lib.motion.retarget import RetargetConfig, retarget_human
+from omx_lib.motion.synthetic import generate
+from tests.test_pipeline import _env, workdir  # noqa: F401  (fixture)
+
+COMPARED = {
+    "models/experts/squat": ("checkpoint.pt", "policy.onnx", "curve.csv", "metrics.json", "config.json"),
+    "models/mlp_unified": ("checkpoint.pt", "policy.onnx", "curve.csv", "metrics.json"),
+}
+
+
+def _stage(work: Path, tmp: Path, hash_seed: str, *args: str) -> None:
+    env = _env(tmp) | {"PYTHONHASHSEED": hash_seed}
+    proc = subprocess.run([sys.executable, "-m", *args], cwd=work, env=env, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+
+
+def test_expert_dagger_round_and_evaluation_are_bit_identical_across_processes(workdir, tmp_path):  # noqa: F811
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    motion.save(workdir / "data" / "retargeted" / "squat.npz")
+    params = yaml.safe_load((workdir / "params.yaml").read_text())
+    params["expert_motions"] = ["squat"]
+    params["expert"] |= {"num_envs": 8, "iterations": 3, "eval_rollouts": 2, "log_every": 1, "source": "train"}
+    params["dagger"] |= {"num_envs": 4, "rounds": 1, "steps_per_round": 20, "epochs": 1, "batch_size": 32, "eval_rollouts": 2}
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    copies = [workdir, tmp_path / "second"]
+    shutil.copytree(workdir, copies[1])
+    for work, hash_seed in zip(copies, ("0", "4242"), strict=True):
+        # The second copy runs while another process keeps a core busy.
+        burner = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if hash_seed != "0" else None
+        try:
+            _stage(work, tmp_path, hash_seed, "pipeline.train_expert", "squat")
+            _stage(work, tmp_path, hash_seed, "pipeline.distill", "mlp_unified")
+        finally:
+            if burner:
+                burner.kill()
+    for folder, names in COMPARED.items():
+        for name in names:
+            first, second = (c / folder / name for c in copies)
+            assert first.read_bytes() == second.read_bytes(), f"{folder}/{name} differs between the two runs"
