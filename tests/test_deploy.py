@@ -39,7 +39,8 @@ def test_metadata_round_trips_and_the_deploy_loop_matches_the_evaluation(squat, 
 
     meta = onnx_metadata(path)
     assert meta["joint_names"] == list(g1.JOINT_NAMES) and meta["action_prior"] is action_prior
-    assert np.allclose(meta["kp"], g1.KP) and np.allclose(meta["kd"], g1.KD) and np.allclose(meta["action_scale"], g1.ACTION_SCALE)
+    assert np.allclose(meta["kp"], g1.KP) and np.allclose(meta["kd"], g1.KD)
+    assert np.allclose(meta["action_scale"], g1.ACTION_SCALE)
     assert np.allclose(meta["default_joint_pos"], g1.DEFAULT_JOINT_POS) and meta["control_rate_hz"] == pytest.approx(50.0)
     assert sum(size for _, size in meta["inputs"][0]["terms"]) == 160 and meta["params"] == {"expert": {"seed": 0}}
 
