@@ -66,3 +66,15 @@ def write_npz(path: str | Path, arrays: dict[str, np.ndarray]) -> None:
             np.savez(f, **arrays)
 
     write_atomic(path, _save)
+
+
+def write_torch(path: str | Path, obj: Any) -> None:
+    """torch.save through a file object: given a path, torch names the archive's records after the
+    file, and the atomic writer's random temporary name would make every save different bytes."""
+    import torch
+
+    def save(p: Path) -> None:
+        with open(p, "wb") as f:
+            torch.save(obj, f)
+
+    write_atomic(path, save)

@@ -33,7 +33,6 @@ def export_student_onnx(
         )  # fmt: skip
 
     write_atomic(dest, write)
-    if metadata:
-        from omx_lib.policy.metadata import embed
+    from omx_lib.policy.metadata import embed
 
-        embed(dest, metadata)
+    embed(dest, metadata or {})

@@ -57,12 +57,16 @@ def policy_metadata(kind: str, env: EnvConfig, inputs: list[tuple[str, list[str]
 
 
 def embed(path: Path, metadata: dict[str, str]) -> None:
-    """Write `metadata` into the ONNX file at `path` (in place, atomically)."""
+    """Write `metadata` into the ONNX file at `path` (in place, atomically). The exporter's per-node
+    debugging records go: they name the source files by absolute path, so the same policy exported
+    from two checkouts would differ byte for byte."""
     import onnx
 
     from omx_lib.io import write_atomic
 
     model = onnx.load(str(path))
+    for node in model.graph.node:
+        del node.metadata_props[:]
     del model.metadata_props[:]
     for key, value in metadata.items():
         model.metadata_props.add(key=key, value=value)

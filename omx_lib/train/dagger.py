@@ -186,7 +186,7 @@ def distill(
     probability beta), write it to `data_dir` as Parquet, train on the last `keep_rounds` rounds,
     checkpoint. A checkpoint whose `fingerprint` matches resumes after its last round; rounds of
     another configuration, or one interrupted before its checkpoint, are deleted first."""
-    from omx_lib.io import write_atomic
+    from omx_lib.io import write_torch
     from omx_lib.train.dagger_data import write_round
 
     optimizer = torch.optim.Adam(student.parameters(), lr=cfg.learning_rate)
@@ -225,5 +225,5 @@ def distill(
         )
         state = {"fingerprint": fingerprint, "rounds_done": r + 1, "curve": curve}
         state |= {"student": student.state_dict(), "optimizer": optimizer.state_dict()}
-        write_atomic(checkpoint, lambda p, s=state: torch.save(s, p))
+        write_torch(checkpoint, state)
     return DistillResult(curve, timing)

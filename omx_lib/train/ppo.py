@@ -132,10 +132,9 @@ def make_runner(env: TrackingEnv, cfg: PpoConfig) -> tuple[OnPolicyRunner, RslRl
 
 
 def save_checkpoint(runner: OnPolicyRunner, path: Path, extra: dict) -> None:
-    from omx_lib.io import write_atomic
+    from omx_lib.io import write_torch
 
-    state = runner.alg.save() | {"iter": runner.current_learning_iteration, "extra": extra}
-    write_atomic(path, lambda p: torch.save(state, p))
+    write_torch(path, runner.alg.save() | {"iter": runner.current_learning_iteration, "extra": extra})
 
 
 def load_checkpoint(runner: OnPolicyRunner, path: Path) -> dict:
@@ -158,6 +157,8 @@ def export_onnx(runner: OnPolicyRunner, dest: Path, metadata: dict[str, str] | N
     with tempfile.TemporaryDirectory() as tmp:
         runner.export_policy_to_onnx(tmp, "policy.onnx")
         model = onnx.load(str(Path(tmp) / "policy.onnx"))
+    for node in model.graph.node:  # exporter debugging records: source paths of this checkout
+        del node.metadata_props[:]
     for key, value in (metadata or {}).items():
         model.metadata_props.add(key=key, value=value)
     write_atomic(dest, lambda p: onnx.save_model(model, str(p), save_as_external_data=False))
