@@ -77,6 +77,7 @@ dagger:
   device: cpu
   torch_threads: 2  # the physics is idle while the student trains
   eval_rollouts: 10
+  min_expert_success: 0.9  # experts below it are distilled anyway, with a warning in the log and reports
   rounds: 12
   steps_per_round: 250  # control steps per world and round (5 s)
   keep_rounds: 1  # 1 = Alg. 1's buffer reset; K = train on the last K rounds

@@ -43,6 +43,9 @@ class DistillStageConfig:
     device: str = "cpu"
     torch_threads: int = 1
     eval_rollouts: int = 10
+    # Experts below this evaluation success are distilled anyway (the CPU demo's are), with a warning
+    # here and in the reports: a student of failing experts learns to fail.
+    min_expert_success: float = 0.9
     dagger: DaggerConfig = field(default_factory=DaggerConfig)
 
 
@@ -70,6 +73,13 @@ def main() -> None:
     torch.manual_seed(dagger.seed)
     out, data_dir = STUDENT_DIRS[args.student], DATA_DIR / args.student
     expert_env = _expert_env(motions)
+    expert_success = {m: json.loads((EXPERTS_DIR / m / "metrics.json").read_text())["success_rate"] for m in motions}
+    weak = sorted(m for m, s in expert_success.items() if s < cfg.min_expert_success)
+    for m in weak:
+        print(
+            f"WARNING: the expert of {m} succeeds in {expert_success[m]:.0%} of its evaluation episodes "
+            f"(below dagger.min_expert_success = {cfg.min_expert_success:.0%}); distilling it anyway"
+        )
     motion_files = [Path("data/retargeted") / f"{m}.npz" for m in motions]
     library = [load_canonical(f) for f in motion_files]
     experts = ExpertPanel([load_expert(EXPERTS_DIR / m, cfg.device) for m in motions])
@@ -105,7 +115,9 @@ def main() -> None:
     write_json(out / "timing.json", result.timing)
     write_json(out / "config.json", keyed | {"motions": motions, "parameters": parameter_count(student)})
     mean = mean_over_motions(per_motion)
-    write_json(out / "metrics.json", {"student": args.student, "rounds": len(result.curve), "mean": mean, "motions": per_motion})
+    record = {"student": args.student, "rounds": len(result.curve), "mean": mean, "motions": per_motion}
+    record["experts_below_min_success"] = {m: expert_success[m] for m in weak}
+    write_json(out / "metrics.json", record)
 
 
 if __name__ == "__main__":

@@ -241,3 +241,42 @@ def test_termination_scale_relaxes_every_threshold(walk):
     cfg = ExpertStageConfig(termination_curriculum_iterations=100, termination_curriculum_start_scale=1.5)
     assert [termination_scale(cfg, i) for i in (0, 50, 100, 200)] == [1.5, 1.25, 1.0, 1.0]
     assert termination_scale(ExpertStageConfig(), 0) == 1.0
+
+
+@pytest.mark.parametrize("action_prior", [False, True])
+def test_pd_target_is_the_papers_q0_plus_alpha_a_unless_the_action_prior_is_on(walk, action_prior):
+    env = TrackingEnv(replace(QUIET, action_prior=action_prior), [walk])
+    env.reset()
+    a = 0.5 * torch.sin(torch.arange(29.0)).expand(env.num_envs, -1)
+    base = env.lib.joint_pos[env.frame] if action_prior else torch.tensor(g1.DEFAULT_JOINT_POS, dtype=torch.float32)
+    env.step(a)
+    # step() advanced the frame after computing the target from the frame the action was taken at.
+    if action_prior:
+        base = env.lib.joint_pos[env.frame - 1]
+    assert torch.allclose(env.target, base + torch.tensor(g1.ACTION_SCALE, dtype=torch.float32) * a, atol=1e-6)
+
+
+def test_the_expert_stage_default_is_the_papers_pd_target():
+    import yaml
+
+    from omx_lib.train.expert import ExpertStageConfig
+    from tests.conftest import REPO
+
+    assert ExpertStageConfig().action_prior is False
+    assert yaml.safe_load((REPO / "params.yaml").read_text())["expert"]["action_prior"] is False
+
+
+def test_foot_friction_is_randomized_per_world_on_the_soles_only(walk):
+    from omx_lib.robot.model import FOOT_FRICTION, foot_geom_ids
+
+    env = TrackingEnv(EnvConfig(num_envs=16, seed=3), [walk])
+    friction = env.backend._friction[:, :, 0]
+    feet = foot_geom_ids(env.backend.model)
+    assert len(feet) == 14
+    lo, hi = env.cfg.randomization.friction_range
+    sole = friction[:, feet]
+    assert (sole >= lo).all() and (sole <= hi).all() and np.ptp(sole[:, 0]) > 0.3  # drawn per world
+    assert (sole == sole[:, :1]).all()  # one value for all of a world's soles
+    others = np.setdiff1d(np.arange(friction.shape[1]), feet)
+    assert np.allclose(friction[:, others], env.backend.model.geom_friction[others, 0])
+    assert env.backend.model.geom_friction[feet[0], 0] == FOOT_FRICTION

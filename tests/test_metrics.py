@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 import torch
 
@@ -73,3 +74,19 @@ def test_mean_over_motions_averages_metrics_and_sums_counts():
 
     per_motion = {"walk": {"mpjpe_mm": 40.0, "episodes": 10, "clips": 1}, "squat": {"mpjpe_mm": 60.0, "episodes": 30, "clips": 3}}
     assert mean_over_motions(per_motion) == {"mpjpe_mm": 50.0, "episodes": 40, "clips": 4}
+
+
+def test_a_policy_that_falls_at_the_first_step_counts_in_every_episode():
+    """Every episode counts, however short: success 0 over all the rollouts, none dropped."""
+    from omx_lib.eval.rollout import evaluate_motion
+    from omx_lib.motion.bvh import human_from_clip
+    from omx_lib.motion.retarget import RetargetConfig, retarget_human
+    from omx_lib.motion.synthetic import generate
+    from omx_lib.sim.config import EnvConfig, TerminationConfig
+
+    motion, _ = retarget_human(human_from_clip(generate("walk"), "walk"), RetargetConfig(progress=False))
+    # Thresholds no state can meet: every episode terminates after its first step.
+    cfg = EnvConfig(terminations=TerminationConfig(anchor_z_m=-1.0, anchor_gravity=-1.0, end_effector_z_m=-1.0))
+    metrics = evaluate_motion(motion, lambda obs: torch.zeros(obs["actor"].shape[0], 29), cfg, rollouts=5, seed=0)
+    assert metrics.episodes == 5 and metrics.success_rate == 0.0
+    assert np.isfinite(metrics.mpjpe_mm) and np.isnan(metrics.dacc_mm_per_frame2)

@@ -107,3 +107,19 @@ def test_robot_dropped_in_default_pose_lands_on_its_feet_under_pd():
     assert touching == feet
     assert 0.70 < data.qpos[2] < 0.78
     assert np.abs(data.qpos[7:] - g1.DEFAULT_JOINT_POS).max() < 0.2
+
+
+def test_collisions_are_mjlabs_full_collision_settings():
+    from omx_lib.robot.model import FOOT_GEOM_PATTERN
+
+    model = g1_model()
+    collision = [i for i in range(model.ngeom) if model.geom(i).name.endswith("_collision")]
+    feet = [i for i in collision if FOOT_GEOM_PATTERN.match(model.geom(i).name)]
+    assert len(feet) == 14 and len(collision) > len(feet)
+    for i in collision:
+        assert model.geom_contype[i] == 1 and model.geom_conaffinity[i] == 1  # self-collisions included
+        if i in feet:
+            assert (model.geom_condim[i], model.geom_priority[i]) == (3, 1)
+            assert model.geom_friction[i, 0] == pytest.approx(0.6)
+        else:
+            assert (model.geom_condim[i], model.geom_priority[i]) == (1, 0)

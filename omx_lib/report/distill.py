@@ -19,6 +19,10 @@ def distill_markdown(experts: dict[str, dict], students: dict[str, dict], curves
     rates = [e["success_rate"] for e in experts.values()]
     rates += [m["success_rate"] for r in students.values() for m in r["motions"].values()]
     lines = header("Distillation: experts -> one policy", synthetic, rates)
+    weak = next(iter(students.values()), {}).get("experts_below_min_success") or {}
+    if weak:
+        listed = ", ".join(f"{m} ({s:.0%})" for m, s in weak.items())
+        lines += [f"**Distilled from experts below the minimum success** (`dagger.min_expert_success`): {listed}.", ""]
     lines += [
         "Students learn from every expert by DAgger (Alg. 1: the student acts, each visited state is labelled",
         "by its motion's expert). `flow`: the flow-matching policy (Transformer state encoder, 5 Euler steps);",
