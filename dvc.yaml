@@ -325,6 +325,12 @@ stages:
     - omx_lib/report/__init__.py
     - omx_lib/report/common.py
     - omx_lib/report/posttrain.py
+    - omx_lib/robot/__init__.py
+    - omx_lib/robot/g1.py
+    - omx_lib/sim/__init__.py
+    - omx_lib/sim/config.py
+    - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terrain.py
     - pipeline/__init__.py
     - pipeline/common.py
     - pipeline/posttrain_report.py
@@ -345,6 +351,12 @@ stages:
     - omx_lib/report/ablation.py
     - omx_lib/report/common.py
     - omx_lib/report/posttrain.py
+    - omx_lib/robot/__init__.py
+    - omx_lib/robot/g1.py
+    - omx_lib/sim/__init__.py
+    - omx_lib/sim/config.py
+    - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terrain.py
     - pipeline/__init__.py
     - pipeline/ablation_report.py
     - pipeline/common.py

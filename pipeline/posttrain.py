@@ -6,11 +6,12 @@ negative-power penalty, weight -10), `actuator` (`nominal`: the paper's table; `
 the effects the sysid stage accepted, `models/actuator/identified.yaml`).
 `dvc exp run -S posttrain.adr=false ...` runs the paper's ablation grid.
 
-Evaluation, whatever the flags, in two conditions: `actuator` (the actuator model, moderate
-randomization, flat floor) and `aggressive` (the actuator model with the aggressive column: rough
-terrain, 5-10 ms delays, restitution, larger initial noise). Both use the standard termination
-thresholds, so that success means what it means in every other report. Base policy alone and base +
-residual, on every clip of every expert motion with the same seeds -> metrics.json.
+Evaluation, whatever the flags, in the conditions of `omx_lib.sim.config.POSTTRAIN_EVAL_CONDITIONS`:
+`actuator` (the actuator model, moderate randomization, flat floor), `aggressive` (the actuator model
+with the aggressive column: rough terrain, 5-10 ms delays, restitution, larger initial noise), both
+under the standard termination thresholds, and `aggressive_relaxed` (the same under the relaxed
+training thresholds, as the paper evaluates). Base policy alone and base + residual, on every clip
+of every expert motion with the same seeds -> metrics.json.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from omx_lib.io import write_csv, write_json
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.loaders import load_flow
 from omx_lib.sim.actuator import ActuatorParams, identified_params
-from omx_lib.sim.config import EnvConfig, TerminationConfig, post_training
+from omx_lib.sim.config import POSTTRAIN_EVAL_CONDITIONS, EnvConfig, post_training
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_runner, train_residual
 from omx_lib.train.ppo import save_checkpoint
@@ -38,7 +39,6 @@ OUT_DIR = Path("models/residual")
 FLOW_DIR = Path("models/flow")
 ACTUATORS = ("nominal", "identified")
 IDENTIFIED = Path("models/actuator/identified.yaml")
-EVAL_CONDITIONS = {"actuator": False, "aggressive": True}  # name -> aggressive randomization on
 
 
 @dataclass(frozen=True)
@@ -108,9 +108,9 @@ def main() -> None:
         return torch.zeros(obs["actor"].shape[0], 29, device=obs["actor"].device)
 
     eval_cfgs, results = {}, {}
-    for condition, aggressive in EVAL_CONDITIONS.items():
-        eval_cfg = post_training(prior, True, aggressive, True, knee_w, extra_delay_ms, **placement)
-        eval_cfgs[condition] = eval_cfg = replace(eval_cfg, terminations=TerminationConfig())
+    for condition, spec in POSTTRAIN_EVAL_CONDITIONS.items():
+        eval_cfg = post_training(prior, True, spec.aggressive, True, knee_w, extra_delay_ms, **placement)
+        eval_cfgs[condition] = eval_cfg = replace(eval_cfg, terminations=spec.terminations)
         results[condition] = {"base": {}, "posttrained": {}}
         for m, motion in zip(motions, library, strict=True):
             for name, policy in (("base", base_only), ("posttrained", post)):

@@ -132,7 +132,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     }
     assert "| walk | trained | 2 |" in (workdir / "reports" / "experts.md").read_text()
     posttrain = (workdir / "reports" / "posttrain.md").read_text()
-    assert "synthetic" in posttrain and posttrain.count("| base only |") == 2 and posttrain.count("| base + residual |") == 2
+    assert "synthetic" in posttrain and posttrain.count("| base only |") == 3 and posttrain.count("| base + residual |") == 3
     distill = (workdir / "reports" / "distill.md").read_text()
     assert "| walk | expert |" in distill and "| walk | flow |" in distill and "| walk | mlp_unified |" in distill
     assert len(list((workdir / "data" / "dagger" / "flow").glob("round=*/motion=walk/part-0.parquet"))) == 2

@@ -3,16 +3,13 @@
 from __future__ import annotations
 
 from omx_lib.report.common import header
+from omx_lib.sim.config import POSTTRAIN_EVAL_CONDITIONS
 
 METRICS_HEADER = (
     "| success | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | torque clipped (% substeps) "
     "| knee braking (% steps) | episodes |"
 )
-CONDITIONS = {
-    "actuator": "actuator model, moderate randomization, flat floor",
-    "aggressive": "actuator model + aggressive randomization (1 cm terrain noise and steps, 5-10 ms delay, "
-    "restitution 0-0.5, larger initial noise)",
-}
+CONDITIONS = {name: c.label for name, c in POSTTRAIN_EVAL_CONDITIONS.items()}
 
 
 def metrics_cells(m: dict) -> str:
@@ -29,7 +26,8 @@ def posttrain_markdown(metrics: dict, curve: list[dict], synthetic: bool) -> str
     lines += [
         f"Residual trained with {flags} (MC = motor constraints, ADR = aggressive randomization + relaxed",
         "terminations, PS = knee negative-power penalty). Both policies are evaluated on every clip of every",
-        "expert motion with the same seeds, under the standard termination thresholds. Torque clipped = share",
+        "expert motion with the same seeds, under the standard termination thresholds and, where ADR relaxes",
+        "them in training, also under the relaxed ones (the paper's evaluation). Torque clipped = share",
         "of physics substeps in which the envelope cut some joint's PD torque (the policy asked for torque the",
         "motors do not have); knee braking = share of control steps with a knee braking beyond 150 W.",
         "",

@@ -179,3 +179,27 @@ def post_training(
     lo, hi = base.randomization.action_delay_ms
     base = replace(base, randomization=replace(base.randomization, action_delay_ms=(lo + extra_delay_ms, hi + extra_delay_ms)))
     return replace(base, rewards=RewardConfig(knee_power_weight=knee_power_weight if ps else 0.0))
+
+
+@dataclass(frozen=True)
+class EvalCondition:
+    aggressive: bool  # the aggressive randomization column instead of the moderate one
+    terminations: TerminationConfig
+    label: str
+
+
+# Where post-training is evaluated, always under the actuator model. The paper evaluates with the
+# training thresholds (relaxed under ADR); every other report of this project uses the standard
+# ones, so both are reported where they differ.
+POSTTRAIN_EVAL_CONDITIONS: dict[str, EvalCondition] = {
+    "actuator": EvalCondition(False, TerminationConfig(), "actuator model, moderate randomization, flat floor"),
+    "aggressive": EvalCondition(
+        True,
+        TerminationConfig(),
+        "actuator model + aggressive randomization (1 cm terrain noise and steps, 5-10 ms delay, restitution 0-0.5, "
+        "larger initial noise)",
+    ),  # fmt: skip
+    "aggressive_relaxed": EvalCondition(
+        True, RELAXED_TERMINATIONS, "the same, with the relaxed (1.5x, training) termination thresholds, as the paper evaluates"
+    ),
+}
