@@ -198,7 +198,7 @@ POSTTRAIN_EVAL_CONDITIONS: dict[str, EvalCondition] = {
         TerminationConfig(),
         "actuator model + aggressive randomization (1 cm terrain noise and steps, 5-10 ms delay, restitution 0-0.5, "
         "larger initial noise)",
-    ),  # fmt: skip
+    ),
     "aggressive_relaxed": EvalCondition(
         True, RELAXED_TERMINATIONS, "the same, with the relaxed (1.5x, training) termination thresholds, as the paper evaluates"
     ),
