@@ -124,6 +124,7 @@ stages:
       - omx_lib/sim/fingerprint.py
       - omx_lib/sim/mdp.py
       - omx_lib/sim/obs_layout.py
+      - omx_lib/sim/terms.py
       - omx_lib/sim/terrain.py
       - omx_lib/sim/tmath.py
       - omx_lib/train/__init__.py
@@ -203,6 +204,7 @@ stages:
       - omx_lib/sim/env.py
       - omx_lib/sim/mdp.py
       - omx_lib/sim/obs_layout.py
+      - omx_lib/sim/terms.py
       - omx_lib/sim/terrain.py
       - omx_lib/sim/tmath.py
       - omx_lib/train/__init__.py
@@ -292,6 +294,7 @@ stages:
     - omx_lib/sim/env.py
     - omx_lib/sim/mdp.py
     - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terms.py
     - omx_lib/sim/terrain.py
     - omx_lib/sim/tmath.py
     - omx_lib/train/__init__.py
@@ -322,15 +325,25 @@ stages:
     - omx_lib/__init__.py
     - omx_lib/errors.py
     - omx_lib/io.py
+    - omx_lib/motion/__init__.py
+    - omx_lib/motion/canonical.py
+    - omx_lib/motion/quat.py
     - omx_lib/report/__init__.py
     - omx_lib/report/common.py
     - omx_lib/report/posttrain.py
     - omx_lib/robot/__init__.py
     - omx_lib/robot/g1.py
+    - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
+    - omx_lib/sim/actuator.py
+    - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
+    - omx_lib/sim/env.py
+    - omx_lib/sim/mdp.py
     - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terms.py
     - omx_lib/sim/terrain.py
+    - omx_lib/sim/tmath.py
     - pipeline/__init__.py
     - pipeline/common.py
     - pipeline/posttrain_report.py
@@ -347,16 +360,26 @@ stages:
     - omx_lib/__init__.py
     - omx_lib/errors.py
     - omx_lib/io.py
+    - omx_lib/motion/__init__.py
+    - omx_lib/motion/canonical.py
+    - omx_lib/motion/quat.py
     - omx_lib/report/__init__.py
     - omx_lib/report/ablation.py
     - omx_lib/report/common.py
     - omx_lib/report/posttrain.py
     - omx_lib/robot/__init__.py
     - omx_lib/robot/g1.py
+    - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
+    - omx_lib/sim/actuator.py
+    - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
+    - omx_lib/sim/env.py
+    - omx_lib/sim/mdp.py
     - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terms.py
     - omx_lib/sim/terrain.py
+    - omx_lib/sim/tmath.py
     - pipeline/__init__.py
     - pipeline/ablation_report.py
     - pipeline/common.py
@@ -392,6 +415,7 @@ stages:
     - omx_lib/sim/env.py
     - omx_lib/sim/mdp.py
     - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terms.py
     - omx_lib/sim/terrain.py
     - omx_lib/sim/tmath.py
     - omx_lib/sysid/__init__.py
@@ -428,6 +452,7 @@ stages:
     - omx_lib/sim/env.py
     - omx_lib/sim/mdp.py
     - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terms.py
     - omx_lib/sim/terrain.py
     - omx_lib/sim/tmath.py
     - omx_lib/sysid/__init__.py

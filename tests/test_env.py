@@ -16,7 +16,8 @@ from omx_lib.robot import g1
 from omx_lib.sim import mdp
 from omx_lib.sim.backends import RobotState
 from omx_lib.sim.config import EnvConfig
-from omx_lib.sim.env import ACTOR_TERMS, CRITIC_EXTRA_TERMS, TrackingEnv, observation_dims
+from omx_lib.sim.env import CRITIC_EXTRA_TERMS, TrackingEnv, observation_dims
+from omx_lib.sim.obs_layout import ACTOR_TERMS
 from omx_lib.sim.tmath import quat_apply_inverse, quat_from_rotvec, quat_mul
 
 QUIET = EnvConfig(num_envs=4, randomize=False, observation_noise=False, adaptive_sampling=False)

@@ -1,28 +1,16 @@
 """The batched G1 motion-tracking environment (paper appendix "Teacher Training", BeyondMimic).
 
 sim dt 0.005 s, decimation 4 (50 Hz control), 10 s episodes, anchor `torso_link`, PD targets
-q_tar = q0 + alpha * a. One environment for both physics backends: everything here is torch on the
-backend's device, and only `omx_lib.sim.backends` knows which physics runs.
+q_tar = q0 + alpha * a (the paper's; q_ref + alpha * a with `action_prior`). One environment for
+both physics backends: everything here is torch on the backend's device, and only
+`omx_lib.sim.backends` knows which physics runs.
 
-Actor observation (group "actor"), in this order:
-
-| term | dim | noise (±, uniform) |
-|---|---|---|
-| reference joint positions q_ref | 29 | – |
-| reference joint velocities qd_ref | 29 | – |
-| reference torso position in the robot torso frame | 3 | 0.25 m (BeyondMimic) |
-| reference torso orientation in the robot torso frame, 6D | 6 | 0.05 |
-| base (pelvis) linear velocity, pelvis frame | 3 | 0.5 m/s (BeyondMimic) |
-| base angular velocity, pelvis frame | 3 | 0.2 rad/s |
-| joint positions minus default q - q0 | 29 | 0.01 rad |
-| joint velocities | 29 | 0.5 rad/s |
-| last action | 29 | – |
-
-Critic observation (group "critic"): the same terms without noise, then the 14 tracked bodies'
-positions (42) and 6D orientations (84) in the robot torso frame.
-
-With `history_steps` > 0, group "history" (N, history_steps, 90): the student's proprioception
-(`omx_lib.sim.obs_layout`) of the previous steps, oldest first, as the actor group carried it.
+Observation groups and the reward are the term tables of `omx_lib.sim.terms`: group "actor" (the
+expert's observation, with noise), group "critic" (the actor terms without noise, then the 14
+tracked bodies' positions (42) and 6D orientations (84) in the robot torso frame), and the reward
+terms with their weights. With `history_steps` > 0, group "history" (N, history_steps, 90): the
+student's proprioception (`omx_lib.sim.obs_layout`) of the previous steps, oldest first, as the
+actor group carried it.
 """
 
 from __future__ import annotations
@@ -35,20 +23,17 @@ import torch
 from omx_lib.motion.canonical import Motion
 from omx_lib.robot import g1
 from omx_lib.robot.model import foot_geom_ids, g1_model
-from omx_lib.sim import mdp
+from omx_lib.sim import mdp, terms
 from omx_lib.sim.actuator import ActuatorModel, ActuatorParams
 from omx_lib.sim.backends import BatchBackend, PhysicsBackend, WarpBackend
-from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig, NoiseConfig
-from omx_lib.sim.obs_layout import ACTOR_TERMS, History, proprio
+from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig
+from omx_lib.sim.obs_layout import ACTOR_DIM, History, proprio
 from omx_lib.sim.terrain import terrain_heights_m
 from omx_lib.sim.tmath import quat_apply_inverse
 
 DIVERGED_SPEED = 1000.0  # rad/s or m/s; the G1's joints stay below ~40 rad/s, a fall below ~10 m/s
 
-CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = (
-    ("body_pos_b", 3 * len(TRACKED_BODIES)),
-    ("body_ori_b", 6 * len(TRACKED_BODIES)),
-)
+CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = terms.layout(terms.CRITIC_EXTRA)
 
 
 def make_backend(cfg: EnvConfig, actuator: ActuatorModel | None = None) -> PhysicsBackend:
@@ -152,7 +137,7 @@ class TrackingEnv:
         self.soft_lower, self.soft_upper = mid - 0.9 * half, mid + 0.9 * half
         self.q0 = torch.tensor(g1.DEFAULT_JOINT_POS, dtype=torch.float32, device=dev)
         self.action_scale = torch.tensor(g1.ACTION_SCALE, dtype=torch.float32, device=dev)
-        self.noise_half_width = torch.tensor(noise_half_widths(cfg.noise), device=dev)
+        self.noise_half_width = torch.tensor(terms.noise_half_widths(terms.ACTOR, cfg.noise), device=dev)
         names = g1.BODY_NAMES
         self.anchor = names.index(cfg.anchor_body)
         self.tracked = torch.tensor([names.index(b) for b in TRACKED_BODIES], device=dev)
@@ -367,30 +352,11 @@ class TrackingEnv:
         return due, qvel + twist * due[:, None]
 
     def _reward(self, f: mdp.TrackingFrame) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
-        w = self.cfg.rewards
-        terms = {
-            "anchor_pos": w.anchor_pos_weight * mdp.anchor_pos_exp(f, w.anchor_pos_sigma_m),
-            "anchor_ori": w.anchor_ori_weight * mdp.anchor_ori_exp(f, w.anchor_ori_sigma_rad),
-            "body_pos": w.body_pos_weight * mdp.body_pos_exp(f, w.body_pos_sigma_m),
-            "body_ori": w.body_ori_weight * mdp.body_ori_exp(f, w.body_ori_sigma_rad),
-            "body_lin_vel": w.body_lin_vel_weight * mdp.body_lin_vel_exp(f, w.body_lin_vel_sigma_m_s),
-            "body_ang_vel": w.body_ang_vel_weight * mdp.body_ang_vel_exp(f, w.body_ang_vel_sigma_rad_s),
-            "action_rate": w.action_rate_weight * mdp.action_rate_l2(self.action, self.prev_action),
-            "joint_limit": w.joint_limit_weight
-            * mdp.joint_limit_violation_rad(f.robot.qpos[:, 7:], self.soft_lower, self.soft_upper),
-            "undesired_contacts": w.undesired_contact_weight
-            * mdp.undesired_contacts(f.robot.contact_force_n, self.penalized_contacts, w.undesired_contact_threshold_n),
-        }
-        if w.knee_power_weight:
-            terms["knee_power"] = w.knee_power_weight * mdp.negative_power_penalty(
-                f.robot.joint_torque_nm[:, self.knees],
-                f.robot.qvel[:, 6:][:, self.knees],
-                w.knee_power_deadband_w,
-                w.knee_power_norm_w,
-            )
+        weights = self.cfg.rewards
+        values = {t.name: w * t.fn(self, f) for t in terms.REWARDS if (w := getattr(weights, t.weight))}
         # Rewards are per control step, scaled by its duration as in Isaac Lab / mjlab managers.
-        total = torch.stack(list(terms.values())).sum(0) * self.cfg.control_dt_s
-        return torch.nan_to_num(total), terms
+        total = torch.stack(list(values.values())).sum(0) * self.cfg.control_dt_s
+        return torch.nan_to_num(total), values
 
     def _terminated(self, f: mdp.TrackingFrame) -> torch.Tensor:
         t, s = self.cfg.terminations, self.termination_scale
@@ -405,22 +371,8 @@ class TrackingEnv:
     def observations(self, frame: mdp.TrackingFrame | None = None) -> dict[str, torch.Tensor]:
         """Actor and critic observations of the current state (`frame`, when given, is that state)."""
         f = frame or self.tracking_frame()
-        q = f.robot.qpos[:, 7:]
-        actor = torch.cat(
-            [
-                f.ref.joint_pos,
-                f.ref.joint_vel,
-                mdp.anchor_pos_b(f),
-                mdp.anchor_ori_b(f),
-                mdp.base_lin_vel_b(f),
-                mdp.base_ang_vel_b(f),
-                q - (self.q0 + self.calibration),
-                f.robot.qvel[:, 6:],
-                self.action,
-            ],
-            dim=-1,
-        )
-        critic = torch.cat([actor, mdp.body_pos_anchor_b(f), mdp.body_ori_anchor_b(f)], dim=-1)
+        actor = terms.concatenate(terms.ACTOR, self, f)
+        critic = torch.cat([actor, terms.concatenate(terms.CRITIC_EXTRA, self, f)], dim=-1)
         if self.cfg.observation_noise:
             actor = actor + _uniform(self.gen, self.num_envs, self.noise_half_width, self.device)
         obs = {"actor": torch.nan_to_num(actor), "critic": torch.nan_to_num(critic)}
@@ -429,19 +381,5 @@ class TrackingEnv:
         return obs
 
 
-def noise_half_widths(cfg: NoiseConfig) -> list[float]:
-    """Per-entry uniform noise half-width of the actor observation, in ACTOR_TERMS order."""
-    per_term = {
-        "anchor_pos_b": cfg.anchor_pos_m,
-        "anchor_ori_b": cfg.anchor_rot6d,
-        "base_lin_vel_b": cfg.base_lin_vel_m_s,
-        "base_ang_vel_b": cfg.base_ang_vel_rad_s,
-        "joint_pos_rel": cfg.joint_pos_rad,
-        "joint_vel": cfg.joint_vel_rad_s,
-    }
-    return [w for name, dim in ACTOR_TERMS for w in [per_term.get(name, 0.0)] * dim]
-
-
 def observation_dims() -> tuple[int, int]:
-    actor = sum(d for _, d in ACTOR_TERMS)
-    return actor, actor + sum(d for _, d in CRITIC_EXTRA_TERMS)
+    return ACTOR_DIM, ACTOR_DIM + sum(d for _, d in CRITIC_EXTRA_TERMS)

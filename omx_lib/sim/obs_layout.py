@@ -12,17 +12,9 @@ from __future__ import annotations
 
 import torch
 
-ACTOR_TERMS: tuple[tuple[str, int], ...] = (
-    ("ref_joint_pos", 29),
-    ("ref_joint_vel", 29),
-    ("anchor_pos_b", 3),
-    ("anchor_ori_b", 6),
-    ("base_lin_vel_b", 3),
-    ("base_ang_vel_b", 3),
-    ("joint_pos_rel", 29),
-    ("joint_vel", 29),
-    ("last_action", 29),
-)
+from omx_lib.sim import terms
+
+ACTOR_TERMS: tuple[tuple[str, int], ...] = terms.layout(terms.ACTOR)
 ACTOR_DIM = sum(size for _, size in ACTOR_TERMS)
 PROPRIO_TERMS = ("joint_pos_rel", "joint_vel", "base_ang_vel_b", "last_action")
 COMMAND_TERMS = ("anchor_ori_b", "ref_joint_pos", "ref_joint_vel")

@@ -35,10 +35,9 @@ import pyarrow.parquet as pq
 import torch
 
 from omx_lib.io import write_atomic
-from omx_lib.sim.obs_layout import ACTOR_TERMS, COMMAND_COLUMNS, HISTORY_STEPS, PROPRIO_COLUMNS
+from omx_lib.sim.obs_layout import ACTOR_DIM, ACTOR_TERMS, COMMAND_COLUMNS, HISTORY_STEPS, PROPRIO_COLUMNS
 
 SCHEMA_VERSION = 1
-ACTOR_DIM = sum(d for _, d in ACTOR_TERMS)
 ACTION_DIM = 29
 
 
