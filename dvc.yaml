@@ -421,6 +421,7 @@ stages:
     - omx_lib/sysid/__init__.py
     - omx_lib/sysid/benchlog.py
     - omx_lib/sysid/mcap_log.py
+    - omx_lib/sysid/plant.py
     - omx_lib/train/__init__.py
     - omx_lib/train/ppo.py
     - pipeline/__init__.py
@@ -437,9 +438,6 @@ stages:
     - omx_lib/__init__.py
     - omx_lib/errors.py
     - omx_lib/io.py
-    - omx_lib/motion/__init__.py
-    - omx_lib/motion/canonical.py
-    - omx_lib/motion/quat.py
     - omx_lib/report/__init__.py
     - omx_lib/report/sysid.py
     - omx_lib/robot/__init__.py
@@ -447,18 +445,10 @@ stages:
     - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
     - omx_lib/sim/actuator.py
-    - omx_lib/sim/backends.py
-    - omx_lib/sim/config.py
-    - omx_lib/sim/env.py
-    - omx_lib/sim/mdp.py
-    - omx_lib/sim/obs_layout.py
-    - omx_lib/sim/terms.py
-    - omx_lib/sim/terrain.py
-    - omx_lib/sim/tmath.py
     - omx_lib/sysid/__init__.py
-    - omx_lib/sysid/benchlog.py
     - omx_lib/sysid/identify.py
     - omx_lib/sysid/mcap_log.py
+    - omx_lib/sysid/plant.py
     - omx_lib/sysid/replay.py
     - pipeline/__init__.py
     - pipeline/common.py

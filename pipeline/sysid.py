@@ -12,7 +12,7 @@ from __future__ import annotations
 import hashlib
 import json
 import subprocess
-from dataclasses import asdict
+from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
@@ -22,11 +22,11 @@ from omx_lib.errors import InputError
 from omx_lib.io import write_text
 from omx_lib.report.sysid import residual_figure, sysid_markdown
 from omx_lib.sim.actuator import ActuatorParams
-from omx_lib.sysid.benchlog import JOINT_GROUPS, Effects
 from omx_lib.sysid.identify import effects_from_fits, identify
 from omx_lib.sysid.mcap_log import JointLog, read_log
+from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 from omx_lib.sysid.replay import replay_fixed_base, replay_windows
-from pipeline.common import PARAMS_FILE, load_params, main_guard, section
+from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
 
 IN_DIR = Path("data/measured")
 OUT = Path("models/actuator/identified.yaml")
@@ -38,8 +38,18 @@ def _commit() -> str:
     return proc.stdout.strip() if proc.returncode == 0 else "unknown"
 
 
+@dataclass(frozen=True)
+class SysidStageConfig:
+    joints: tuple[str, ...] = ()  # empty: a bench log's excited group, or both legs of an on-ground log
+    train_share: float = 0.7  # the first share of each log fits, the rest is the held-out test
+    top_k: int = 3  # candidates tried for acceptance per round, best first
+    max_effects: int = 6
+    seed: int = 0
+
+
 def main() -> None:
-    cfg = section(load_params(), "sysid")
+    values = section(load_params(), "sysid")
+    cfg: SysidStageConfig = typed_config(SysidStageConfig, values | {"joints": tuple(values.get("joints") or ())}, "sysid")
     logs = sorted(IN_DIR.glob("*.mcap"))
     if not logs:
         raise InputError(IN_DIR, "no *.mcap logs to identify from")
@@ -51,7 +61,7 @@ def main() -> None:
             raise InputError(path, f"base_mode '{log.base_mode}' is neither 'fixed' (hoisted) nor 'floating'")
         if log.base_mode == "floating" and (log.base_pose is None or log.imu_angular_velocity is None):
             raise InputError(path, "a floating-base log needs /base_pose and /imu for the windowed replays")
-        joints = cfg.get("joints") or []
+        joints = list(cfg.joints)
         if not joints and "bench" in log.metadata:
             joints = list(JOINT_GROUPS[json.loads(log.metadata["bench"])["group"]])
         if not joints and "tracking" in log.metadata:
@@ -59,8 +69,7 @@ def main() -> None:
         if not joints:
             raise InputError(PARAMS_FILE, f"sysid.joints: name the joints to study in {path.name}")
         res = identify(
-            log, joints, params, train_share=float(cfg.get("train_share", 0.7)), top_k=int(cfg.get("top_k", 3)),
-            max_effects=int(cfg.get("max_effects", 6)), seed=int(cfg.get("seed", 0)),
+            log, joints, params, train_share=cfg.train_share, top_k=cfg.top_k, max_effects=cfg.max_effects, seed=cfg.seed,
         )  # fmt: skip
         synthetic = log.metadata.get("synthetic") == "true"
         replay = replay_errors(log, joints, params, res)

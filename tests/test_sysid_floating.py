@@ -13,8 +13,9 @@ from omx_lib.motion.synthetic import generate
 from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams
 from omx_lib.sim.config import EnvConfig
-from omx_lib.sysid.benchlog import JOINT_GROUPS, Effects, TrackingLogConfig, generate_tracking_log
+from omx_lib.sysid.benchlog import TrackingLogConfig, generate_tracking_log
 from omx_lib.sysid.identify import Fit, effects_from_fits, identify
+from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 from omx_lib.sysid.replay import replay_windows
 
 P = ActuatorParams.g1_nominal()

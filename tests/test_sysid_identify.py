@@ -5,8 +5,9 @@ from __future__ import annotations
 import pytest
 
 from omx_lib.sim.actuator import ActuatorParams
-from omx_lib.sysid.benchlog import JOINT_GROUPS, BenchConfig, Effects, generate_bench_log
+from omx_lib.sysid.benchlog import BenchConfig, generate_bench_log
 from omx_lib.sysid.identify import identify
+from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 
 P = ActuatorParams.g1_nominal()
 BENCH = BenchConfig(duration_s=6.0, f1_hz=6.0, amplitude_rad=0.5)

@@ -14,8 +14,9 @@ from mcap_protobuf.schema import build_file_descriptor_set
 
 from omx_lib.errors import InputError
 from omx_lib.robot import g1
-from omx_lib.sysid.benchlog import BenchConfig, Effects, generate_bench_log
+from omx_lib.sysid.benchlog import BenchConfig, generate_bench_log
 from omx_lib.sysid.mcap_log import _joint_states, _stamp, read_log, write_log
+from omx_lib.sysid.plant import Effects
 
 SHORT = BenchConfig(duration_s=1.0)
 

@@ -40,8 +40,8 @@ import torch
 from omx_lib.robot import g1
 from omx_lib.robot.model import SIM_DT_S
 from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, stop_cap_nm, torque_limit_nm
-from omx_lib.sysid.benchlog import Effects
 from omx_lib.sysid.mcap_log import JointLog
+from omx_lib.sysid.plant import Effects
 from omx_lib.sysid.replay import dynamics_noise_floor, dynamics_residual, noise_floor
 
 EFFECT_NAMES = ("torque_gain", "friction", "delay", "encoder_bias", "backlash", "torque_ceiling", "armature")
@@ -405,16 +405,28 @@ def identify(
         chosen[key].params = dict(zip(chosen[key].params, map(float, fits[key][0]), strict=True))
     out.heldout_rmse_final = _per_joint(r, held, names, channels)
     out.residual_final = r
-    nj = len(names)
+    out.unexplained = characterise_residual(log, s0, params, r, names, channels)
+    return out
+
+
+def characterise_residual(
+    log: JointLog, s: Signals, params: ActuatorParams, r: np.ndarray, names: list[str], channels: tuple[str, ...]
+) -> dict[str, dict[str, dict[str, float]]]:
+    """What the accepted effects leave unexplained, per residual channel and joint: RMSE over the
+    channel's noise floor, lag-1 autocorrelation, and |correlation| with the inputs (q, qdot, the
+    nominal torque; qacc for the dynamics channel). Structure above the floor is an effect the
+    library lacks."""
+    n, nj = s.q.shape[0], len(names)
     # The actuator residual's white part, from its own second differences (the effort itself is not
     # smooth enough at on-ground control rates for that estimate).
     floors = {"actuator": noise_floor(r[:, :nj])}
     if "dynamics" in channels:
-        floors["dynamics"] = dynamics_noise_floor(log)[s0.joints]
-    inputs = {"actuator": {"q": s0.q, "qdot": s0.qdot, "tau": nominal_torque(s0, params)[0]}, "dynamics": {"qacc": s0.qacc}}
-    valid = {"actuator": np.ones(n, dtype=bool), "dynamics": s0.dynamics_valid}
+        floors["dynamics"] = dynamics_noise_floor(log)[s.joints]
+    inputs = {"actuator": {"q": s.q, "qdot": s.qdot, "tau": nominal_torque(s, params)[0]}, "dynamics": {"qacc": s.qacc}}
+    valid = {"actuator": np.ones(n, dtype=bool), "dynamics": s.dynamics_valid}
+    unexplained: dict[str, dict[str, dict[str, float]]] = {}
     for k, ch in enumerate(channels):
-        out.unexplained[ch] = {}
+        unexplained[ch] = {}
         for i, nm in enumerate(names):
             rows = valid[ch]
             x = r[rows, k * nj + i]
@@ -423,9 +435,9 @@ def identify(
                 f"corr_{name}": abs(float(np.corrcoef(x, v[rows, i])[0, 1])) if np.std(v[rows, i]) > 0 and np.std(x) > 0 else 0.0
                 for name, v in inputs[ch].items()
             }
-            out.unexplained[ch][nm] = {"rmse_over_noise_floor": _rmse(x) / max(float(floors[ch][i]), 1e-9), "lag1_autocorr": ac1}
-            out.unexplained[ch][nm] |= corr
-    return out
+            unexplained[ch][nm] = {"rmse_over_noise_floor": _rmse(x) / max(float(floors[ch][i]), 1e-9), "lag1_autocorr": ac1}
+            unexplained[ch][nm] |= corr
+    return unexplained
 
 
 def _param_ci(c: Candidate, r: np.ndarray, train: np.ndarray, rng: np.random.Generator, blocks: int = 20, draws: int = 50):

@@ -23,8 +23,8 @@ from scipy.signal import savgol_coeffs, savgol_filter
 
 from omx_lib.robot.model import SIM_DT_S, g1_model
 from omx_lib.sim.actuator import ActuatorParams
-from omx_lib.sysid.benchlog import Effects, fixed_base_model, true_torque
 from omx_lib.sysid.mcap_log import JointLog
+from omx_lib.sysid.plant import Effects, fixed_base_model, true_torque
 
 
 @dataclass
