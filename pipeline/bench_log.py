@@ -18,15 +18,9 @@ from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.loaders import load_expert
 from omx_lib.robot import g1
 from omx_lib.sim.config import EnvConfig
-from omx_lib.sysid.benchlog import (
-    JOINT_GROUPS,
-    BenchConfig,
-    Effects,
-    TrackingLogConfig,
-    generate_bench_log,
-    generate_tracking_log,
-)
+from omx_lib.sysid.benchlog import BenchConfig, TrackingLogConfig, generate_bench_log, generate_tracking_log
 from omx_lib.sysid.mcap_log import write_log
+from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
 
 OUT_DIR = Path("data/measured")
