@@ -1,12 +1,13 @@
-"""Commit a GPU-trained expert for the default run: a `tools/gpu_experts.py` run folder ->
+"""Commit an expert trained elsewhere (a GPU, or the CPU fallback profile) for the default run: a `tools/gpu_experts.py` run folder ->
 models/shipped_experts/<motion>/ (checkpoint.pt, curve.csv, provenance.json).
 
-    python tools/ship_expert.py .gpu_runs/walk --gpu "NVIDIA H100 80GB HBM3" --commit 1d993d7 --date 2026-12-15
+    python tools/ship_expert.py .gpu_runs/walk --machine "NVIDIA H100 80GB HBM3" --commit 1d993d7 --date 2026-12-15
 
-The provenance records the commit, date and GPU of the run, the stage, env and PPO config it was
-trained with (from its config.json), the GPU evaluation (its metrics.json), steps and minutes to
+The provenance records the commit, date and machine of the run, the stage, env and PPO config it was
+trained with (from its config.json), its evaluation there (its metrics.json), steps and minutes to
 50 % and 90 % training success, and the env fingerprint of its training env, computed here on
-the CPU with the current code (ship from the commit the run used).
+the CPU with the current code (ship from the commit the run used), with the stages' instruction-set
+pin (importing `pipeline`).
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import json
 import shutil
 from pathlib import Path
 
+import pipeline  # noqa: F401  (pins the numeric libraries' instruction set, as every stage does)
 from omx_lib.io import write_json
 from omx_lib.layout import SHIPPED_EXPERTS_DIR
 from omx_lib.motion.canonical import load_canonical
@@ -40,7 +42,7 @@ def steps_to(curve: list[dict], row_wall_s: list[float], share: float, sustained
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run", type=Path)
-    ap.add_argument("--gpu", required=True)
+    ap.add_argument("--machine", required=True, help="where it was trained (GPU or CPU kind)")
     ap.add_argument("--commit", required=True)
     ap.add_argument("--date", required=True)
     args = ap.parse_args()
@@ -55,8 +57,8 @@ def main() -> None:
     reference = load_canonical(ROOT / "data" / "retargeted" / f"{motion}.npz")
     minutes = timing["train_wall_s"] / 60.0
     summary = (
-        f"{args.gpu}, {args.date}, commit {args.commit}: {metrics['iterations']} iterations, "
-        f"{metrics['env_steps'] / 1e6:.1f} M env steps in {minutes:.1f} min; GPU evaluation "
+        f"{args.machine}, {args.date}, commit {args.commit}: {metrics['iterations']} iterations, "
+        f"{metrics['env_steps'] / 1e6:.1f} M env steps in {minutes:.1f} min; evaluation there "
         f"{metrics['success_rate']:.0%} success over {metrics['episodes']} episodes, MPJPE {metrics['mpjpe_mm']:.1f} mm"
     )
     provenance = {
@@ -64,12 +66,12 @@ def main() -> None:
         "motion": motion,
         "commit": args.commit,
         "date": args.date,
-        "gpu": args.gpu,
+        "machine": args.machine,
         "stage": config["stage"],
         "env": config["env"],
         "ppo": config["ppo"],
         "env_steps_per_iteration": config["stage"]["num_envs"] * config["ppo"]["num_steps_per_env"],
-        "gpu_metrics": metrics,
+        "trained_metrics": metrics,  # its evaluation where it was trained
         "timing": timing,
         "steps_to_success": {f"{s:.0%}": steps_to(curve, timing["row_wall_s"], s) for s in (0.5, 0.9)},
         "env_fingerprint": env_fingerprint(env, reference),
