@@ -1,5 +1,6 @@
-"""Commit an expert trained elsewhere (a GPU, or the CPU fallback profile) for the default run: a `tools/gpu_experts.py` run folder ->
-models/shipped_experts/<motion>/ (checkpoint.pt, curve.csv, provenance.json).
+"""Commit an expert trained elsewhere (a GPU, or the CPU fallback profile) for the default run:
+a `tools/gpu_experts.py` run folder -> models/shipped_experts/<motion>/ (checkpoint.pt, curve.csv,
+provenance.json).
 
     python tools/ship_expert.py .gpu_runs/walk --machine "NVIDIA H100 80GB HBM3" --commit 1d993d7 --date 2026-12-15
 
