@@ -69,3 +69,35 @@ def test_hands_follow_the_human_arms(retargeted):
             assert np.corrcoef(h, robot_rel[:, 2])[0, 1] > 0.8
         lateral = np.interp(t, src_t, human_rel[:, 1])
         assert np.sign(np.mean(robot_rel[:, 1])) == np.sign(np.mean(lateral))
+
+
+def test_foot_orientation_targets_stay_continuous_when_the_foot_turns_past_90_degrees():
+    """A hip yaw sweep to 170 degrees with the foot turned out: matching the foot's sideways axis to
+    the hip line each frame flips it (and the target by 180 degrees) as the foot passes 90 degrees."""
+    from omx_lib.motion.retarget import _target_frames
+
+    t = np.linspace(0.0, 1.0, 60)
+    yaw = np.deg2rad(170.0) * t
+    n = t.size
+    zeros = np.zeros((n, 3))
+
+    def at(x, y, z):
+        return zeros + np.array([x, y, z], dtype=float)
+
+    kp = {
+        "pelvis": at(0, 0, 0.9), "chest": at(0, 0, 1.2), "neck": at(0, 0, 1.45),
+        "left_hip": at(0, 0.1, 0.9), "right_hip": at(0, -0.1, 0.9),
+        "left_shoulder": at(0, 0.18, 1.4), "right_shoulder": at(0, -0.18, 1.4),
+        "right_knee": at(0, -0.1, 0.5), "right_ankle": at(0, -0.1, 0.08), "right_toe": at(0.15, -0.1, 0.03),
+        "left_knee": at(0.05, 0.1, 0.5), "left_ankle": at(0, 0.1, 0.08),
+    }  # fmt: skip
+    # The left foot turns out about the vertical through its ankle, the knee bent forward with it.
+    kp["left_toe"] = kp["left_ankle"] + np.stack([0.15 * np.cos(yaw), 0.15 * np.sin(yaw), -0.05 + 0 * yaw], -1)
+    kp["left_knee"] = kp["left_ankle"] + np.stack([0.05 * np.cos(yaw), 0.05 * np.sin(yaw), 0.42 + 0 * yaw], -1)
+    foot = _target_frames(kp)["left_foot"]
+    rel = np.einsum("tji,tjk->tik", foot[:-1], foot[1:])
+    step_deg = np.rad2deg(np.arccos(np.clip((np.trace(rel, axis1=1, axis2=2) - 1) / 2, -1, 1)))
+    assert step_deg.max() < 30.0
+    # The target follows the foot: its x axis points from the ankle to the toe, seen from above.
+    heading = np.rad2deg(np.arctan2(foot[:, 1, 0], foot[:, 0, 0]))
+    assert np.allclose(heading, np.rad2deg(yaw), atol=1.0)

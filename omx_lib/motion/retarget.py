@@ -243,11 +243,22 @@ def _target_frames(kp: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     for side in ("left", "right"):
         foot_dir = kp[f"{side}_toe"] - kp[f"{side}_ankle"]
         shank = kp[f"{side}_knee"] - kp[f"{side}_ankle"]
-        y = _unit(np.cross(shank, foot_dir))
-        y = np.where(np.sum(y * lateral, axis=-1, keepdims=True) < 0, -y, y)
+        y = _continuous_sign(_unit(np.cross(shank, foot_dir)), lateral[0])
         foot = _frame_from_axes(foot_dir, y)
         frames[f"{side}_foot"] = _sole_frame(foot, _flat_foot_pitch_rad(foot))
     return frames
+
+
+def _continuous_sign(axis: np.ndarray, first_hint: np.ndarray) -> np.ndarray:
+    """Signs of the (T, 3) unit axes chosen so that each is within 90 degrees of the previous frame's
+    (the first of `first_hint`'s direction). Matching every frame to the hip line instead flips the
+    foot's sideways axis, and its orientation target by 180 degrees, whenever the foot turns more
+    than 90 degrees away from the hips (a hip yaw past ~1.5 rad)."""
+    turn = np.sign(np.sum(axis[1:] * axis[:-1], axis=-1))
+    signs = np.cumprod(np.concatenate([[1.0], np.where(turn == 0, 1.0, turn)]))
+    if np.dot(axis[0], first_hint) < 0:
+        signs = -signs
+    return axis * signs[:, None]
 
 
 def _flat_foot_pitch_rad(foot: np.ndarray) -> float:
