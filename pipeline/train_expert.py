@@ -41,7 +41,7 @@ def main() -> None:
     out.mkdir(parents=True, exist_ok=True)
     shipped = SHIPPED_EXPERTS_DIR / args.name
     if cfg.source == "shipped" and (shipped / "checkpoint.pt").exists():
-        expert = load_shipped(cfg, motion, shipped, out)
+        expert = load_shipped(cfg, motion, motion_file, shipped, out)
         print(f"{args.name}: using the shipped expert ({expert.provenance['summary']})")
         for change in expert.env_changes:
             print(f"{args.name}: WARNING: {change}; retrain with expert.source: train")

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import hashlib
 import json
 import shutil
 from pathlib import Path
@@ -65,6 +66,7 @@ def main() -> None:
     provenance = {
         "summary": summary,
         "motion": motion,
+        "motion_sha256": hashlib.sha256((ROOT / "data" / "retargeted" / f"{motion}.npz").read_bytes()).hexdigest(),
         "commit": args.commit,
         "date": args.date,
         "machine": args.machine,

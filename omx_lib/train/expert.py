@@ -9,6 +9,7 @@ current env's, and every difference is returned for the stage and the reports to
 
 from __future__ import annotations
 
+import hashlib
 import json
 import shutil
 import time
@@ -139,13 +140,15 @@ def train(cfg: ExpertStageConfig, name: str, motion: Motion, motion_file: Path, 
     return TrainedExpert(runner, env_cfg, curve, timing, "trained")
 
 
-def load_shipped(cfg: ExpertStageConfig, motion: Motion, shipped: Path, out: Path) -> TrainedExpert:
+def load_shipped(cfg: ExpertStageConfig, motion: Motion, motion_file: Path, shipped: Path, out: Path) -> TrainedExpert:
     """The shipped expert in `shipped/` (checkpoint.pt, provenance.json), copied to `out` byte for
     byte and loaded into a runner over this stage's env placement (CPU by default)."""
     provenance = json.loads((shipped / "provenance.json").read_text())
     trained_env = EnvConfig(**env_config_fields(provenance["env"]))
     env_cfg = replace(trained_env, num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, nthread=cfg.nthread)
     changes = fingerprint_changes(provenance["env_fingerprint"], env_fingerprint(trained_env, motion))
+    if provenance.get("motion_sha256") != hashlib.sha256(motion_file.read_bytes()).hexdigest():
+        changes.append(f"trained on another version of {motion_file} (its retargeting or source changed)")
     if env_cfg.action_prior != cfg.action_prior:
         changes.append(f"trained with action_prior={trained_env.action_prior}, the params say {cfg.action_prior}")
     shutil.copyfile(shipped / "checkpoint.pt", out / "checkpoint.pt")
