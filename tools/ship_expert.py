@@ -7,7 +7,7 @@ provenance.json).
 The provenance records the commit, date and machine of the run, the stage, env and PPO config it was
 trained with (from its config.json), its evaluation there (its metrics.json), steps and minutes to
 50 % and 90 % training success, and the env fingerprint of its training env, computed here on
-the CPU with the current code (ship from the commit the run used), with the stages' instruction-set
+the CPU with the current code. Run from the project root (ship from the commit the run used), with the stages' instruction-set
 pin (importing `pipeline`).
 """
 
@@ -27,8 +27,6 @@ from omx_lib.motion.canonical import load_canonical
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.fingerprint import env_fingerprint
 from omx_lib.train.expert import env_config_fields
-
-ROOT = Path(__file__).resolve().parent.parent
 
 
 def steps_to(curve: list[dict], row_wall_s: list[float], share: float, sustained: int = 3) -> dict | None:
@@ -56,7 +54,7 @@ def main() -> None:
     with open(expert_dir / "curve.csv") as f:
         curve = list(csv.DictReader(f))
     env = EnvConfig(**env_config_fields(config["env"]))
-    reference = load_canonical(ROOT / "data" / "retargeted" / f"{motion}.npz")
+    reference = load_canonical(Path("data/retargeted") / f"{motion}.npz")
     minutes = timing["train_wall_s"] / 60.0
     summary = (
         f"{args.machine}, {args.date}, commit {args.commit}: {metrics['iterations']} iterations, "
@@ -66,7 +64,7 @@ def main() -> None:
     provenance = {
         "summary": summary,
         "motion": motion,
-        "motion_sha256": hashlib.sha256((ROOT / "data" / "retargeted" / f"{motion}.npz").read_bytes()).hexdigest(),
+        "motion_sha256": hashlib.sha256((Path("data/retargeted") / f"{motion}.npz").read_bytes()).hexdigest(),
         "commit": args.commit,
         "date": args.date,
         "machine": args.machine,
@@ -79,7 +77,7 @@ def main() -> None:
         "steps_to_success": {f"{s:.0%}": steps_to(curve, timing["row_wall_s"], s) for s in (0.5, 0.9)},
         "env_fingerprint": env_fingerprint(env, reference),
     }
-    dest = ROOT / SHIPPED_EXPERTS_DIR / motion
+    dest = SHIPPED_EXPERTS_DIR / motion
     dest.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(expert_dir / "checkpoint.pt", dest / "checkpoint.pt")
     shutil.copyfile(expert_dir / "curve.csv", dest / "curve.csv")

@@ -1,0 +1,69 @@
+"""Shipped experts: the stage uses a committed expert as it is, and says when today's env or motion
+differ from the ones it was trained under."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+from omx_lib.motion.bvh import human_from_clip
+from omx_lib.motion.retarget import RetargetConfig, retarget_human
+from omx_lib.motion.synthetic import generate
+from omx_lib.sim.config import EnvConfig
+from omx_lib.sim.fingerprint import env_fingerprint, fingerprint_changes
+from tests.conftest import REPO
+from tests.test_pipeline import _env, workdir  # noqa: F401  (fixture)
+
+
+def _run(args: list[str], cwd: Path, tmp: Path) -> subprocess.CompletedProcess:
+    proc = subprocess.run([sys.executable, *args], cwd=cwd, env=_env(tmp), capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return proc
+
+
+def test_fingerprint_ignores_placement_and_refactors_but_not_behaviour():
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    base = env_fingerprint(EnvConfig(), motion)
+    assert fingerprint_changes(base, env_fingerprint(EnvConfig(num_envs=4096, backend="warp", device="cuda:0"), motion)) == []
+    assert fingerprint_changes(base | {"code": "another"}, base) == []  # code changed, behaviour did not
+    assert "env config differs" in fingerprint_changes(base, env_fingerprint(EnvConfig(action_prior=True), motion))
+    moved = base | {"probe": [v + 0.01 for v in base["probe"]]}
+    assert any("behaviour differs" in c for c in fingerprint_changes(moved, base))
+
+
+def test_a_shipped_expert_is_used_as_it_is_and_a_changed_motion_is_reported(workdir, tmp_path):  # noqa: F811
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    motion.save(workdir / "data" / "retargeted" / "squat.npz")
+    params = yaml.safe_load((workdir / "params.yaml").read_text())
+    params["expert"] |= {"num_envs": 8, "iterations": 2, "eval_rollouts": 2, "log_every": 1, "source": "train"}
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    # "Elsewhere": a training run in its own folder, shipped from there.
+    _run(["-m", "pipeline.train_expert", "squat"], workdir, tmp_path)
+    run = tmp_path / "run"
+    (run / "models" / "experts").mkdir(parents=True)
+    (workdir / "models" / "experts" / "squat").rename(run / "models" / "experts" / "squat")
+    ship = [str(REPO / "tools" / "ship_expert.py"), str(run), "--machine", "test CPU", "--commit", "abc", "--date", "2026-12-15"]
+    _run(ship, workdir, tmp_path)
+    shipped = workdir / "models" / "shipped_experts" / "squat"
+    provenance = json.loads((shipped / "provenance.json").read_text())
+    assert provenance["env"]["action_prior"] is False and provenance["stage"]["num_envs"] == 8
+
+    params["expert"] |= {"source": "shipped", "num_envs": 4}
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    used = _run(["-m", "pipeline.train_expert", "squat"], workdir, tmp_path)
+    out = workdir / "models" / "experts" / "squat"
+    assert "using the shipped expert" in used.stdout and "WARNING" not in used.stdout and " it " not in used.stdout
+    assert (out / "checkpoint.pt").read_bytes() == (shipped / "checkpoint.pt").read_bytes()
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["source"] == "shipped" and metrics["env_changes"] == [] and metrics["iterations"] == 2
+    assert metrics["env_steps"] == 2 * 8 * 24  # the shipped run's steps, not this placement's
+
+    other, _ = retarget_human(human_from_clip(generate("walk"), "walk"), RetargetConfig(progress=False))
+    other.save(workdir / "data" / "retargeted" / "squat.npz")
+    changed = _run(["-m", "pipeline.train_expert", "squat"], workdir, tmp_path)
+    assert "WARNING: trained on another version of data/retargeted/squat.npz" in changed.stdout
+    assert json.loads((out / "metrics.json").read_text())["env_changes"]
