@@ -90,3 +90,20 @@ def test_segment_clips(frames, expected):
     clips = segment_clips(frames, 50.0)
     assert [(c.start_frame, c.stop_frame) for c in clips] == expected
     assert [c.index for c in clips] == list(range(len(expected)))
+
+
+def test_one_glitch_frame_decides_the_peak_score_but_not_the_robust_one():
+    n = 500
+    t = np.arange(n) / FPS
+    joints = np.zeros((n, g1.NUM_JOINTS))
+    knee = g1.JOINT_NAMES.index("left_knee_joint")
+    joints[:, knee] = 0.3 * np.sin(2 * np.pi * 0.5 * t)  # gentle: 3 rad/s^2 at most
+    joints[250, knee] += 0.4  # one frame thrown 0.4 rad off: ~ 1000 rad/s^2
+    m = motion_metrics(_motion(np.full(n, STAND_Z), joints))
+    s = difficulty_scores(m)
+    assert s.a == 1.0 and s.a_p99 < 0.05
+    # The velocities are central differences, so the glitch spreads over the neighbouring frames.
+    assert m.glitch_frames and min(m.glitch_frames) >= 248 and max(m.glitch_frames) <= 252
+    joints[250, knee] -= 0.4
+    clean = motion_metrics(_motion(np.full(n, STAND_Z), joints))
+    assert clean.glitch_frames == [] and difficulty_scores(clean).a < 0.05

@@ -10,6 +10,10 @@ Choices where the appendix leaves room (written down here and in the report):
   is how far the body origin sits above its lowest collision point (feet, upright) or its
   thinnest collision radius (hands, knees, any orientation).
 - airborne: both feet out of contact (h_air = the same band).
+- robust companions beside the paper's peaks (which one glitch frame decides): the 99th
+  percentile of joint speed and acceleration (over frames and joints), scored with the same
+  divisors, and the glitch frames: frames whose peak joint acceleration exceeds GLITCH_FACTOR times
+  the motion's 99th percentile and GLITCH_MIN_RAD_S2. The radar uses the paper's scores.
 """
 
 from __future__ import annotations
@@ -27,6 +31,8 @@ from omx_lib.robot.model import kinematic_model
 
 CONTACT_BODIES: tuple[str, ...] = g1.FOOT_BODIES + g1.HAND_BODIES + g1.KNEE_BODIES
 CONTACT_BAND_M = 0.05
+GLITCH_FACTOR = 3.0
+GLITCH_MIN_RAD_S2 = 200.0
 SCORE_AXES: tuple[str, ...] = ("ang", "v", "a", "com", "air", "sw")
 SCORE_LABELS: dict[str, str] = {
     "ang": "base angular velocity",
@@ -49,6 +55,9 @@ class MotionMetrics:
     com_vz_max_m_s: float
     airborne_ratio: float
     contact_switch_hz: float
+    v_p99_rad_s: float
+    a_p99_rad_s2: float
+    glitch_frames: list[int]
 
 
 @dataclass
@@ -59,6 +68,9 @@ class DifficultyScores:
     com: float
     air: float
     sw: float
+
+    v_p99: float  # robust companions: not in SCORE_AXES, so not on the radar
+    a_p99: float
 
     def vector(self) -> np.ndarray:
         return np.array([getattr(self, k) for k in SCORE_AXES])
@@ -119,6 +131,12 @@ def motion_metrics(motion: Motion, band_m: float = CONTACT_BAND_M) -> MotionMetr
     def peak(x: np.ndarray) -> float:
         return float(np.abs(x).max()) if x.size else 0.0
 
+    def p99(x: np.ndarray) -> float:
+        return float(np.percentile(np.abs(x), 99.0)) if x.size else 0.0
+
+    frame_peak = np.abs(qdd).max(axis=1) if qdd.size else np.zeros(0)
+    glitch = np.flatnonzero((frame_peak > GLITCH_FACTOR * p99(qdd)) & (frame_peak > GLITCH_MIN_RAD_S2))
+
     return MotionMetrics(
         ang_max_rad_s=float(np.linalg.norm(motion.body_ang_vel_w[:, torso], axis=-1).max()),
         v_max_rad_s=peak(qd),
@@ -129,6 +147,9 @@ def motion_metrics(motion: Motion, band_m: float = CONTACT_BAND_M) -> MotionMetr
         com_vz_max_m_s=peak(com_vz),
         airborne_ratio=float(np.mean(~contacts[:, feet].any(axis=1))),
         contact_switch_hz=float(switches / ((motion.num_frames - 1) * dt)),
+        v_p99_rad_s=p99(qd),
+        a_p99_rad_s2=p99(qdd),
+        glitch_frames=[int(f) for f in glitch],
     )
 
 
@@ -141,6 +162,8 @@ def difficulty_scores(m: MotionMetrics) -> DifficultyScores:
         com=min(m.com_vz_max_m_s / 2.0, 1.0),
         air=float(np.clip(m.airborne_ratio, 0.0, 1.0)),
         sw=min(m.contact_switch_hz / 10.0, 1.0),
+        v_p99=min(m.v_p99_rad_s / 20.0, 1.0),
+        a_p99=min(m.a_p99_rad_s2 / 200.0, 1.0),
     )
 
 

@@ -35,6 +35,9 @@ def difficulty_markdown(records: list[dict], synthetic: bool) -> str:
         'Six scores of the paper\'s appendix ("Motion Complexity Metrics"), each clamped to [0, 1]:',
         "ang = max torso angular speed / 20 rad/s, v = max joint speed / 20 rad/s, a = max joint acceleration / 200 rad/s²,",
         "com = max CoM vertical speed / 2 m/s, air = airborne ratio, sw = contact switches per second / 10.",
+        "One glitch frame decides a peak, so the per-motion table adds robust companions: v p99 and a p99 = the",
+        "99th percentile of joint speed and acceleration with the same divisors, and the glitch frames (peak",
+        "joint acceleration above 3x the motion's 99th percentile and 200 rad/s²). The radar shows the paper's scores.",
         "",
         "## Per set (mean over motions)",
         "",
@@ -45,9 +48,12 @@ def difficulty_markdown(records: list[dict], synthetic: bool) -> str:
     counts = {s: sum(r["set"] == s for r in records) for s in means}
     for s, v in means.items():
         lines.append(f"| {s} | {counts[s]} | " + " | ".join(f"{x:.3f}" for x in v) + " |")
-    lines += ["", "## Per motion", "", "| motion | set " + head, rule]
+    lines += ["", "## Per motion", "", "| motion | set " + head + " v p99 | a p99 | glitch frames |", rule + "---|---|---|"]
     for r in records:
-        lines.append(f"| {r['motion']} | {r['set']} | " + " | ".join(f"{r['scores'][k]:.3f}" for k in SCORE_AXES) + " |")
+        robust = [f"{r['scores'].get(k, float('nan')):.3f}" for k in ("v_p99", "a_p99")]
+        robust.append(str(len(r["metrics"].get("glitch_frames", []))))
+        cells = [f"{r['scores'][k]:.3f}" for k in SCORE_AXES] + robust
+        lines.append(f"| {r['motion']} | {r['set']} | " + " | ".join(cells) + " |")
     lines += ["", "![difficulty radar](figures/difficulty_radar.png)", ""]
     return "\n".join(lines)
 
