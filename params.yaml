@@ -39,6 +39,8 @@ retarget:
   contact_speed_m_s: 0.4
   max_penetration_m: 0.01
   progress: true
+  g1_input_heights: ground  # G1 CSV/npz: planted soles onto the floor; keep: the file's heights
+  g1_input_joint_limits: clamp  # G1 CSV/npz joints beyond the limits: clamp (counted) or refuse
 
 # Motions that get a PPO tracking expert. The default is a small subset sized for 2 CPU cores;
 # list more (any key of 'motions') to scale up.

@@ -165,3 +165,52 @@ def test_unknown_skeleton(tmp_path):
     path.write_text(text)
     with pytest.raises(InputError, match="unknown BVH skeleton"):
         bvh.load_human_bvh(path)
+
+
+def _g1_csv(tmp_path, rows: np.ndarray):
+    path = tmp_path / "motion.csv"
+    np.savetxt(path, rows, delimiter=",")
+    return path
+
+
+def _standing_rows(n: int = 100, sink_m: float = 0.0) -> np.ndarray:
+    """A G1 CSV of the default pose, standing still with its soles `sink_m` below the floor."""
+    from omx_lib.motion.retarget import lowest_points
+
+    qpos = np.concatenate([[0.0, 0.0, 0.8, 1.0, 0.0, 0.0, 0.0], g1.DEFAULT_JOINT_POS])
+    sole = lowest_points(qpos[None])[0][0]
+    root = [0.0, 0.0, 0.8 - sole - sink_m]
+    return np.tile(np.concatenate([root, [0.0, 0.0, 0.0, 1.0], g1.DEFAULT_JOINT_POS]), (n, 1))
+
+
+def test_a_sunk_g1_csv_is_grounded_unless_its_heights_are_kept(tmp_path):
+    from omx_lib.motion.loading import load_motion_input
+    from omx_lib.motion.retarget import RetargetConfig, lowest_points
+
+    rows = _standing_rows(sink_m=0.03)
+    rows[50:, 0] += np.linspace(0, 0.5, 50)  # walks off sideways: moving frames are not planted frames
+    path = _g1_csv(tmp_path, rows)
+    motion, q = load_motion_input(path, "g1_csv", 50.0, RetargetConfig(progress=False))
+    qpos = np.concatenate([motion.body_pos_w[:, 0], motion.body_quat_w[:, 0], motion.joint_pos], axis=1).astype(np.float64)
+    sole = lowest_points(qpos)[0]
+    assert q.input_ground_shift_m == pytest.approx(0.03, abs=1e-3)
+    assert np.mean(np.abs(sole[:50]) < 0.01) >= 0.95
+    _, qk = load_motion_input(path, "g1_csv", 50.0, RetargetConfig(progress=False, g1_input_heights="keep"))
+    assert qk.input_ground_shift_m == 0.0 and qk.max_penetration_m == pytest.approx(0.03, abs=2e-3)
+
+
+def test_out_of_range_g1_joints_are_clamped_and_counted_or_refused(tmp_path):
+    from omx_lib.motion.loading import load_motion_input
+    from omx_lib.motion.retarget import RetargetConfig
+    from omx_lib.robot.model import kinematic_model
+
+    rows = _standing_rows()
+    roll = g1.JOINT_NAMES.index("left_ankle_roll_joint")
+    rows[:, 7 + roll] = -0.5  # every frame beyond the +-0.262 rad ankle-roll limit, like a real spin kick
+    path = _g1_csv(tmp_path, rows)
+    motion, q = load_motion_input(path, "g1_csv", 50.0, RetargetConfig(progress=False))
+    lo = kinematic_model().jnt_range[1 + roll, 0]
+    assert q.input_joint_limit_violations == 100 and q.joint_limit_violations == 0
+    assert np.allclose(motion.joint_pos[:, roll], lo)
+    with pytest.raises(InputError, match=r"100 joint values beyond the G1's limits \(left_ankle_roll_joint; frames 0-99\)"):
+        load_motion_input(path, "g1_csv", 50.0, RetargetConfig(progress=False, g1_input_joint_limits="refuse"))

@@ -8,7 +8,7 @@ from omx_lib.errors import InputError
 from omx_lib.motion.bvh import load_human_bvh
 from omx_lib.motion.canonical import Motion
 from omx_lib.motion.g1_formats import read_beyondmimic_npz, read_g1_csv
-from omx_lib.motion.retarget import RetargetConfig, RetargetQuality, quality, retarget_human
+from omx_lib.motion.retarget import RetargetConfig, RetargetQuality, condition_g1_input, quality, retarget_human
 
 FORMATS = ("bvh", "g1_csv", "npz")
 
@@ -17,6 +17,9 @@ def load_motion_input(path: Path, fmt: str, fps: float | None, cfg: RetargetConf
     """Canonical motion and quality record of one input file; `fps` is needed for G1 CSV only."""
     if not path.is_file():
         raise InputError(path, "motion file not found")
+    if cfg.g1_input_heights not in ("ground", "keep") or cfg.g1_input_joint_limits not in ("clamp", "refuse"):
+        choices = "g1_input_heights must be ground|keep, g1_input_joint_limits clamp|refuse"
+        raise InputError(Path("params.yaml"), f"retarget: {choices}")
     if fmt == "bvh":
         return retarget_human(load_human_bvh(path), cfg)
     if fmt == "g1_csv":
@@ -25,4 +28,7 @@ def load_motion_input(path: Path, fmt: str, fps: float | None, cfg: RetargetConf
         motion = read_beyondmimic_npz(path)
     else:
         raise InputError(path, f"unknown motion format {fmt!r}; use one of {', '.join(FORMATS)}")
-    return motion, quality(motion, cfg)
+    motion, violations, shift = condition_g1_input(motion, cfg, str(path))
+    q = quality(motion, cfg)
+    q.input_joint_limit_violations, q.input_ground_shift_m = violations, shift
+    return motion, q

@@ -20,6 +20,7 @@ import mujoco
 import numpy as np
 from tqdm import tqdm
 
+from omx_lib.errors import InputError
 from omx_lib.motion import quat
 from omx_lib.motion.bvh import KEYPOINTS, HumanMotion
 from omx_lib.motion.canonical import CANONICAL_FPS, Motion, motion_from_root_and_joints, output_times, resample
@@ -67,6 +68,11 @@ class RetargetConfig:
     contact_speed_m_s: float = 0.4
     max_penetration_m: float = 0.01
     progress: bool = True
+    # Ready-made G1 motions (CSV, npz): "ground" puts the planted soles on the floor (a low percentile
+    # of the lowest sole point over the frames where that foot is slow), "keep" leaves the file's heights.
+    g1_input_heights: str = "ground"
+    # Joint angles beyond the G1's limits: "clamp" (counted in the quality record) or "refuse".
+    g1_input_joint_limits: str = "clamp"
 
 
 @dataclass
@@ -80,6 +86,9 @@ class RetargetQuality:
     joint_limit_violation_max_rad: float
     human_height_m: float | None = None
     scales: dict[str, float] = field(default_factory=dict)
+    # Ready-made G1 input: joint values found beyond their limits (then clamped) and the height shift applied.
+    input_joint_limit_violations: int | None = None
+    input_ground_shift_m: float | None = None
 
     def as_dict(self) -> dict:
         return {k: (round(v, 6) if isinstance(v, float) else v) for k, v in self.__dict__.items()}
@@ -429,3 +438,35 @@ def retarget_human(human: HumanMotion, cfg: RetargetConfig | None = None) -> tup
     q.human_height_m = human_height_m(human)
     q.scales = scales
     return motion, q
+
+
+PLANTED_SOLE_PERCENTILE = 5.0
+
+
+def condition_g1_input(motion: Motion, cfg: RetargetConfig, path: str) -> tuple[Motion, int, float]:
+    """A ready-made G1 motion made trackable: joints clamped to their limits (or refused), then
+    grounded so that the planted soles touch the floor. Returns the motion, the number of joint
+    values found beyond their limits and the height shift applied (m)."""
+    model = kinematic_model()
+    lo, hi = model.jnt_range[1:, 0], model.jnt_range[1:, 1]
+    over = (motion.joint_pos < lo - 1e-6) | (motion.joint_pos > hi + 1e-6)
+    violations = int(over.sum())
+    if violations and cfg.g1_input_joint_limits == "refuse":
+        frames, joints = np.nonzero(over)
+        names = sorted({g1.JOINT_NAMES[j] for j in joints})
+        where = f"{', '.join(names)}; frames {frames.min()}-{frames.max()}"
+        fix = "retarget.g1_input_joint_limits: clamp clamps them"
+        raise InputError(path, f"{violations} joint values beyond the G1's limits ({where}); {fix}")
+    qpos = np.concatenate([motion.body_pos_w[:, 0], motion.body_quat_w[:, 0], np.clip(motion.joint_pos, lo, hi)], axis=1)
+    shift = 0.0
+    if cfg.g1_input_heights == "ground":
+        _, _, per_foot = lowest_points(qpos.astype(np.float64))
+        feet = [motion.body_index(b) for b in g1.FOOT_BODIES]
+        speed = np.stack(
+            [np.linalg.norm(np.gradient(motion.body_pos_w[:, b, :2], motion.dt_s, axis=0), axis=-1) for b in feet], axis=1
+        )
+        planted = per_foot[speed < cfg.contact_speed_m_s]
+        shift = -float(np.percentile(planted, PLANTED_SOLE_PERCENTILE)) if planted.size else -float(per_foot.min())
+        qpos[:, 2] += shift
+    out = motion_from_root_and_joints(qpos[:, :3], qpos[:, 3:7], qpos[:, 7:], motion.fps, motion.source, motion.fps)
+    return out, violations, shift
