@@ -34,6 +34,7 @@ stages:
       - omx_lib/motion/retarget.py
       - omx_lib/robot/__init__.py
       - omx_lib/robot/g1.py
+      - omx_lib/robot/geometry.py
       - omx_lib/robot/model.py
       - pipeline/__init__.py
       - pipeline/common.py
@@ -59,6 +60,7 @@ stages:
       - omx_lib/motion/quat.py
       - omx_lib/robot/__init__.py
       - omx_lib/robot/g1.py
+      - omx_lib/robot/geometry.py
       - omx_lib/robot/model.py
       - pipeline/__init__.py
       - pipeline/common.py
@@ -81,6 +83,7 @@ stages:
     - omx_lib/report/difficulty.py
     - omx_lib/robot/__init__.py
     - omx_lib/robot/g1.py
+    - omx_lib/robot/geometry.py
     - omx_lib/robot/model.py
     - pipeline/__init__.py
     - pipeline/common.py

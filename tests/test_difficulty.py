@@ -107,3 +107,25 @@ def test_one_glitch_frame_decides_the_peak_score_but_not_the_robust_one():
     joints[250, knee] -= 0.4
     clean = motion_metrics(_motion(np.full(n, STAND_Z), joints))
     assert clean.glitch_frames == [] and difficulty_scores(clean).a < 0.05
+
+
+def test_a_planted_hand_is_a_contact_though_its_link_origin_is_high():
+    """Contacts from the collision geometry: with the hand pointing down its capsule reaches ~19 cm
+    below the wrist link's origin, so a test at the origin misses the planted hand."""
+    from omx_lib.motion.difficulty import CONTACT_BODIES, contact_states
+    from omx_lib.robot.geometry import lowest_point_per_body
+
+    joints = np.zeros((10, g1.NUM_JOINTS))
+    for name, angle in (("left_shoulder_pitch_joint", 1.0), ("left_elbow_joint", -1.0), ("left_wrist_pitch_joint", 1.6)):
+        joints[:, g1.JOINT_NAMES.index(name)] = angle
+    reaching = _motion(np.full(10, STAND_Z), np.clip(joints, -1.61, 1.61))
+    qpos = np.concatenate([reaching.body_pos_w[:, 0], reaching.body_quat_w[:, 0], reaching.joint_pos], 1).astype(float)
+    hand = CONTACT_BODIES.index(g1.HAND_BODIES[0])
+    drop = lowest_point_per_body(qpos, CONTACT_BODIES)[0, hand] - 0.01  # the hand's lowest point to 1 cm
+    planted = _motion(np.full(10, STAND_Z - drop), reaching.joint_pos)
+    wrist_z = planted.body_pos_w[0, planted.body_index(g1.HAND_BODIES[0]), 2]
+    assert wrist_z > 0.15  # the link origin alone says "in the air"
+    assert contact_states(planted)[:, hand].all()
+    assert not contact_states(reaching)[:, hand].any()
+    knees = [CONTACT_BODIES.index(b) for b in g1.KNEE_BODIES]
+    assert not contact_states(_motion(np.full(10, STAND_Z)))[:, knees].any()  # standing is no kneeling

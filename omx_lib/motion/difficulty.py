@@ -5,10 +5,11 @@ Choices where the appendix leaves room (written down here and in the report):
 - ang_max is the peak torso angular speed |w| (rad/s); v_max and a_max are the peak joint speed
   (rad/s) and joint acceleration (rad/s^2, forward difference of joint_vel), i.e. the formulas the
   appendix writes out; the base linear velocity/acceleration it mentions are recorded unscored.
-- contacts: a body is in contact while its height above its resting height is below the
-  tolerance band (retargets penetrate the ground by 1-3.5 cm, so no z >= 0 test); resting height
-  is how far the body origin sits above its lowest collision point (feet, upright) or its
-  thinnest collision radius (hands, knees, any orientation).
+- contacts: a body is in contact while the lowest point of its collision geometry (capsule and
+  sphere surfaces, in the frame's pose) is below the tolerance band above z = 0 (retargets
+  penetrate the ground by 1-3.5 cm, so no z >= 0 test). Link origins would miss a planted hand:
+  its capsule reaches ~11 cm beyond the wrist link. The knee link's linkage-brace capsule is left
+  out: it runs down the shin to 4.4 cm above the floor when standing, inside the band.
 - airborne: both feet out of contact (h_air = the same band).
 - robust companions beside the paper's peaks (which one glitch frame decides): the 99th
   percentile of joint speed and acceleration (over frames and joints), scored with the same
@@ -21,12 +22,12 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from functools import lru_cache
 
-import mujoco
 import numpy as np
 
 from omx_lib.motion import quat
 from omx_lib.motion.canonical import Motion
 from omx_lib.robot import g1
+from omx_lib.robot.geometry import lowest_point_per_body
 from omx_lib.robot.model import kinematic_model
 
 CONTACT_BODIES: tuple[str, ...] = g1.FOOT_BODIES + g1.HAND_BODIES + g1.KNEE_BODIES
@@ -77,32 +78,15 @@ class DifficultyScores:
 
 
 @lru_cache(maxsize=1)
-def _body_geometry() -> tuple[np.ndarray, np.ndarray, dict[str, float]]:
-    """Body masses (B,), local CoM offsets (B,3), and the resting height of each contact body."""
+def _body_masses() -> tuple[np.ndarray, np.ndarray]:
+    """Body masses (B,) and local CoM offsets (B,3)."""
     model = kinematic_model()
-    data = mujoco.MjData(model)
-    mujoco.mj_kinematics(model, data)
-    rest = {}
-    for name in CONTACT_BODIES:
-        b = model.body(name).id
-        geoms = [i for i in range(model.ngeom) if model.geom_bodyid[i] == b and model.geom_group[i] == 3]
-        if name in g1.FOOT_BODIES:
-            rot = data.xmat[b].reshape(3, 3)
-            lows = []
-            for i in geoms:
-                local = rot.T @ (data.geom_xpos[i] - data.xpos[b])
-                axis_z = (rot.T @ data.geom_xmat[i].reshape(3, 3))[2, 2]
-                half = model.geom_size[i, 1] if model.geom_type[i] == mujoco.mjtGeom.mjGEOM_CAPSULE else 0.0
-                lows.append(local[2] - abs(axis_z) * half - model.geom_size[i, 0])
-            rest[name] = -float(min(lows))
-        else:
-            rest[name] = float(min(model.geom_size[i, 0] for i in geoms))
-    return model.body_mass[1:].copy(), model.body_ipos[1:].copy(), rest
+    return model.body_mass[1:].copy(), model.body_ipos[1:].copy()
 
 
 def com_pos_w(motion: Motion) -> np.ndarray:
     """Whole-body centre of mass (T,3) in m."""
-    mass, ipos, _ = _body_geometry()
+    mass, ipos = _body_masses()
     offsets = np.broadcast_to(ipos, motion.body_pos_w.shape)
     body_com = motion.body_pos_w + quat.rotate(motion.body_quat_w.astype(np.float64), offsets)
     return np.einsum("b,tbi->ti", mass, body_com) / mass.sum()
@@ -110,9 +94,8 @@ def com_pos_w(motion: Motion) -> np.ndarray:
 
 def contact_states(motion: Motion, band_m: float = CONTACT_BAND_M) -> np.ndarray:
     """Binary contact state (T,K) of CONTACT_BODIES."""
-    _, _, rest = _body_geometry()
-    z = np.stack([motion.body_pos_w[:, motion.body_index(b), 2] - rest[b] for b in CONTACT_BODIES], axis=1)
-    return z < band_m
+    qpos = np.concatenate([motion.body_pos_w[:, 0], motion.body_quat_w[:, 0], motion.joint_pos], axis=1).astype(np.float64)
+    return lowest_point_per_body(qpos, CONTACT_BODIES, skip=("linkage_brace",)) < band_m
 
 
 def motion_metrics(motion: Motion, band_m: float = CONTACT_BAND_M) -> MotionMetrics:

@@ -25,6 +25,7 @@ from omx_lib.motion import quat
 from omx_lib.motion.bvh import KEYPOINTS, HumanMotion
 from omx_lib.motion.canonical import CANONICAL_FPS, Motion, motion_from_root_and_joints, output_times, resample
 from omx_lib.robot import g1
+from omx_lib.robot.geometry import geom_lowest_z, lowest_point_per_body
 from omx_lib.robot.model import kinematic_model
 
 # Thigh + shank length over standing height (Drillis & Contini segment table: 0.245 + 0.246). Head
@@ -89,6 +90,9 @@ class RetargetQuality:
     # Ready-made G1 input: joint values found beyond their limits (then clamped) and the height shift applied.
     input_joint_limit_violations: int | None = None
     input_ground_shift_m: float | None = None
+    # Frames in which a hand's or a knee's collision geometry is within contact_height_m of the floor.
+    hand_contact_frames: int = 0
+    knee_contact_frames: int = 0
 
     def as_dict(self) -> dict:
         return {k: (round(v, 6) if isinstance(v, float) else v) for k, v in self.__dict__.items()}
@@ -213,7 +217,7 @@ def _sole_z_at_rest() -> float:
     data = mujoco.MjData(model)
     mujoco.mj_kinematics(model, data)
     ids, is_foot = _collision_geoms()
-    return float(_geom_lowest_z(model, data, ids[is_foot]).min())
+    return float(geom_lowest_z(model, data, ids[is_foot]).min())
 
 
 def _contact_mask(foot_z: np.ndarray, foot_xy: np.ndarray, ground_z: float, dt_s: float, cfg: RetargetConfig) -> np.ndarray:
@@ -330,13 +334,6 @@ def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetC
     return qpos
 
 
-def _geom_lowest_z(model: mujoco.MjModel, data: mujoco.MjData, geom_ids: np.ndarray) -> np.ndarray:
-    """Lowest world z (m) of capsule/sphere geoms after mj_kinematics."""
-    half_len = np.where(model.geom_type[geom_ids] == mujoco.mjtGeom.mjGEOM_CAPSULE, model.geom_size[geom_ids, 1], 0.0)
-    axis_z = data.geom_xmat[geom_ids].reshape(-1, 3, 3)[:, 2, 2]
-    return data.geom_xpos[geom_ids, 2] - np.abs(axis_z) * half_len - model.geom_size[geom_ids, 0]
-
-
 def _collision_geoms() -> tuple[np.ndarray, np.ndarray]:
     model = kinematic_model()
     ids = np.flatnonzero(model.geom_group == 3)
@@ -357,7 +354,7 @@ def lowest_points(qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     for t in range(n):
         data.qpos[:] = qpos[t]
         mujoco.mj_kinematics(model, data)
-        z = _geom_lowest_z(model, data, ids)
+        z = geom_lowest_z(model, data, ids)
         fz = z[is_foot]
         all_z[t] = z.min()
         foot_z[t] = fz.min()
@@ -399,6 +396,8 @@ def quality(motion: Motion, cfg: RetargetConfig, keypoint_error_mm: np.ndarray |
         skate.append(speed[in_contact])
         contact_frames += int(in_contact.sum())
     skate_all = np.concatenate(skate)
+    limbs = lowest_point_per_body(qpos, g1.HAND_BODIES + g1.KNEE_BODIES, skip=("linkage_brace",)) < cfg.contact_height_m
+    hands, knees = limbs[:, :2].any(axis=1), limbs[:, 2:].any(axis=1)
     return RetargetQuality(
         keypoint_error_mean_mm=None if keypoint_error_mm is None else float(keypoint_error_mm.mean()),
         keypoint_error_max_mm=None if keypoint_error_mm is None else float(keypoint_error_mm.max()),
@@ -407,6 +406,8 @@ def quality(motion: Motion, cfg: RetargetConfig, keypoint_error_mm: np.ndarray |
         foot_contact_ratio=contact_frames / (2 * motion.num_frames),
         joint_limit_violations=int(violated.sum()),
         joint_limit_violation_max_rad=float(max(0.0, over.max())),
+        hand_contact_frames=int(hands.sum()),
+        knee_contact_frames=int(knees.sum()),
     )
 
 
