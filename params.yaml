@@ -41,6 +41,8 @@ retarget:
   progress: true
   g1_input_heights: ground  # G1 CSV/npz: planted soles onto the floor; keep: the file's heights
   g1_input_joint_limits: clamp  # G1 CSV/npz joints beyond the limits: clamp (counted) or refuse
+  max_flagged_share: 1.0  # refuse a motion with a per-frame quality flag on more than this share of frames
+  max_target_turn_deg: 30.0
 
 # Motions that get a PPO tracking expert. The default is a small subset sized for 2 CPU cores;
 # list more (any key of 'motions') to scale up.

@@ -214,3 +214,18 @@ def test_out_of_range_g1_joints_are_clamped_and_counted_or_refused(tmp_path):
     assert np.allclose(motion.joint_pos[:, roll], lo)
     with pytest.raises(InputError, match=r"100 joint values beyond the G1's limits \(left_ankle_roll_joint; frames 0-99\)"):
         load_motion_input(path, "g1_csv", 50.0, RetargetConfig(progress=False, g1_input_joint_limits="refuse"))
+
+
+def test_per_frame_flags_are_recorded_and_a_motion_over_the_threshold_is_refused(tmp_path):
+    from omx_lib.motion.loading import load_motion_input
+    from omx_lib.motion.retarget import RetargetConfig
+
+    rows = _standing_rows()
+    rows[40:60, 2] -= 0.05  # 20 frames 5 cm into the floor, kept as given
+    path = _g1_csv(tmp_path, rows)
+    cfg = RetargetConfig(progress=False, g1_input_heights="keep")
+    _, q = load_motion_input(path, "g1_csv", 50.0, cfg)
+    [(start, stop)] = q.flagged_frames["penetration"]
+    assert 38 <= start <= 40 and 60 <= stop <= 62  # the resampling blends a frame at each edge
+    with pytest.raises(InputError, match=r"penetration in 2\d of 100 frames \(\d\d-\d\d\), over retarget.max_flagged_share"):
+        load_motion_input(path, "g1_csv", 50.0, RetargetConfig(progress=False, g1_input_heights="keep", max_flagged_share=0.1))

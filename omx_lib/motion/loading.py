@@ -21,7 +21,7 @@ def load_motion_input(path: Path, fmt: str, fps: float | None, cfg: RetargetConf
         choices = "g1_input_heights must be ground|keep, g1_input_joint_limits clamp|refuse"
         raise InputError(Path("params.yaml"), f"retarget: {choices}")
     if fmt == "bvh":
-        return retarget_human(load_human_bvh(path), cfg)
+        return _checked(path, *retarget_human(load_human_bvh(path), cfg), cfg)
     if fmt == "g1_csv":
         motion = read_g1_csv(path, fps)
     elif fmt == "npz":
@@ -31,4 +31,14 @@ def load_motion_input(path: Path, fmt: str, fps: float | None, cfg: RetargetConf
     motion, violations, shift = condition_g1_input(motion, cfg, str(path))
     q = quality(motion, cfg)
     q.input_joint_limit_violations, q.input_ground_shift_m = violations, shift
+    return _checked(path, motion, q, cfg)
+
+
+def _checked(path: Path, motion: Motion, q: RetargetQuality, cfg: RetargetConfig) -> tuple[Motion, RetargetQuality]:
+    """Refuse a motion with a flag on more than `cfg.max_flagged_share` of its frames."""
+    for flag, ranges in q.flagged_frames.items():
+        frames = sum(b - a for a, b in ranges)
+        if frames > cfg.max_flagged_share * motion.num_frames:
+            shown = ", ".join(f"{a}-{b - 1}" for a, b in ranges[:5]) + (", ..." if len(ranges) > 5 else "")
+            raise InputError(path, f"{flag} in {frames} of {motion.num_frames} frames ({shown}), over retarget.max_flagged_share")
     return motion, q

@@ -74,6 +74,10 @@ class RetargetConfig:
     g1_input_heights: str = "ground"
     # Joint angles beyond the G1's limits: "clamp" (counted in the quality record) or "refuse".
     g1_input_joint_limits: str = "clamp"
+    # Per-frame flags (quality record `flagged_frames`): a motion with a flag on more than this share
+    # of its frames is refused with the flag and frames named (1.0: never refused).
+    max_flagged_share: float = 1.0
+    max_target_turn_deg: float = 30.0  # between consecutive frames: a larger turn is a target flip
 
 
 @dataclass
@@ -93,6 +97,10 @@ class RetargetQuality:
     # Frames in which a hand's or a knee's collision geometry is within contact_height_m of the floor.
     hand_contact_frames: int = 0
     knee_contact_frames: int = 0
+    # flag -> [start, stop) frame ranges: joint_on_limit, penetration; for human input also
+    # target_turn (a foot/pelvis/torso target turning more than max_target_turn_deg in one frame)
+    # and airborne_while_planted (the human's foot planted, the robot's sole above the contact band).
+    flagged_frames: dict[str, list[list[int]]] = field(default_factory=dict)
 
     def as_dict(self) -> dict:
         return {k: (round(v, 6) if isinstance(v, float) else v) for k, v in self.__dict__.items()}
@@ -230,19 +238,23 @@ def _segments(mask: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True))
 
 
-def _pin_feet(kp: dict[str, np.ndarray], dt_s: float, cfg: RetargetConfig) -> None:
-    """Pin the ankle target horizontally while the foot is planted (ankle low and slow), in place.
+def _pin_feet(kp: dict[str, np.ndarray], dt_s: float, cfg: RetargetConfig) -> np.ndarray:
+    """Pin the ankle target horizontally while the foot is planted (ankle low and slow), in place;
+    returns the (T, 2) planted mask (left, right).
 
     Only planted frames count: during heel raise the toe stays on the floor while the ankle rises
     and moves, and pinning it there would drive the robot's toe into the floor.
     """
     ankle_rest_z = _g1_rest_points()["left_ankle_roll_link"][2] - _sole_z_at_rest()
+    masks = []
     for side in ("left", "right"):
         ankle = kp[f"{side}_ankle"]
         planted = _contact_mask(ankle[:, 2], ankle[:, :2], ankle_rest_z, dt_s, cfg)
+        masks.append(planted)
         for a, b in _segments(planted):
             if b - a >= 3:
                 ankle[a:b, :2] = np.median(ankle[a:b, :2], axis=0)
+    return np.stack(masks, axis=1)
 
 
 def _target_frames(kp: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -272,6 +284,16 @@ def _continuous_sign(axis: np.ndarray, first_hint: np.ndarray) -> np.ndarray:
     if np.dot(axis[0], first_hint) < 0:
         signs = -signs
     return axis * signs[:, None]
+
+
+def _target_turns_deg(frames: dict[str, np.ndarray]) -> np.ndarray:
+    """(T,) largest turn of any orientation target from the previous frame (0 for the first)."""
+    turns = [np.zeros(next(iter(frames.values())).shape[0])]
+    for rot in frames.values():
+        rel = np.einsum("tji,tjk->tik", rot[:-1], rot[1:])
+        cos = np.clip((np.trace(rel, axis1=1, axis2=2) - 1.0) / 2.0, -1.0, 1.0)
+        turns.append(np.concatenate([[0.0], np.rad2deg(np.arccos(cos))]))
+    return np.max(np.stack(turns), axis=0)
 
 
 def _flat_foot_pitch_rad(foot: np.ndarray) -> float:
@@ -379,8 +401,15 @@ def ground_root(qpos: np.ndarray, cfg: RetargetConfig) -> np.ndarray:
     return qpos
 
 
-def quality(motion: Motion, cfg: RetargetConfig, keypoint_error_mm: np.ndarray | None = None) -> RetargetQuality:
-    """Quality record shared by all input kinds; keypoint error only for IK retargets."""
+def _ranges(mask: np.ndarray) -> list[list[int]]:
+    return [[int(a), int(b)] for a, b in _segments(mask)]
+
+
+def quality(
+    motion: Motion, cfg: RetargetConfig, keypoint_error_mm: np.ndarray | None = None, human_flags: dict | None = None
+) -> RetargetQuality:
+    """Quality record shared by all input kinds; keypoint error and `human_flags` (per-frame masks)
+    only for IK retargets."""
     qpos = np.concatenate([motion.body_pos_w[:, 0], motion.body_quat_w[:, 0], motion.joint_pos], axis=1).astype(np.float64)
     _, all_z, per_foot = lowest_points(qpos)
     model = kinematic_model()
@@ -398,6 +427,8 @@ def quality(motion: Motion, cfg: RetargetConfig, keypoint_error_mm: np.ndarray |
     skate_all = np.concatenate(skate)
     limbs = lowest_point_per_body(qpos, g1.HAND_BODIES + g1.KNEE_BODIES, skip=("linkage_brace",)) < cfg.contact_height_m
     hands, knees = limbs[:, :2].any(axis=1), limbs[:, 2:].any(axis=1)
+    flags = {"joint_on_limit": (over > -1e-3).any(axis=1), "penetration": all_z < -cfg.max_penetration_m}
+    flags |= human_flags or {}
     return RetargetQuality(
         keypoint_error_mean_mm=None if keypoint_error_mm is None else float(keypoint_error_mm.mean()),
         keypoint_error_max_mm=None if keypoint_error_mm is None else float(keypoint_error_mm.max()),
@@ -408,6 +439,7 @@ def quality(motion: Motion, cfg: RetargetConfig, keypoint_error_mm: np.ndarray |
         joint_limit_violation_max_rad=float(max(0.0, over.max())),
         hand_contact_frames=int(hands.sum()),
         knee_contact_frames=int(knees.sum()),
+        flagged_frames={k: _ranges(v) for k, v in flags.items() if v.any()},
     )
 
 
@@ -429,13 +461,16 @@ def retarget_human(human: HumanMotion, cfg: RetargetConfig | None = None) -> tup
     cfg = cfg or RetargetConfig()
     _, times = output_times(human.keypoint_pos_w.shape[0], human.fps, cfg.fps)
     kp, frames, scales = _scaled_keypoints(human, times)
-    _pin_feet(kp, 1.0 / cfg.fps, cfg)
+    planted = _pin_feet(kp, 1.0 / cfg.fps, cfg)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         qpos = _ik(kp, frames, cfg, human.source)
     grounded = ground_root(qpos, cfg)
     motion = motion_from_root_and_joints(grounded[:, :3], grounded[:, 3:7], grounded[:, 7:], cfg.fps, human.source, cfg.fps)
-    q = quality(motion, cfg, _keypoint_error_mm(motion, kp, grounded[:, 2] - qpos[:, 2]))
+    human_flags = {"target_turn": _target_turns_deg(frames) > cfg.max_target_turn_deg}
+    _, _, per_foot = lowest_points(grounded)
+    human_flags["airborne_while_planted"] = (planted & (per_foot > cfg.contact_height_m)).any(axis=1)
+    q = quality(motion, cfg, _keypoint_error_mm(motion, kp, grounded[:, 2] - qpos[:, 2]), human_flags)
     q.human_height_m = human_height_m(human)
     q.scales = scales
     return motion, q
