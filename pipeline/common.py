@@ -38,6 +38,23 @@ def experts_are_synthetic(params: dict[str, Any]) -> bool:
     return any("synthetic" in str(motions[n]["source"]) for n in params.get("expert_motions") or [])
 
 
+HELD_OUT_SET = "unseen"
+
+
+def training_motions(params: dict[str, Any]) -> list[str]:
+    """`expert_motions`, the motions every training stage learns from (experts, DAgger, post-training);
+    a motion of the held-out "unseen" set among them is refused: it would not be unseen."""
+    motions = section(params, "motions")
+    names = list(params.get("expert_motions") or [])
+    unknown = [n for n in names if n not in motions]
+    if unknown:
+        raise InputError(PARAMS_FILE, f"expert_motions: {unknown} are not keys of 'motions'")
+    held_out = [n for n in names if motions[n].get("set") == HELD_OUT_SET]
+    if held_out:
+        raise InputError(PARAMS_FILE, f"expert_motions: {held_out} belong to the held-out '{HELD_OUT_SET}' set")
+    return names
+
+
 def typed_config(cls: type, values: dict[str, Any], where: str, path: Path = PARAMS_FILE) -> Any:
     """Build dataclass `cls` from a params section; unknown keys are an error, not silently dropped."""
     known = {f.name for f in fields(cls)}

@@ -31,7 +31,7 @@ from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import student_inputs
 from omx_lib.train.dagger import DaggerConfig, ExpertPanel, distill
 from omx_lib.train.resume import config_fingerprint
-from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
+from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 DATA_DIR = Path("data/dagger")
 
@@ -66,7 +66,7 @@ def main() -> None:
     dagger = typed_config(DaggerConfig, {k: v for k, v in values.items() if k in dagger_keys}, "dagger")
     stage = {k: v for k, v in values.items() if k not in dagger_keys} | {"dagger": dagger}
     cfg: DistillStageConfig = typed_config(DistillStageConfig, stage, "dagger")
-    motions = list(params.get("expert_motions") or [])
+    motions = training_motions(params)
     if not motions:
         raise InputError(PARAMS_FILE, "expert_motions is empty: distillation needs at least one expert")
     torch.set_num_threads(cfg.torch_threads)

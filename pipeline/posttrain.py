@@ -33,7 +33,7 @@ from omx_lib.sim.config import POSTTRAIN_EVAL_CONDITIONS, EnvConfig, post_traini
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_runner, train_residual
 from omx_lib.train.ppo import save_checkpoint
-from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
+from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 OUT_DIR = Path("models/residual")
 FLOW_DIR = Path("models/flow")
@@ -75,7 +75,7 @@ def main() -> None:
         raise InputError(PARAMS_FILE, f"posttrain.actuator: '{cfg.actuator}' is not one of {list(ACTUATORS)}")
     torch.set_num_threads(cfg.torch_threads)
     torch.manual_seed(cfg.seed)
-    motions = list(params.get("expert_motions") or [])
+    motions = training_motions(params)
     if not motions:
         raise InputError(PARAMS_FILE, "expert_motions is empty: post-training needs the distilled motions")
     library = [load_canonical(Path("data/retargeted") / f"{m}.npz") for m in motions]

@@ -24,14 +24,17 @@ from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.metadata import EXPERT_INPUTS, policy_metadata
 from omx_lib.train.expert import ExpertStageConfig, inference_policy, load_shipped, train
 from omx_lib.train.ppo import export_onnx
-from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
+from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("name")
     args = ap.parse_args()
-    cfg: ExpertStageConfig = typed_config(ExpertStageConfig, section(load_params(), "expert"), "expert")
+    params = load_params()
+    if args.name not in training_motions(params):
+        raise InputError(PARAMS_FILE, f"'{args.name}' is not in expert_motions")
+    cfg: ExpertStageConfig = typed_config(ExpertStageConfig, section(params, "expert"), "expert")
     if cfg.source not in ("shipped", "train"):
         raise InputError(PARAMS_FILE, f"expert.source must be 'shipped' or 'train', not {cfg.source!r}")
     torch.set_num_threads(cfg.torch_threads)

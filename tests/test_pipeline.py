@@ -201,3 +201,15 @@ def test_dvc_repro_default_library(workdir, tmp_path):
     _run(["dvc", "repro"], workdir, tmp_path)
     report = (workdir / "reports" / "difficulty.md").read_text()
     assert "| extreme |" in report and "| standard |" in report
+
+
+def test_an_unseen_motion_is_refused_by_every_training_stage(workdir, tmp_path):
+    """The held-out set never reaches an expert, the DAgger data or post-training."""
+    params = yaml.safe_load((workdir / "params.yaml").read_text())
+    params["expert_motions"] = ["walk", "unseen_00"]
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    for stage, args in (("train_expert", ["unseen_00"]), ("train_expert", ["walk"]), ("distill", ["flow"]), ("posttrain", [])):
+        proc = _stage(stage, *args, cwd=workdir, tmp=tmp_path)
+        assert proc.returncode == 2, (stage, proc.stderr)
+        assert "expert_motions: ['unseen_00'] belong to the held-out 'unseen' set" in proc.stderr
+    assert not (workdir / "data" / "dagger").exists() and not (workdir / "models" / "experts").exists()
