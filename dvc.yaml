@@ -8,7 +8,16 @@ stages:
     - omx_lib/motion/__init__.py
     - omx_lib/motion/bvh.py
     - omx_lib/motion/quat.py
-    - omx_lib/motion/synthetic.py
+    - omx_lib/motion/synthetic/__init__.py
+    - omx_lib/motion/synthetic/acrobatics.py
+    - omx_lib/motion/synthetic/body.py
+    - omx_lib/motion/synthetic/catalogue.py
+    - omx_lib/motion/synthetic/curves.py
+    - omx_lib/motion/synthetic/design.py
+    - omx_lib/motion/synthetic/jumps.py
+    - omx_lib/motion/synthetic/locomotion.py
+    - omx_lib/motion/synthetic/rotations.py
+    - omx_lib/motion/synthetic/standard.py
     - pipeline/__init__.py
     - pipeline/common.py
     - pipeline/synth_library.py
