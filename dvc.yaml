@@ -293,8 +293,10 @@ stages:
     - omx_lib/motion/clips.py
     - omx_lib/motion/quat.py
     - omx_lib/policy/__init__.py
+    - omx_lib/policy/export.py
     - omx_lib/policy/flow.py
     - omx_lib/policy/loaders.py
+    - omx_lib/policy/metadata.py
     - omx_lib/policy/mlp.py
     - omx_lib/robot/__init__.py
     - omx_lib/robot/g1.py
@@ -320,6 +322,7 @@ stages:
     - expert_motions
     outs:
     - models/residual/checkpoint.pt
+    - models/residual/policy.onnx
     - models/residual/config.json:
         cache: false
     - models/residual/curve.csv:

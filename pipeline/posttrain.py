@@ -27,7 +27,10 @@ from omx_lib.errors import InputError
 from omx_lib.eval.rollout import evaluate_motion, mean_over_motions
 from omx_lib.io import write_csv, write_json
 from omx_lib.motion.canonical import load_canonical
+from omx_lib.policy.export import FlowWithResidual, export_residual_onnx
+from omx_lib.policy.flow import FlowSampler
 from omx_lib.policy.loaders import load_flow
+from omx_lib.policy.metadata import RESIDUAL_INPUTS, policy_metadata
 from omx_lib.sim.actuator import ActuatorParams, identified_params
 from omx_lib.sim.config import POSTTRAIN_EVAL_CONDITIONS, EnvConfig, post_training
 from omx_lib.sim.env import TrackingEnv
@@ -93,6 +96,9 @@ def main() -> None:
     OUT_DIR.mkdir(parents=True, exist_ok=True)
     write_json(OUT_DIR / "timing.json", timing)
     save_checkpoint(runner, OUT_DIR / "checkpoint.pt", {"config": asdict(cfg)})
+    deployed = FlowWithResidual(FlowSampler(base), runner.alg.actor.as_onnx(verbose=False))
+    meta = policy_metadata("flow_residual", train_cfg, RESIDUAL_INPUTS, {"posttrain": asdict(cfg)})
+    export_residual_onnx(deployed.cpu(), OUT_DIR / "policy.onnx", meta)
 
     residual = runner.get_inference_policy(device=cfg.device)
 

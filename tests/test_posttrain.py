@@ -123,3 +123,46 @@ def test_aggressive_env_draws_delays_and_contact_damping_in_range(squat):
     damping = torch.from_numpy(env.backend._solref[:, 0, 1].copy())
     assert damping.min() >= float(restitution_damping_ratio(torch.tensor(0.5))) - 1e-6 and damping.max() <= 1.0
     assert damping.std() > 0.05
+
+
+def test_exported_flow_plus_residual_acts_as_the_residual_env(squat, tmp_path):
+    """The one-graph export of base + residual gives the total action the env executes."""
+    import onnxruntime as ort
+
+    from omx_lib.policy.export import FlowWithResidual, export_residual_onnx
+    from omx_lib.policy.flow import FlowSampler
+    from omx_lib.sim.obs_layout import command, proprio
+
+    torch.manual_seed(0)
+    cfg = EnvConfig(num_envs=3, history_steps=15, randomize=False, observation_noise=False)
+    base = FlowPolicy(FlowPolicyConfig(embed_dim=32, head_mlp=(32,), token_mlp=(32, 32)))
+    env = ResidualEnv(TrackingEnv(cfg, [squat]), base)
+    runner, vec = make_residual_runner(env, PpoConfig(hidden_dims=(64, 32), num_steps_per_env=4))
+    actor = runner.alg.actor
+    torch.nn.init.normal_(actor.mlp[-1].weight, std=0.1)  # a residual that is not zero
+    obs = vec.get_observations()
+    actor_obs = env.env.observations()["actor"]
+    noise = torch.randn(3, 29)
+    with torch.no_grad():
+        base_proprio = proprio(actor_obs.index_copy(-1, env._last_action_index, env.prev_base_action))
+        expected_base = base.sample(
+            base_proprio, command(actor_obs), env.base_history.buffer.clone(), noise, base.cfg.euler_steps
+        )
+    module = FlowWithResidual(FlowSampler(base), actor.as_onnx(verbose=False))
+    path = tmp_path / "policy.onnx"
+    export_residual_onnx(module, path, {})
+    session = ort.InferenceSession(str(path))
+    feeds = {
+        "base_proprio": base_proprio, "proprio": proprio(actor_obs), "command": command(actor_obs),
+        "history": env.base_history.buffer, "noise": noise,
+    }  # fmt: skip
+    total, base_action = session.run(None, {k: v.numpy() for k, v in feeds.items()})
+    residual = runner.get_inference_policy()(obs)
+    assert np.allclose(base_action, expected_base.numpy(), atol=1e-4)
+    # The residual env builds the residual's input from the same parts.
+    assert torch.allclose(obs["actor"], torch.cat([proprio(actor_obs), command(actor_obs), env.base_action], -1))
+    with torch.no_grad():
+        direct = expected_base + actor.as_onnx(verbose=False)(
+            torch.cat([proprio(actor_obs), command(actor_obs), expected_base], -1)
+        )
+    assert np.allclose(total, direct.numpy(), atol=1e-4) and residual.abs().max() > 1e-3

@@ -11,28 +11,58 @@ from omx_lib.io import write_atomic
 from omx_lib.sim.obs_layout import COMMAND_DIM, HISTORY_STEPS, PROPRIO_DIM
 
 
-def export_student_onnx(
-    module: nn.Module, dest: Path, with_noise: bool, metadata: dict[str, str] | None = None, action_dim: int = 29
+def export_onnx_module(
+    module: nn.Module, dest: Path, inputs: dict[str, tuple[int, ...]], outputs: list[str], metadata: dict[str, str] | None
 ) -> None:
-    """Export `module(proprio, command, history[, noise]) -> action`; the flow sampler takes its
-    initial noise as an input, so the graph is deterministic and the caller draws N(0, I).
-    `metadata` (`omx_lib.policy.metadata`) goes into the file's metadata_props."""
-    b = 2
-    args = [torch.zeros(b, PROPRIO_DIM), torch.zeros(b, COMMAND_DIM), torch.zeros(b, HISTORY_STEPS, PROPRIO_DIM)]
-    names = ["proprio", "command", "history"]
-    if with_noise:
-        args.append(torch.zeros(b, action_dim))
-        names.append("noise")
+    """One self-contained ONNX graph of `module(*inputs)` with a dynamic batch axis (the inputs'
+    shapes are given without it), `metadata` (`omx_lib.policy.metadata`) in its metadata_props."""
+    from omx_lib.policy.metadata import embed
+
+    args = tuple(torch.zeros(2, *shape) for shape in inputs.values())
     batch = torch.export.Dim("batch")
     module = module.eval()
 
     def write(path: Path) -> None:
         torch.onnx.export(
-            module, tuple(args), str(path), input_names=names, output_names=["action"], dynamo=True,
+            module, args, str(path), input_names=list(inputs), output_names=outputs, dynamo=True,
             dynamic_shapes=tuple({0: batch} for _ in args), external_data=False, verbose=False,
         )  # fmt: skip
 
     write_atomic(dest, write)
-    from omx_lib.policy.metadata import embed
-
     embed(dest, metadata or {})
+
+
+def export_student_onnx(
+    module: nn.Module, dest: Path, with_noise: bool, metadata: dict[str, str] | None = None, action_dim: int = 29
+) -> None:
+    """Export `module(proprio, command, history[, noise]) -> action`; the flow sampler takes its
+    initial noise as an input, so the graph is deterministic and the caller draws N(0, I)."""
+    inputs = {"proprio": (PROPRIO_DIM,), "command": (COMMAND_DIM,), "history": (HISTORY_STEPS, PROPRIO_DIM)}
+    if with_noise:
+        inputs["noise"] = (action_dim,)
+    export_onnx_module(module, dest, inputs, ["action"], metadata)
+
+
+class FlowWithResidual(nn.Module):
+    """The post-trained policy as one graph: the flow sampler's base action from its own inputs
+    (its proprioception carries the previous *base* action), the residual actor on (proprioception
+    with the previous *total* action, command, base action), and their sum. Outputs the total
+    action and the base action, which the controller feeds back into the next step's inputs."""
+
+    def __init__(self, sampler: nn.Module, residual_actor: nn.Module) -> None:
+        super().__init__()
+        self.sampler, self.residual_actor = sampler, residual_actor
+
+    def forward(
+        self, base_proprio: torch.Tensor, proprio: torch.Tensor, command: torch.Tensor, history: torch.Tensor, noise: torch.Tensor
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        base = self.sampler(base_proprio, command, history, noise)
+        return base + self.residual_actor(torch.cat([proprio, command, base], dim=-1)), base
+
+
+def export_residual_onnx(module: FlowWithResidual, dest: Path, metadata: dict[str, str] | None, action_dim: int = 29) -> None:
+    inputs = {
+        "base_proprio": (PROPRIO_DIM,), "proprio": (PROPRIO_DIM,), "command": (COMMAND_DIM,),
+        "history": (HISTORY_STEPS, PROPRIO_DIM), "noise": (action_dim,),
+    }  # fmt: skip
+    export_onnx_module(module, dest, inputs, ["action", "base_action"], metadata)

@@ -23,6 +23,8 @@ _SIZES = dict(ACTOR_TERMS)
 # The inputs of each exported graph, as (input name, terms); "history" is HISTORY_STEPS x proprio.
 EXPERT_INPUTS = [("obs", [t for t, _ in ACTOR_TERMS])]
 STUDENT_INPUTS = [("proprio", list(PROPRIO_TERMS)), ("command", list(COMMAND_TERMS)), ("history", list(PROPRIO_TERMS))]
+# base_proprio: the proprio terms with the previous *base* action as last_action; proprio: with the previous total.
+RESIDUAL_INPUTS = [("base_proprio", list(PROPRIO_TERMS)), *STUDENT_INPUTS, ("noise", [])]
 
 
 def commit() -> str:
