@@ -1,8 +1,8 @@
-commit: 03bb6c7987c966f7b97a1bf1e7e2a8c759001c5b
+commit: 1edbd688f4d3315a5e8b32587363bb5ae3d9afee
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
-  sha256: 1ada14a61382a9196dd8541d36f718e83da9dc2cd68a7a91cf9ec628bc43a40b
+  sha256: e4b1b9c426eb886762f1332d8f06099d9b4c9bf8de3643462ec7535554e5e5ff
   synthetic: true
   truncated: false
   control_rate_hz: 500.0
@@ -15,175 +15,175 @@ logs:
       d_samples:
       - 3.0
       - 3.0
-    heldout_rmse_before: 4.698392404080903
-    heldout_rmse_after: 0.9200358520055082
+    heldout_rmse_before: 4.698392404280636
+    heldout_rmse_after: 0.9200358515147142
     drop_ci95:
-    - 2.471294282230539
-    - 2.639380153378799
-    bic_before: 96043.37044905227
-    bic_after: -92864.4309430321
+    - 2.4712942835241973
+    - 2.6393801540258504
+    bic_before: 96167.46630523034
+    bic_after: -93529.3844076795
     accepted: true
-    diagnostic: 0.8944992672429563
+    diagnostic: 0.8954856425157863
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.497103794051986
-      Fv_nm_s_rad: 0.001638673040018333
+      Fc_nm: 1.4974311316256717
+      Fv_nm_s_rad: 0.0014497727316871184
     ci95:
       Fc_nm:
-      - 1.4924392639062143
-      - 1.50255371604486
+      - 1.4921027460766683
+      - 1.5030712716490282
       Fv_nm_s_rad:
-      - -0.0005886042445591169
-      - 0.004013340781266016
-    heldout_rmse_before: 1.498672323060213
-    heldout_rmse_after: 0.23755432430759993
+      - -0.0008281195782621786
+      - 0.003829369453384069
+    heldout_rmse_before: 1.4986723226069871
+    heldout_rmse_after: 0.237582500491737
     drop_ci95:
-    - 0.12176210537169044
-    - 0.12798664512228752
-    bic_before: -92864.4309430321
-    bic_after: -158636.13560443997
+    - 0.12176119569676354
+    - 0.12798605034696284
+    bic_before: -93529.3844076795
+    bic_after: -160018.6769418738
     accepted: true
-    diagnostic: 0.543088906174922
+    diagnostic: 0.5469755415700361
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.14937417920651813
+      g: 0.14939205316066875
     ci95:
       g:
-      - 0.14893882656986723
-      - 0.14993878568716532
-    heldout_rmse_before: 1.6621862944840897
-    heldout_rmse_after: 0.18685864388319642
+      - 0.1489601265984995
+      - 0.14992872681671152
+    heldout_rmse_before: 1.6621862932557971
+    heldout_rmse_after: 0.18685549474331872
     drop_ci95:
-    - 0.1893509226482966
-    - 0.21048549407351727
-    bic_before: -158636.13560443997
-    bic_after: -204275.57774503675
+    - 0.1893506211681208
+    - 0.2104855393601853
+    bic_before: -160018.6769418738
+    bic_after: -204005.4356634398
     accepted: true
-    diagnostic: 0.4192655452029844
+    diagnostic: 0.4077265681129114
   - effect: armature
     joint: left_ankle_pitch_joint
     params:
-      dI_kg_m2: 0.003563977482766456
+      dI_kg_m2: 0.0035634446062019123
     ci95:
       dI_kg_m2:
-      - 0.003543887237231941
-      - 0.0035835622570628976
-    heldout_rmse_before: 0.5239828009324653
-    heldout_rmse_after: 0.04258537575528292
+      - 0.003543211782278895
+      - 0.0035828635307187076
+    heldout_rmse_before: 0.5239828009292318
+    heldout_rmse_after: 0.042599847182902884
     drop_ci95:
-    - 0.02315726377067554
-    - 0.0263468313345614
-    bic_before: -204275.57774503675
-    bic_after: -207227.4896571179
+    - 0.023157072227327546
+    - 0.026346638028223398
+    bic_before: -204005.4356634398
+    bic_after: -206949.51099285064
     accepted: true
-    diagnostic: 0.034661818107041054
+    diagnostic: 0.034571754948048206
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 6.578139730487506
-        left_hip_roll_joint: 6.811031721866417
-        left_hip_yaw_joint: 2.753314143003346
-        left_knee_joint: 5.248627296771036
+        left_hip_pitch_joint: 6.5781397309411
+        left_hip_roll_joint: 6.811031721775479
+        left_hip_yaw_joint: 2.7533141430033203
+        left_knee_joint: 5.248627297365605
         left_ankle_pitch_joint: 1.9613847231224224
-        left_ankle_roll_joint: 1.9522843962116843
+        left_ankle_roll_joint: 1.9522843962862133
       dynamics:
-        left_hip_pitch_joint: 1.0771494051947004
-        left_hip_roll_joint: 0.8959270313866093
-        left_hip_yaw_joint: 0.38528560769122133
-        left_knee_joint: 0.32938082434112453
-        left_ankle_pitch_joint: 0.5239828009324653
-        left_ankle_roll_joint: 0.035427132563440315
+        left_hip_pitch_joint: 1.0771494034208107
+        left_hip_roll_joint: 0.8959270307392034
+        left_hip_yaw_joint: 0.3852856080234341
+        left_knee_joint: 0.3293808225116086
+        left_ankle_pitch_joint: 0.5239828009292318
+        left_ankle_roll_joint: 0.035427132570292806
     identified:
       actuator:
-        left_hip_pitch_joint: 0.23755432430759993
-        left_hip_roll_joint: 0.18017183259800693
-        left_hip_yaw_joint: 0.11378171260560645
-        left_knee_joint: 0.18685864388319642
+        left_hip_pitch_joint: 0.237582500491737
+        left_hip_roll_joint: 0.1801718326119856
+        left_hip_yaw_joint: 0.11378171260565037
+        left_knee_joint: 0.18685549474331872
         left_ankle_pitch_joint: 0.11042814060309947
-        left_ankle_roll_joint: 0.11095612985913535
+        left_ankle_roll_joint: 0.11095612994093328
       dynamics:
-        left_hip_pitch_joint: 1.0771494051947004
-        left_hip_roll_joint: 0.8959270313866093
-        left_hip_yaw_joint: 0.38528560769122133
-        left_knee_joint: 0.32938082434112453
-        left_ankle_pitch_joint: 0.04258537575528292
-        left_ankle_roll_joint: 0.035427132563440315
+        left_hip_pitch_joint: 1.0771494034208107
+        left_hip_roll_joint: 0.8959270307392034
+        left_hip_yaw_joint: 0.3852856080234341
+        left_knee_joint: 0.3293808225116086
+        left_ankle_pitch_joint: 0.042599847182902884
+        left_ankle_roll_joint: 0.035427132570292806
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.0146161497655466
-        lag1_autocorr: 0.0320734368831479
-        corr_q: 0.01726160172220877
-        corr_qdot: 0.0009817986955936344
-        corr_tau: 0.0019645112616939442
+        rmse_over_noise_floor: 1.0144585254203118
+        lag1_autocorr: 0.03158207703652195
+        corr_q: 0.017760572004179957
+        corr_qdot: 0.00090577943479311
+        corr_tau: 0.00204435176532528
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.0061953888892827
-        lag1_autocorr: 0.00376056322931429
-        corr_q: 0.004333959754760198
-        corr_qdot: 0.006285841046564514
-        corr_tau: 0.014967025009644504
+        rmse_over_noise_floor: 1.0055631583633582
+        lag1_autocorr: 0.003211837172267344
+        corr_q: 0.0022682590206864156
+        corr_qdot: 0.006141874527479846
+        corr_tau: 0.01536392433076889
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.009776807849928
-        lag1_autocorr: 0.01519744273267556
-        corr_q: 0.005303261435930709
-        corr_qdot: 0.01712816717804963
-        corr_tau: 0.0037125641037943037
+        rmse_over_noise_floor: 1.0100705432459078
+        lag1_autocorr: 0.015583913610239841
+        corr_q: 0.006329776827721574
+        corr_qdot: 0.01727637683196804
+        corr_tau: 0.0032549231962480407
       left_knee_joint:
-        rmse_over_noise_floor: 0.9900547182278411
-        lag1_autocorr: -0.012915804758069326
-        corr_q: 0.009857947832384292
-        corr_qdot: 0.003049514723495414
-        corr_tau: 0.008032332234908181
+        rmse_over_noise_floor: 0.9901158748600081
+        lag1_autocorr: -0.013331604140874474
+        corr_q: 0.00895354587190301
+        corr_qdot: 0.002887804618021007
+        corr_tau: 0.007572704604210347
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 1.0020635938832747
-        lag1_autocorr: 0.0014106474422346618
-        corr_q: 0.0037139054528776486
-        corr_qdot: 0.007304626029252014
-        corr_tau: 0.0003588729796895188
+        rmse_over_noise_floor: 1.0024447672346264
+        lag1_autocorr: 0.002334216216886098
+        corr_q: 0.0032873551341624256
+        corr_qdot: 0.00734944091630796
+        corr_tau: 8.020254179935428e-05
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 1.007450480574724
-        lag1_autocorr: 0.007480824597786008
-        corr_q: 0.004572007970119842
-        corr_qdot: 0.0012416166062579007
-        corr_tau: 0.005238400145664713
+        rmse_over_noise_floor: 1.0076169200936986
+        lag1_autocorr: 0.007726732182620891
+        corr_q: 0.0044422308386255025
+        corr_qdot: 0.0008676019143821473
+        corr_tau: 0.005951029065201255
     dynamics:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.0070898224833476
-        lag1_autocorr: 0.21672606953722776
-        corr_qacc: 0.034861531322190484
+        rmse_over_noise_floor: 1.0074446708646287
+        lag1_autocorr: 0.21665806051982875
+        corr_qacc: 0.035324870963147105
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.0792386774721359
-        lag1_autocorr: 0.25673485306957516
-        corr_qacc: 0.018910904515892626
+        rmse_over_noise_floor: 1.0811666388411414
+        lag1_autocorr: 0.2568616421349815
+        corr_qacc: 0.018589200448108408
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.6051512650811905
-        lag1_autocorr: 0.2876589871728892
-        corr_qacc: 0.005508888445321782
+        rmse_over_noise_floor: 1.6108652472600202
+        lag1_autocorr: 0.28760328932694423
+        corr_qacc: 0.005670591476957939
       left_knee_joint:
-        rmse_over_noise_floor: 1.5770922212199514
-        lag1_autocorr: 0.23646098702742638
-        corr_qacc: 0.016691120415609665
+        rmse_over_noise_floor: 1.5610824588263397
+        lag1_autocorr: 0.2364823851543935
+        corr_qacc: 0.01657208082024867
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.8115265256698116
-        lag1_autocorr: 0.6922814255985115
-        corr_qacc: 0.12070320608113337
+        rmse_over_noise_floor: 0.8365262199093885
+        lag1_autocorr: 0.6921826375420332
+        corr_qacc: 0.12164044812674854
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.7533147883056667
-        lag1_autocorr: 0.8531793971359382
-        corr_qacc: 0.05989054455332968
+        rmse_over_noise_floor: 0.7645185825911045
+        lag1_autocorr: 0.8531164146007447
+        corr_qacc: 0.05973471439782877
   replay_rmse:
     position_mrad:
-      nominal: 23.675643605923852
-      identified: 0.2032619133736188
-      injected: 0.20169477233422256
+      nominal: 23.687099815325766
+      identified: 0.20314433185739425
+      injected: 0.20169427500377507
     velocity_rad_s:
-      nominal: 0.6105264700355046
-      identified: 0.02002356911266611
-      injected: 0.020001419283169564
+      nominal: 0.6087391632382633
+      identified: 0.020013157046282884
+      injected: 0.020001432682046467
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: fc3d869cee4452889f02422ca91408411a35a1cbcb2defc260109a5d00964141
+  sha256: e7ee5fbae4a9fc9a03579d59a88446a7138cfddc090e9cf15bb2dfbd1d79ee7f
   synthetic: true
   truncated: false
   control_rate_hz: 50.0
@@ -191,167 +191,150 @@ logs:
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.15083739239944757
+      g: 0.15207484104572755
     ci95:
       g:
-      - 0.1493343598799444
-      - 0.15192320273958548
-    heldout_rmse_before: 1.3859317683341776
-    heldout_rmse_after: 0.22151774786393816
+      - 0.14939276064051796
+      - 0.15421111651912647
+    heldout_rmse_before: 0.8952083721747718
+    heldout_rmse_after: 0.22836564207223628
     drop_ci95:
-    - 0.08020089122375616
-    - 0.15397143283949496
-    bic_before: -9950.77488631707
-    bic_after: -14649.039336890164
+    - 0.03543763112365443
+    - 0.07492031939108314
+    bic_before: -8065.1263165291375
+    bic_after: -14519.45943335003
     accepted: true
-    diagnostic: 0.5538444928759834
+    diagnostic: 0.6698462700922445
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.3698067940936762
-      Fv_nm_s_rad: 0.06269938883044819
+      Fc_nm: 1.4603620877923187
+      Fv_nm_s_rad: 0.010153472690902273
     ci95:
       Fc_nm:
-      - 1.3089896023015164
-      - 1.7826875193209535
+      - 1.382535581471886
+      - 1.5267264676519507
       Fv_nm_s_rad:
-      - -0.2415475918202013
-      - 0.10179713879633466
-    heldout_rmse_before: 1.2132523741389742
-    heldout_rmse_after: 0.6716986458357329
+      - -0.025168071708884014
+      - 0.046569477057276855
+    heldout_rmse_before: 1.161850655664416
+    heldout_rmse_after: 0.7146742124505961
     drop_ci95:
-    - 0.05342526537887615
-    - 0.13544244434386316
-    bic_before: -14649.039336890164
-    bic_after: -20986.985420858757
+    - 0.03200105129991071
+    - 0.12013880218334726
+    bic_before: -14519.45943335003
+    bic_after: -21042.830340494493
     accepted: true
-    diagnostic: 0.6636917326398719
-  - effect: encoder_bias
-    joint: left_hip_pitch_joint
-    params:
-      b_rad: 0.0003896608852141663
-    ci95:
-      b_rad:
-      - -0.00011462903496300401
-      - 0.0009353072771321979
-    heldout_rmse_before: 0.6716986458357329
-    heldout_rmse_after: 0.6596148694023998
-    drop_ci95:
-    - 0.0006039155518850891
-    - 0.0031923573011652107
-    bic_before: -20986.985420858757
-    bic_after: -20992.07955867674
-    accepted: true
-    diagnostic: 0.0023575138582350164
+    diagnostic: 0.6742162486306741
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.2132523741389742
-        left_hip_roll_joint: 0.24221036397000198
-        left_hip_yaw_joint: 0.12877255590354852
-        left_knee_joint: 1.3859317683341776
-        left_ankle_pitch_joint: 0.123027767026058
-        left_ankle_roll_joint: 0.12389029454947686
-        right_hip_pitch_joint: 0.2285835142545099
-        right_hip_roll_joint: 0.2171709604096707
-        right_hip_yaw_joint: 0.14290023740726612
-        right_knee_joint: 0.22559246312959327
-        right_ankle_pitch_joint: 0.11980343126174198
-        right_ankle_roll_joint: 0.10806081517371108
+        left_hip_pitch_joint: 1.161850655664416
+        left_hip_roll_joint: 0.2192985278536767
+        left_hip_yaw_joint: 0.12521542601990765
+        left_knee_joint: 0.8952083721747718
+        left_ankle_pitch_joint: 0.1233779260434391
+        left_ankle_roll_joint: 0.1276179928854968
+        right_hip_pitch_joint: 0.2238587731280374
+        right_hip_roll_joint: 0.19973411759138582
+        right_hip_yaw_joint: 0.1411568862174191
+        right_knee_joint: 0.23345796041535893
+        right_ankle_pitch_joint: 0.12013466664889283
+        right_ankle_roll_joint: 0.11851667700778656
     identified:
       actuator:
-        left_hip_pitch_joint: 0.6495502430963174
-        left_hip_roll_joint: 0.24221036397000198
-        left_hip_yaw_joint: 0.12877255590354852
-        left_knee_joint: 0.22151774786393816
-        left_ankle_pitch_joint: 0.123027767026058
-        left_ankle_roll_joint: 0.12389029454947686
-        right_hip_pitch_joint: 0.2285835142545099
-        right_hip_roll_joint: 0.2171709604096707
-        right_hip_yaw_joint: 0.14290023740726612
-        right_knee_joint: 0.22559246312959327
-        right_ankle_pitch_joint: 0.11980343126174198
-        right_ankle_roll_joint: 0.10806081517371108
+        left_hip_pitch_joint: 0.7146742124505961
+        left_hip_roll_joint: 0.2192985278536767
+        left_hip_yaw_joint: 0.12521542601990765
+        left_knee_joint: 0.22836564207223628
+        left_ankle_pitch_joint: 0.1233779260434391
+        left_ankle_roll_joint: 0.1276179928854968
+        right_hip_pitch_joint: 0.2238587731280374
+        right_hip_roll_joint: 0.19973411759138582
+        right_hip_yaw_joint: 0.1411568862174191
+        right_knee_joint: 0.23345796041535893
+        right_ankle_pitch_joint: 0.12013466664889283
+        right_ankle_roll_joint: 0.11851667700778656
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.3045792938745049
-        lag1_autocorr: 0.3134227814616312
-        corr_q: 0.21887332147449587
-        corr_qdot: 0.017287419312506814
-        corr_tau: 0.04604094807136713
+        rmse_over_noise_floor: 1.335014142936444
+        lag1_autocorr: 0.36135743278183957
+        corr_q: 0.01706886415869565
+        corr_qdot: 0.03528888721452346
+        corr_tau: 0.04963385932673021
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.0359249323275586
-        lag1_autocorr: 0.053913719584372334
-        corr_q: 0.022078384044193395
-        corr_qdot: 0.03949742762039502
-        corr_tau: 0.019612545049738004
+        rmse_over_noise_floor: 1.0370850573592278
+        lag1_autocorr: 0.05082912277866992
+        corr_q: 0.00897058112629971
+        corr_qdot: 0.0431330677736823
+        corr_tau: 0.013921976518826961
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0140769005347587
-        lag1_autocorr: -0.009651421089573684
-        corr_q: 0.04819776779251249
-        corr_qdot: 0.020316974981433845
-        corr_tau: 0.04942633752169661
+        rmse_over_noise_floor: 1.0120191424980909
+        lag1_autocorr: -0.011932186547088415
+        corr_q: 0.002174866267092363
+        corr_qdot: 0.03328451367637532
+        corr_tau: 0.001683184305517489
       left_knee_joint:
-        rmse_over_noise_floor: 0.9379908282850998
-        lag1_autocorr: -0.0775484778259955
-        corr_q: 0.010643111614781943
-        corr_qdot: 0.03444377268230671
-        corr_tau: 0.008386011659791862
+        rmse_over_noise_floor: 0.9551569112993703
+        lag1_autocorr: -0.04815218695892849
+        corr_q: 0.02255128551598971
+        corr_qdot: 0.15233536185315336
+        corr_tau: 0.01206992880179504
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.984117027529856
-        lag1_autocorr: -0.04499964766525602
-        corr_q: 0.05221276784545765
-        corr_qdot: 0.06053569918731611
-        corr_tau: 0.0009561344118365996
+        rmse_over_noise_floor: 0.9878305796842928
+        lag1_autocorr: -0.03859886996595118
+        corr_q: 0.0028138128627704477
+        corr_qdot: 0.029754376701345914
+        corr_tau: 0.009003199261075439
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9838999216203864
-        lag1_autocorr: -0.047857394513411596
-        corr_q: 0.0718988940055351
-        corr_qdot: 0.09845704174164746
-        corr_tau: 0.07551224824570521
+        rmse_over_noise_floor: 0.9675318300392438
+        lag1_autocorr: -0.07228926797083274
+        corr_q: 0.12885539023354514
+        corr_qdot: 0.04263489519042872
+        corr_tau: 0.0018862859766847011
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.9816695320794429
-        lag1_autocorr: -0.03615595000268627
-        corr_q: 0.05053103900042336
-        corr_qdot: 0.08521804193726562
-        corr_tau: 0.07356510122183939
+        rmse_over_noise_floor: 0.9782934388939217
+        lag1_autocorr: -0.04636270007243139
+        corr_q: 0.05835866055894733
+        corr_qdot: 0.0713407741212606
+        corr_tau: 0.002085884807246249
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.9743598516919523
-        lag1_autocorr: -0.03116997520372603
-        corr_q: 0.029743112538359977
-        corr_qdot: 0.052781121679032504
-        corr_tau: 0.018271504304594708
+        rmse_over_noise_floor: 0.9513255482604214
+        lag1_autocorr: -0.061437301832119505
+        corr_q: 0.07746525216307124
+        corr_qdot: 0.03953652419520526
+        corr_tau: 0.03557287688570869
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.9721698313718764
-        lag1_autocorr: -0.05928284816144342
-        corr_q: 0.005882446494809362
-        corr_qdot: 0.04362763916890688
-        corr_tau: 0.04522364360621772
+        rmse_over_noise_floor: 0.962819345480711
+        lag1_autocorr: -0.08074897577954135
+        corr_q: 0.03600324777904872
+        corr_qdot: 0.08905073618005091
+        corr_tau: 0.0777447648882496
       right_knee_joint:
-        rmse_over_noise_floor: 1.0160591145604034
-        lag1_autocorr: -0.00017651251257838277
-        corr_q: 0.10385768584938451
-        corr_qdot: 0.024259368430499025
-        corr_tau: 0.007030953758822854
+        rmse_over_noise_floor: 1.0286279764150155
+        lag1_autocorr: 0.009713973536569782
+        corr_q: 0.0569906657031393
+        corr_qdot: 0.02033914736909855
+        corr_tau: 0.030617303918874118
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9976733720389902
-        lag1_autocorr: -0.007093896614782342
-        corr_q: 0.016424018154930064
-        corr_qdot: 0.06220202193920258
-        corr_tau: 0.01711509039181262
+        rmse_over_noise_floor: 0.9831326719108189
+        lag1_autocorr: -0.026820729022718696
+        corr_q: 0.022358637556453686
+        corr_qdot: 0.04229087738217098
+        corr_tau: 0.015672594973136757
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9454832394914989
-        lag1_autocorr: -0.07742059978831302
-        corr_q: 0.018913531011598265
-        corr_qdot: 0.06863443026289368
-        corr_tau: 0.09834806529188088
+        rmse_over_noise_floor: 0.9442623974172584
+        lag1_autocorr: -0.08060066656397703
+        corr_q: 0.043602548932284706
+        corr_qdot: 0.026963948333287364
+        corr_tau: 0.08344909521787457
   replay_rmse:
     position_mrad:
-      nominal: 4.798007282025639
-      identified: 4.009374295203835
-      injected: 3.999122424690684
+      nominal: 7.64211924848745
+      identified: 6.987716432776322
+      injected: 7.051506868602862
     velocity_rad_s:
-      nominal: 0.26090022585258665
-      identified: 0.27122923240121183
-      injected: 0.26831816096770844
+      nominal: 0.2602504666032466
+      identified: 0.2433832890243065
+      injected: 0.24476213472083977
