@@ -142,7 +142,6 @@ stages:
       - omx_lib/train/__init__.py
       - omx_lib/train/expert.py
       - omx_lib/train/ppo.py
-      - omx_lib/train/resume.py
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/train_expert.py
@@ -223,7 +222,6 @@ stages:
       - omx_lib/train/dagger.py
       - omx_lib/train/dagger_data.py
       - omx_lib/train/ppo.py
-      - omx_lib/train/resume.py
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/distill.py

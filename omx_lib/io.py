@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -78,3 +78,25 @@ def write_torch(path: str | Path, obj: Any) -> None:
             torch.save(obj, f)
 
     write_atomic(path, save)
+
+
+def digest(keyed: dict, files: Sequence[Path] = ()) -> str:
+    """16 hex digits of a config (JSON, keys sorted) and the bytes of `files`: what a checkpoint must
+    match to be resumed, and an env config's identity in a fingerprint."""
+    import hashlib
+
+    h = hashlib.sha256(json.dumps(keyed, sort_keys=True, default=str).encode())
+    for f in files:
+        h.update(Path(f).read_bytes())
+    return h.hexdigest()[:16]
+
+
+def commit() -> str:
+    """The checkout's HEAD commit, or "unknown" outside a git checkout (the GPU machine's copy)."""
+    import subprocess
+
+    try:
+        proc = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, timeout=10)
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return proc.stdout.strip() if proc.returncode == 0 else "unknown"

@@ -7,10 +7,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 from pathlib import Path
 
-from omx_lib.io import write_json
+from omx_lib.io import commit, write_json
 from pipeline.common import load_params, main_guard, section
 
 RECORDS = Path("reports/ablation")
@@ -21,8 +20,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("name")
     args = ap.parse_args()
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
-    record = {"name": args.name, "commit": commit, "params": section(load_params(), "posttrain")}
+    record = {"name": args.name, "commit": commit()[:7], "params": section(load_params(), "posttrain")}
     write_json(RECORDS / f"{args.name}.json", record | {"metrics": json.loads(METRICS.read_text())})
     print(f"wrote {RECORDS / args.name}.json")
 

@@ -19,7 +19,7 @@ import torch
 
 from omx_lib.errors import InputError
 from omx_lib.eval.rollout import evaluate_motion, mean_over_motions
-from omx_lib.io import write_csv, write_json
+from omx_lib.io import digest, write_csv, write_json
 from omx_lib.layout import EXPERTS_DIR, STUDENT_DIRS
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.export import export_student_onnx
@@ -30,7 +30,6 @@ from omx_lib.sim.config import distillation
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import student_inputs
 from omx_lib.train.dagger import DaggerConfig, ExpertPanel, distill
-from omx_lib.train.resume import config_fingerprint
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 DATA_DIR = Path("data/dagger")
@@ -93,7 +92,7 @@ def main() -> None:
     keyed = {"student": args.student, "student_cfg": student_cfg, "dagger": asdict(dagger), "env": asdict(env_cfg)}
     # What a checkpoint must match to be resumed: everything but the number of rounds.
     resumable = keyed | {"dagger": asdict(dagger) | {"rounds": None}}
-    fingerprint = config_fingerprint(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
+    fingerprint = digest(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
     env = TrackingEnv(env_cfg, library)
     result = distill(env, student, experts, motions, dagger, data_dir, out / "checkpoint.pt", fingerprint, args.student)
 

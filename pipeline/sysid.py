@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import subprocess
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -19,7 +18,7 @@ import numpy as np
 import yaml
 
 from omx_lib.errors import InputError
-from omx_lib.io import write_text
+from omx_lib.io import commit, write_text
 from omx_lib.report.sysid import residual_figure, sysid_markdown
 from omx_lib.sim.actuator import ActuatorParams
 from omx_lib.sysid.identify import effects_from_fits, identify
@@ -31,11 +30,6 @@ from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed
 IN_DIR = Path("data/measured")
 OUT = Path("models/actuator/identified.yaml")
 REPORT = Path("reports/sysid.md")
-
-
-def _commit() -> str:
-    proc = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True)
-    return proc.stdout.strip() if proc.returncode == 0 else "unknown"
 
 
 @dataclass(frozen=True)
@@ -92,7 +86,7 @@ def main() -> None:
             }
         )
         print(f"{path.name}: accepted {[(f.effect, f.joint) for f in res.accepted]}")
-    text = yaml.safe_dump({"commit": _commit(), "nominal": "paper actuator table", "logs": records}, sort_keys=False)
+    text = yaml.safe_dump({"commit": commit(), "nominal": "paper actuator table", "logs": records}, sort_keys=False)
     write_text(OUT, text)
     write_text(REPORT, sysid_markdown(reports))
 

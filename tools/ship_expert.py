@@ -26,7 +26,7 @@ from omx_lib.layout import SHIPPED_EXPERTS_DIR
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.fingerprint import env_fingerprint
-from omx_lib.train.expert import env_config_fields
+from omx_lib.train.expert import config_from_record
 
 
 def steps_to(curve: list[dict], row_wall_s: list[float], share: float, sustained: int = 3) -> dict | None:
@@ -53,7 +53,7 @@ def main() -> None:
     timing = json.loads((expert_dir / "timing.json").read_text())
     with open(expert_dir / "curve.csv") as f:
         curve = list(csv.DictReader(f))
-    env = EnvConfig(**env_config_fields(config["env"]))
+    env = config_from_record(EnvConfig, config["env"])
     reference = load_canonical(Path("data/retargeted") / f"{motion}.npz")
     minutes = timing["train_wall_s"] / 60.0
     summary = (

@@ -25,7 +25,7 @@ from omx_lib.motion import quat
 from omx_lib.motion.bvh import KEYPOINTS, HumanMotion
 from omx_lib.motion.canonical import CANONICAL_FPS, Motion, motion_from_root_and_joints, output_times, resample
 from omx_lib.robot import g1
-from omx_lib.robot.geometry import geom_lowest_z, lowest_point_per_body
+from omx_lib.robot.geometry import collision_bodies, lowest_point_per_body
 from omx_lib.robot.model import kinematic_model
 
 # Thigh + shank length over standing height (Drillis & Contini segment table: 0.245 + 0.246). Head
@@ -221,11 +221,7 @@ def _scaled_keypoints(
 
 def _sole_z_at_rest() -> float:
     """Lowest foot collision point (m) of the G1 in its zero pose."""
-    model = kinematic_model()
-    data = mujoco.MjData(model)
-    mujoco.mj_kinematics(model, data)
-    ids, is_foot = _collision_geoms()
-    return float(geom_lowest_z(model, data, ids[is_foot]).min())
+    return float(lowest_points(kinematic_model().qpos0[None])[0][0])
 
 
 def _contact_mask(foot_z: np.ndarray, foot_xy: np.ndarray, ground_z: float, dt_s: float, cfg: RetargetConfig) -> np.ndarray:
@@ -356,32 +352,12 @@ def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetC
     return qpos
 
 
-def _collision_geoms() -> tuple[np.ndarray, np.ndarray]:
-    model = kinematic_model()
-    ids = np.flatnonzero(model.geom_group == 3)
-    foot_bodies = {model.body(b).id for b in g1.FOOT_BODIES}
-    is_foot = np.array([model.geom_bodyid[i] in foot_bodies for i in ids])
-    return ids, is_foot
-
-
 def lowest_points(qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Per frame: lowest foot point z, lowest point z of any collision geom, per-foot lowest z (T,2)."""
-    model = kinematic_model()
-    data = mujoco.MjData(model)
-    ids, is_foot = _collision_geoms()
-    foot_body_of_geom = model.geom_bodyid[ids[is_foot]]
-    left = model.body(g1.FOOT_BODIES[0]).id
-    n = qpos.shape[0]
-    foot_z, all_z, per_foot = np.empty(n), np.empty(n), np.empty((n, 2))
-    for t in range(n):
-        data.qpos[:] = qpos[t]
-        mujoco.mj_kinematics(model, data)
-        z = geom_lowest_z(model, data, ids)
-        fz = z[is_foot]
-        all_z[t] = z.min()
-        foot_z[t] = fz.min()
-        per_foot[t] = fz[foot_body_of_geom == left].min(), fz[foot_body_of_geom != left].min()
-    return foot_z, all_z, per_foot
+    bodies = collision_bodies()
+    z = lowest_point_per_body(qpos, bodies)
+    per_foot = z[:, [bodies.index(b) for b in g1.FOOT_BODIES]]
+    return per_foot.min(axis=1), z.min(axis=1), per_foot
 
 
 def ground_root(qpos: np.ndarray, cfg: RetargetConfig) -> np.ndarray:

@@ -11,10 +11,10 @@ the producing commit and the stage's params.
 from __future__ import annotations
 
 import json
-import subprocess
 from dataclasses import asdict
 from pathlib import Path
 
+from omx_lib.io import commit
 from omx_lib.robot import g1
 from omx_lib.sim.config import END_EFFECTORS, TRACKED_BODIES, EnvConfig
 from omx_lib.sim.obs_layout import ACTOR_TERMS, COMMAND_TERMS, HISTORY_STEPS, PROPRIO_TERMS
@@ -25,14 +25,6 @@ EXPERT_INPUTS = [("obs", [t for t, _ in ACTOR_TERMS])]
 STUDENT_INPUTS = [("proprio", list(PROPRIO_TERMS)), ("command", list(COMMAND_TERMS)), ("history", list(PROPRIO_TERMS))]
 # base_proprio: the proprio terms with the previous *base* action as last_action; proprio: with the previous total.
 RESIDUAL_INPUTS = [("base_proprio", list(PROPRIO_TERMS)), *STUDENT_INPUTS, ("noise", [])]
-
-
-def commit() -> str:
-    try:
-        out = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True, timeout=10)
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    return out.stdout.strip()
 
 
 def policy_metadata(kind: str, env: EnvConfig, inputs: list[tuple[str, list[str]]], params: dict) -> dict[str, str]:

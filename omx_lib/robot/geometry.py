@@ -15,20 +15,26 @@ def geom_lowest_z(model: mujoco.MjModel, data: mujoco.MjData, geom_ids: np.ndarr
     return data.geom_xpos[geom_ids, 2] - np.abs(axis_z) * half_len - model.geom_size[geom_ids, 0]
 
 
+def collision_bodies() -> tuple[str, ...]:
+    """The bodies that own collision geoms, in model order."""
+    model = kinematic_model()
+    owners = sorted({int(model.geom_bodyid[i]) for i in np.flatnonzero(model.geom_group == 3)})
+    return tuple(model.body(b).name for b in owners)
+
+
 def lowest_point_per_body(qpos: np.ndarray, bodies: tuple[str, ...], skip: tuple[str, ...] = ()) -> np.ndarray:
     """(T, K) lowest z (m) of the collision geoms of each named body, for (T, nq) configurations:
     the point that touches the floor first, wherever it sits on the body (a hand's capsule reaches
     ~11 cm beyond the wrist link's origin). Geoms whose name contains one of `skip` are left out."""
     model = kinematic_model()
     data = mujoco.MjData(model)
-    collision = np.array([i for i in np.flatnonzero(model.geom_group == 3) if not any(s in model.geom(i).name for s in skip)])
-    per_body = [collision[model.geom_bodyid[collision] == model.body(b).id] for b in bodies]
-    ids = np.concatenate(per_body)
-    owner = np.concatenate([np.full(g.size, k) for k, g in enumerate(per_body)])
+    collision = [i for i in np.flatnonzero(model.geom_group == 3) if not any(s in model.geom(i).name for s in skip)]
+    per_body = [[i for i in collision if model.geom_bodyid[i] == model.body(b).id] for b in bodies]
+    ids = np.array([i for geoms in per_body for i in geoms])
+    starts = np.cumsum([0] + [len(geoms) for geoms in per_body[:-1]])
     out = np.empty((qpos.shape[0], len(bodies)))
     for t in range(qpos.shape[0]):
         data.qpos[:] = qpos[t]
         mujoco.mj_kinematics(model, data)
-        z = geom_lowest_z(model, data, ids)
-        out[t] = [z[owner == k].min() for k in range(len(bodies))]
+        out[t] = np.minimum.reduceat(geom_lowest_z(model, data, ids), starts)
     return out

@@ -10,13 +10,13 @@ stays valid; a change of physics, observations, rewards or randomization moves i
 from __future__ import annotations
 
 import hashlib
-import json
 import math
 from dataclasses import asdict, replace
 from pathlib import Path
 
 import torch
 
+from omx_lib.io import digest
 from omx_lib.motion.canonical import Motion
 from omx_lib.robot.model import g1_xml_path
 from omx_lib.sim.config import EnvConfig
@@ -41,8 +41,7 @@ def code_digest() -> str:
 
 
 def config_digest(cfg: EnvConfig) -> str:
-    keyed = {k: v for k, v in asdict(cfg).items() if k not in PLACEMENT_FIELDS}
-    return hashlib.sha256(json.dumps(keyed, sort_keys=True, default=str).encode()).hexdigest()[:16]
+    return digest({k: v for k, v in asdict(cfg).items() if k not in PLACEMENT_FIELDS})
 
 
 @torch.inference_mode()

@@ -19,13 +19,12 @@ from pathlib import Path
 
 import torch
 
-from omx_lib.io import write_json
+from omx_lib.io import digest, write_json
 from omx_lib.motion.canonical import Motion
 from omx_lib.sim.config import EnvConfig, expert_training
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.fingerprint import env_fingerprint, fingerprint_changes
 from omx_lib.train.ppo import PpoConfig, load_checkpoint, make_runner, save_checkpoint
-from omx_lib.train.resume import config_fingerprint
 
 
 @dataclass(frozen=True)
@@ -91,7 +90,7 @@ def train(cfg: ExpertStageConfig, name: str, motion: Motion, motion_file: Path, 
     checkpoint, timing_file = out / "checkpoint.pt", out / "timing.json"
     torch.manual_seed(cfg.seed)
     runner, vec = make_runner(TrackingEnv(env_cfg, [motion]), ppo)
-    fingerprint = config_fingerprint({k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}, [motion_file])
+    fingerprint = digest({k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}, [motion_file])
     curve: list[dict] = []
     timing: dict = {"train_wall_s": 0.0, "row_wall_s": []}
     if checkpoint.exists():
@@ -144,7 +143,7 @@ def load_shipped(cfg: ExpertStageConfig, motion: Motion, motion_file: Path, ship
     """The shipped expert in `shipped/` (checkpoint.pt, provenance.json), copied to `out` byte for
     byte and loaded into a runner over this stage's env placement (CPU by default)."""
     provenance = json.loads((shipped / "provenance.json").read_text())
-    trained_env = EnvConfig(**env_config_fields(provenance["env"]))
+    trained_env = config_from_record(EnvConfig, provenance["env"])
     env_cfg = replace(trained_env, num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, nthread=cfg.nthread)
     changes = fingerprint_changes(provenance["env_fingerprint"], env_fingerprint(trained_env, motion))
     if provenance.get("motion_sha256") != hashlib.sha256(motion_file.read_bytes()).hexdigest():
@@ -158,31 +157,19 @@ def load_shipped(cfg: ExpertStageConfig, motion: Motion, motion_file: Path, ship
     return TrainedExpert(runner, env_cfg, extra["curve"], timing, "shipped", provenance, changes)
 
 
-def env_config_fields(recorded: dict) -> dict:
-    """EnvConfig keyword arguments from a recorded `asdict(EnvConfig)`: nested configs rebuilt,
-    unknown (newer or older) keys dropped."""
-    known = {f.name: f for f in fields(EnvConfig)}
-    out = {}
-    for key, value in recorded.items():
-        if key not in known:
-            continue
-        default = getattr(EnvConfig(), key)
-        out[key] = _rebuild(type(default), value) if hasattr(default, "__dataclass_fields__") else value
-    return out
-
-
-def _rebuild(cls: type, value: dict) -> object:
+def config_from_record(cls: type, recorded: dict) -> object:
+    """A config dataclass from its recorded `asdict()`: nested configs and tuples rebuilt, keys that
+    `cls` does not have (a newer or older version's) dropped, missing ones left at their defaults."""
     kwargs = {}
     for f in fields(cls):
-        if f.name not in value:
+        if f.name not in recorded:
             continue
-        default = getattr(cls(), f.name)
-        v = value[f.name]
+        default, value = getattr(cls(), f.name), recorded[f.name]
         if hasattr(default, "__dataclass_fields__"):
-            v = _rebuild(type(default), v)
+            value = config_from_record(type(default), value)
         elif isinstance(default, tuple):
-            v = tuple(v)
-        kwargs[f.name] = v
+            value = tuple(value)
+        kwargs[f.name] = value
     return cls(**kwargs)
 
 
