@@ -4,6 +4,8 @@ stages:
     deps:
     - omx_lib/__init__.py
     - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
     - omx_lib/io.py
     - omx_lib/motion/__init__.py
     - omx_lib/motion/bvh.py
@@ -33,6 +35,8 @@ stages:
       - ${item.source}
       - omx_lib/__init__.py
       - omx_lib/errors.py
+      - omx_lib/eval/__init__.py
+      - omx_lib/eval/test_sets.py
       - omx_lib/io.py
       - omx_lib/motion/__init__.py
       - omx_lib/motion/bvh.py
@@ -62,6 +66,8 @@ stages:
       - data/retargeted/${key}.npz
       - omx_lib/__init__.py
       - omx_lib/errors.py
+      - omx_lib/eval/__init__.py
+      - omx_lib/eval/test_sets.py
       - omx_lib/io.py
       - omx_lib/motion/__init__.py
       - omx_lib/motion/canonical.py
@@ -83,6 +89,8 @@ stages:
     - data/scores
     - omx_lib/__init__.py
     - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
     - omx_lib/io.py
     - omx_lib/motion/__init__.py
     - omx_lib/motion/canonical.py
@@ -117,6 +125,7 @@ stages:
       - omx_lib/eval/__init__.py
       - omx_lib/eval/metrics.py
       - omx_lib/eval/rollout.py
+      - omx_lib/eval/test_sets.py
       - omx_lib/io.py
       - omx_lib/layout.py
       - omx_lib/motion/__init__.py
@@ -167,6 +176,8 @@ stages:
     - models/experts
     - omx_lib/__init__.py
     - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
     - omx_lib/io.py
     - omx_lib/report/__init__.py
     - omx_lib/report/common.py
@@ -193,6 +204,7 @@ stages:
       - omx_lib/eval/__init__.py
       - omx_lib/eval/metrics.py
       - omx_lib/eval/rollout.py
+      - omx_lib/eval/test_sets.py
       - omx_lib/io.py
       - omx_lib/layout.py
       - omx_lib/motion/__init__.py
@@ -257,6 +269,8 @@ stages:
     - models/experts
     - omx_lib/__init__.py
     - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
     - omx_lib/io.py
     - omx_lib/layout.py
     - omx_lib/report/__init__.py
@@ -274,6 +288,278 @@ stages:
     plots:
     - reports/figures/distill_curves.png:
         cache: false
+  train_scratch:
+    cmd: python -m pipeline.train_scratch
+    deps:
+    - data/retargeted
+    - models/experts
+    - omx_lib/__init__.py
+    - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
+    - omx_lib/io.py
+    - omx_lib/layout.py
+    - omx_lib/motion/__init__.py
+    - omx_lib/motion/canonical.py
+    - omx_lib/motion/quat.py
+    - omx_lib/policy/__init__.py
+    - omx_lib/policy/metadata.py
+    - omx_lib/robot/__init__.py
+    - omx_lib/robot/g1.py
+    - omx_lib/robot/model.py
+    - omx_lib/sim/__init__.py
+    - omx_lib/sim/actuator.py
+    - omx_lib/sim/backends.py
+    - omx_lib/sim/config.py
+    - omx_lib/sim/env.py
+    - omx_lib/sim/fingerprint.py
+    - omx_lib/sim/mdp.py
+    - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terms.py
+    - omx_lib/sim/terrain.py
+    - omx_lib/sim/tmath.py
+    - omx_lib/train/__init__.py
+    - omx_lib/train/expert.py
+    - omx_lib/train/ppo.py
+    - pipeline/__init__.py
+    - pipeline/common.py
+    - pipeline/train_scratch.py
+    params:
+    - expert_motions
+    - motions
+    - scratch
+    outs:
+    - models/scratch/checkpoint.pt:
+        persist: true
+    - models/scratch/policy.onnx
+    - models/scratch/config.json:
+        cache: false
+    - models/scratch/curve.csv:
+        cache: false
+    - models/scratch/timing.json:
+        cache: false
+        persist: true
+    metrics:
+    - models/scratch/metrics.json:
+        cache: false
+  evaluate:
+    foreach:
+    - scratch
+    - mlp_unified
+    - flow
+    do:
+      cmd: python -m pipeline.evaluate ${item}
+      deps:
+      - data/retargeted
+      - models/${item}/checkpoint.pt
+      - models/${item}/config.json
+      - omx_lib/__init__.py
+      - omx_lib/errors.py
+      - omx_lib/eval/__init__.py
+      - omx_lib/eval/metrics.py
+      - omx_lib/eval/policies.py
+      - omx_lib/eval/rollout.py
+      - omx_lib/eval/test_sets.py
+      - omx_lib/io.py
+      - omx_lib/layout.py
+      - omx_lib/motion/__init__.py
+      - omx_lib/motion/canonical.py
+      - omx_lib/motion/clips.py
+      - omx_lib/motion/quat.py
+      - omx_lib/policy/__init__.py
+      - omx_lib/policy/flow.py
+      - omx_lib/policy/loaders.py
+      - omx_lib/policy/mlp.py
+      - omx_lib/robot/__init__.py
+      - omx_lib/robot/g1.py
+      - omx_lib/robot/model.py
+      - omx_lib/sim/__init__.py
+      - omx_lib/sim/actuator.py
+      - omx_lib/sim/backends.py
+      - omx_lib/sim/config.py
+      - omx_lib/sim/env.py
+      - omx_lib/sim/mdp.py
+      - omx_lib/sim/obs_layout.py
+      - omx_lib/sim/terms.py
+      - omx_lib/sim/terrain.py
+      - omx_lib/sim/tmath.py
+      - omx_lib/train/__init__.py
+      - omx_lib/train/posttrain.py
+      - omx_lib/train/ppo.py
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/evaluate.py
+      params:
+      - evaluate
+      - expert_motions
+      - motions
+      outs:
+      - reports/metrics/${item}.parquet
+      metrics:
+      - reports/metrics/${item}.json:
+          cache: false
+  evaluate_posttrain:
+    cmd: python -m pipeline.evaluate flow_posttrain
+    deps:
+    - data/retargeted
+    - models/flow/checkpoint.pt
+    - models/flow/config.json
+    - models/residual/checkpoint.pt
+    - omx_lib/__init__.py
+    - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/metrics.py
+    - omx_lib/eval/policies.py
+    - omx_lib/eval/rollout.py
+    - omx_lib/eval/test_sets.py
+    - omx_lib/io.py
+    - omx_lib/layout.py
+    - omx_lib/motion/__init__.py
+    - omx_lib/motion/canonical.py
+    - omx_lib/motion/clips.py
+    - omx_lib/motion/quat.py
+    - omx_lib/policy/__init__.py
+    - omx_lib/policy/flow.py
+    - omx_lib/policy/loaders.py
+    - omx_lib/policy/mlp.py
+    - omx_lib/robot/__init__.py
+    - omx_lib/robot/g1.py
+    - omx_lib/robot/model.py
+    - omx_lib/sim/__init__.py
+    - omx_lib/sim/actuator.py
+    - omx_lib/sim/backends.py
+    - omx_lib/sim/config.py
+    - omx_lib/sim/env.py
+    - omx_lib/sim/mdp.py
+    - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terms.py
+    - omx_lib/sim/terrain.py
+    - omx_lib/sim/tmath.py
+    - omx_lib/train/__init__.py
+    - omx_lib/train/posttrain.py
+    - omx_lib/train/ppo.py
+    - pipeline/__init__.py
+    - pipeline/common.py
+    - pipeline/evaluate.py
+    params:
+    - evaluate
+    - expert_motions
+    - motions
+    outs:
+    - reports/metrics/flow_posttrain.parquet
+    metrics:
+    - reports/metrics/flow_posttrain.json:
+        cache: false
+  videos:
+    cmd: python -m pipeline.videos
+    deps:
+    - data/retargeted
+    - models/scratch/checkpoint.pt
+    - models/scratch/config.json
+    - models/mlp_unified/checkpoint.pt
+    - models/mlp_unified/config.json
+    - models/flow/checkpoint.pt
+    - models/flow/config.json
+    - models/residual/checkpoint.pt
+    - omx_lib/__init__.py
+    - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/metrics.py
+    - omx_lib/eval/policies.py
+    - omx_lib/eval/rollout.py
+    - omx_lib/eval/test_sets.py
+    - omx_lib/eval/video.py
+    - omx_lib/io.py
+    - omx_lib/layout.py
+    - omx_lib/motion/__init__.py
+    - omx_lib/motion/canonical.py
+    - omx_lib/motion/clips.py
+    - omx_lib/motion/quat.py
+    - omx_lib/policy/__init__.py
+    - omx_lib/policy/flow.py
+    - omx_lib/policy/loaders.py
+    - omx_lib/policy/mlp.py
+    - omx_lib/robot/__init__.py
+    - omx_lib/robot/g1.py
+    - omx_lib/robot/model.py
+    - omx_lib/sim/__init__.py
+    - omx_lib/sim/actuator.py
+    - omx_lib/sim/backends.py
+    - omx_lib/sim/config.py
+    - omx_lib/sim/env.py
+    - omx_lib/sim/mdp.py
+    - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terms.py
+    - omx_lib/sim/terrain.py
+    - omx_lib/sim/tmath.py
+    - omx_lib/train/__init__.py
+    - omx_lib/train/posttrain.py
+    - omx_lib/train/ppo.py
+    - pipeline/__init__.py
+    - pipeline/common.py
+    - pipeline/videos.py
+    params:
+    - evaluate
+    - expert_motions
+    - motions
+    - videos
+    outs:
+    - reports/videos:
+        cache: false
+  table1:
+    cmd: python -m pipeline.table1
+    deps:
+    - reports/metrics/scratch.json
+    - reports/metrics/mlp_unified.json
+    - reports/metrics/flow.json
+    - reports/metrics/flow_posttrain.json
+    - models/scratch/metrics.json
+    - reports/videos
+    - omx_lib/__init__.py
+    - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/metrics.py
+    - omx_lib/eval/policies.py
+    - omx_lib/eval/rollout.py
+    - omx_lib/eval/test_sets.py
+    - omx_lib/io.py
+    - omx_lib/layout.py
+    - omx_lib/motion/__init__.py
+    - omx_lib/motion/canonical.py
+    - omx_lib/motion/clips.py
+    - omx_lib/motion/quat.py
+    - omx_lib/policy/__init__.py
+    - omx_lib/policy/flow.py
+    - omx_lib/policy/loaders.py
+    - omx_lib/policy/mlp.py
+    - omx_lib/report/__init__.py
+    - omx_lib/report/common.py
+    - omx_lib/report/table1.py
+    - omx_lib/robot/__init__.py
+    - omx_lib/robot/g1.py
+    - omx_lib/robot/model.py
+    - omx_lib/sim/__init__.py
+    - omx_lib/sim/actuator.py
+    - omx_lib/sim/backends.py
+    - omx_lib/sim/config.py
+    - omx_lib/sim/env.py
+    - omx_lib/sim/mdp.py
+    - omx_lib/sim/obs_layout.py
+    - omx_lib/sim/terms.py
+    - omx_lib/sim/terrain.py
+    - omx_lib/sim/tmath.py
+    - omx_lib/train/__init__.py
+    - omx_lib/train/posttrain.py
+    - omx_lib/train/ppo.py
+    - pipeline/__init__.py
+    - pipeline/common.py
+    - pipeline/table1.py
+    params:
+    - expert_motions
+    - motions
+    outs:
+    - reports/table1.md:
+        cache: false
   posttrain:
     cmd: python -m pipeline.posttrain
     deps:
@@ -285,7 +571,9 @@ stages:
     - omx_lib/eval/__init__.py
     - omx_lib/eval/metrics.py
     - omx_lib/eval/rollout.py
+    - omx_lib/eval/test_sets.py
     - omx_lib/io.py
+    - omx_lib/layout.py
     - omx_lib/motion/__init__.py
     - omx_lib/motion/canonical.py
     - omx_lib/motion/clips.py
@@ -337,7 +625,10 @@ stages:
     - models/residual/curve.csv
     - omx_lib/__init__.py
     - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
     - omx_lib/io.py
+    - omx_lib/layout.py
     - omx_lib/motion/__init__.py
     - omx_lib/motion/canonical.py
     - omx_lib/motion/quat.py
@@ -372,6 +663,8 @@ stages:
     - reports/ablation
     - omx_lib/__init__.py
     - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
     - omx_lib/io.py
     - omx_lib/motion/__init__.py
     - omx_lib/motion/canonical.py
@@ -409,6 +702,8 @@ stages:
     - data/retargeted/${bench_log.tracking.motion}.npz
     - omx_lib/__init__.py
     - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
     - omx_lib/io.py
     - omx_lib/layout.py
     - omx_lib/motion/__init__.py
@@ -450,6 +745,8 @@ stages:
     - data/measured
     - omx_lib/__init__.py
     - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
     - omx_lib/io.py
     - omx_lib/report/__init__.py
     - omx_lib/report/sysid.py

@@ -67,7 +67,7 @@ expert:
   torch_threads: 1
   # BeyondMimic starts at 1.0; on the CPU budget that exploration noise makes the action-rate
   # penalty outweigh the tracking reward and episodes shrink (benchmarks/RESULTS.md), so the
-  # CPU default starts quieter. The GPU profile uses 1.0.
+  # CPU default starts quieter. The GPU profile (profiles/gpu.yaml) uses 0.5.
   init_noise_std: 0.3
   max_train_minutes: 0.0
   termination_curriculum_iterations: 0  # >0: thresholds relax to start_scale x the paper's, then tighten
@@ -104,6 +104,24 @@ flow:
 mlp_unified:
   depth: 3
 
+# The from-scratch multi-motion RL baseline (stage train_scratch): one PPO policy over every motion of
+# expert_motions, the expert knobs (omx_lib/train/expert.py ScratchStageConfig) with an env-step
+# budget. env_steps 0: the sum of the experts' env steps (the paper's matched comparison); the CPU
+# default is a tiny fixed budget (100 iterations of 64 worlds), far below the experts' (reports say so).
+scratch:
+  env_steps: 153600
+  num_envs: 64
+  backend: batch
+  device: cpu
+  action_prior: false
+  adaptive_sampling: true
+  seed: 0
+  log_every: 10
+  checkpoint_every: 25
+  torch_threads: 1
+  init_noise_std: 0.3
+  max_train_minutes: 0.0
+
 # Residual post-training (stage posttrain). The ablation grid of the paper's Table 4 runs as DVC
 # experiments: `bash tools/ablation.sh` (-> reports/ablation.md).
 posttrain:
@@ -121,6 +139,24 @@ posttrain:
   eval_rollouts: 10
   seed: 0
   torch_threads: 1
+
+# Table 1's evaluation (stages evaluate@<policy>, evaluate_posttrain): every method in the same
+# conditions on the test sets full / extreme / unseen (omx_lib/eval/test_sets.py), every episode counted.
+evaluate:
+  rollouts: 10  # per 10 s clip, the paper's
+  seed: 0
+  actuator_model: false  # true: all methods under the actuator model instead of ideal PD servos
+  backend: batch
+  device: cpu
+  torch_threads: 1
+
+# Rollout GIFs (stage videos -> reports/videos/): each Table 1 method on the first motion of each test
+# set, in the evaluate conditions, the reference drawn as a green ghost.
+videos:
+  seconds: 3.0  # at most: an episode that terminates earlier ends its video there
+  fps: 12.5  # a divisor of the 50 Hz control rate
+  width: 240
+  height: 180
 
 # The default measured input: a synthetic hoisted bench log with effects the nominal actuator
 # model does not declare (stage bench_log); stage sysid finds them again.

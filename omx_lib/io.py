@@ -100,3 +100,11 @@ def commit() -> str:
     except (OSError, subprocess.SubprocessError):
         return "unknown"
     return proc.stdout.strip() if proc.returncode == 0 else "unknown"
+
+
+def write_parquet(path: str | Path, rows: list[dict]) -> None:
+    """Rows of plain values as one Parquet table, the columns in the first row's key order."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    write_atomic(path, lambda p: pq.write_table(pa.Table.from_pylist(rows), p))

@@ -9,3 +9,10 @@ EXPERTS_DIR = Path("models/experts")
 # GPU-trained experts committed with their provenance (the default run's `expert.source: shipped`).
 SHIPPED_EXPERTS_DIR = Path("models/shipped_experts")
 STUDENT_DIRS: dict[str, Path] = {"flow": Path("models/flow"), "mlp_unified": Path("models/mlp_unified")}
+# The from-scratch multi-motion PPO baseline (one policy over every training motion).
+SCRATCH_DIR = Path("models/scratch")
+# The post-trained residual over the frozen flow student.
+RESIDUAL_DIR = Path("models/residual")
+# Per-policy evaluation on the test sets: <policy>.parquet (one row per episode) and <policy>.json.
+EVAL_DIR = Path("reports/metrics")
+VIDEOS_DIR = Path("reports/videos")

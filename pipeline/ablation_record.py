@@ -10,10 +10,11 @@ import json
 from pathlib import Path
 
 from omx_lib.io import commit, write_json
+from omx_lib.layout import RESIDUAL_DIR
 from pipeline.common import load_params, main_guard, section
 
 RECORDS = Path("reports/ablation")
-METRICS = Path("models/residual/metrics.json")
+METRICS = RESIDUAL_DIR / "metrics.json"
 
 
 def main() -> None:

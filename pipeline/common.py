@@ -11,6 +11,7 @@ from typing import Any
 import yaml
 
 from omx_lib.errors import InputError
+from omx_lib.eval.test_sets import HELD_OUT_SET
 
 PARAMS_FILE = Path("params.yaml")
 
@@ -36,9 +37,6 @@ def experts_are_synthetic(params: dict[str, Any]) -> bool:
     """Whether any motion in `expert_motions` comes from the synthetic library (reports say so)."""
     motions = section(params, "motions")
     return any("synthetic" in str(motions[n]["source"]) for n in params.get("expert_motions") or [])
-
-
-HELD_OUT_SET = "unseen"
 
 
 def training_motions(params: dict[str, Any]) -> list[str]:

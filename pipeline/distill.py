@@ -18,7 +18,7 @@ from pathlib import Path
 import torch
 
 from omx_lib.errors import InputError
-from omx_lib.eval.rollout import evaluate_motion, mean_over_motions
+from omx_lib.eval.rollout import evaluate_episodes, mean_over_motions
 from omx_lib.io import digest, write_csv, write_json
 from omx_lib.layout import EXPERTS_DIR, STUDENT_DIRS
 from omx_lib.motion.canonical import load_canonical
@@ -103,7 +103,9 @@ def main() -> None:
     per_motion = {}
     for m, motion in zip(motions, library, strict=True):
         eval_cfg = replace(env_cfg, num_envs=cfg.eval_rollouts)
-        metrics = evaluate_motion(motion, policy, eval_cfg, rollouts=cfg.eval_rollouts, seed=int(expert_env["seed"]) + 1)
+        metrics = evaluate_episodes(
+            motion, policy, eval_cfg, rollouts=cfg.eval_rollouts, seed=int(expert_env["seed"]) + 1
+        ).metrics
         per_motion[m] = metrics.as_dict()
         print(f"{args.student} on {m}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm")
     module = FlowSampler(student) if args.student == "flow" else student

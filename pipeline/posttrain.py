@@ -24,8 +24,9 @@ import torch
 import yaml
 
 from omx_lib.errors import InputError
-from omx_lib.eval.rollout import evaluate_motion, mean_over_motions
+from omx_lib.eval.rollout import evaluate_episodes, mean_over_motions
 from omx_lib.io import write_csv, write_json
+from omx_lib.layout import RESIDUAL_DIR
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.export import FlowWithResidual, export_residual_onnx
 from omx_lib.policy.flow import FlowSampler
@@ -38,7 +39,7 @@ from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_run
 from omx_lib.train.ppo import save_checkpoint
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
-OUT_DIR = Path("models/residual")
+OUT_DIR = RESIDUAL_DIR
 FLOW_DIR = Path("models/flow")
 ACTUATORS = ("nominal", "identified")
 IDENTIFIED = Path("models/actuator/identified.yaml")
@@ -120,7 +121,9 @@ def main() -> None:
         results[condition] = {"base": {}, "posttrained": {}}
         for m, motion in zip(motions, library, strict=True):
             for name, policy in (("base", base_only), ("posttrained", post)):
-                metrics = evaluate_motion(motion, policy, eval_cfg, cfg.eval_rollouts, seed=cfg.seed + 1, make_env=make_env)
+                metrics = evaluate_episodes(
+                    motion, policy, eval_cfg, cfg.eval_rollouts, seed=cfg.seed + 1, make_env=make_env
+                ).metrics
                 results[condition][name][m] = metrics.as_dict()
                 print(
                     f"{condition}: {name} on {m}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm, "

@@ -7,10 +7,10 @@ import json
 from pathlib import Path
 
 from omx_lib.io import write_text
+from omx_lib.layout import RESIDUAL_DIR
 from omx_lib.report.posttrain import posttrain_markdown
 from pipeline.common import experts_are_synthetic, load_params, main_guard
 
-RESIDUAL_DIR = Path("models/residual")
 REPORT = Path("reports/posttrain.md")
 
 

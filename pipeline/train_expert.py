@@ -17,7 +17,7 @@ from pathlib import Path
 import torch
 
 from omx_lib.errors import InputError
-from omx_lib.eval.rollout import evaluate_motion
+from omx_lib.eval.rollout import evaluate_episodes
 from omx_lib.io import write_csv, write_json
 from omx_lib.layout import EXPERTS_DIR, SHIPPED_EXPERTS_DIR
 from omx_lib.motion.canonical import load_canonical
@@ -49,8 +49,10 @@ def main() -> None:
         for change in expert.env_changes:
             print(f"{args.name}: WARNING: {change}; retrain with expert.source: train")
     else:
-        expert = train(cfg, args.name, motion, motion_file, out)
-    metrics = evaluate_motion(motion, inference_policy(expert), expert.env_cfg, rollouts=cfg.eval_rollouts, seed=cfg.seed + 1)
+        expert = train(cfg, args.name, [motion], [motion_file], out)
+    metrics = evaluate_episodes(
+        motion, inference_policy(expert), expert.env_cfg, rollouts=cfg.eval_rollouts, seed=cfg.seed + 1
+    ).metrics
     meta = policy_metadata("expert", expert.env_cfg, EXPERT_INPUTS, {"expert": asdict(cfg)})
     export_onnx(expert.runner, out / "policy.onnx", meta)
     write_csv(out / "curve.csv", expert.curve)

@@ -1,6 +1,7 @@
 # The one-GPU profile (MuJoCo Warp, BeyondMimic-scale batches): dotted params keys and their values.
 # tools/gpu_experts.py merges `overrides` (and a run's variant) into params.yaml for each expert run.
 overrides:
+  expert.source: train  # the GPU profile makes the shipped experts; it never loads them
   expert.backend: warp
   expert.device: cuda:0
   expert.num_envs: 4096

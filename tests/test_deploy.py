@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from omx_lib.deploy import onnx_metadata, run_expert
-from omx_lib.eval.rollout import evaluate_motion
+from omx_lib.eval.rollout import evaluate_episodes
 from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
@@ -46,7 +46,7 @@ def test_metadata_round_trips_and_the_deploy_loop_matches_the_evaluation(squat, 
 
     plain = replace(cfg, num_envs=1, randomize=False, observation_noise=False)
     expert = TrainedExpert(runner, plain, [], {}, "trained")
-    project = evaluate_motion(squat, inference_policy(expert), plain, rollouts=1, seed=0)
+    project = evaluate_episodes(squat, inference_policy(expert), plain, rollouts=1, seed=0).metrics
     deployed = run_expert(path, squat)
     assert deployed.success == bool(project.success_rate)
     assert deployed.steps >= 2  # the robot stood for a while: the comparison is not of two instant falls

@@ -78,7 +78,7 @@ def test_mean_over_motions_averages_metrics_and_sums_counts():
 
 def test_a_policy_that_falls_at_the_first_step_counts_in_every_episode():
     """Every episode counts, however short: success 0 over all the rollouts, none dropped."""
-    from omx_lib.eval.rollout import evaluate_motion
+    from omx_lib.eval.rollout import evaluate_episodes
     from omx_lib.motion.bvh import human_from_clip
     from omx_lib.motion.retarget import RetargetConfig, retarget_human
     from omx_lib.motion.synthetic import generate
@@ -87,6 +87,6 @@ def test_a_policy_that_falls_at_the_first_step_counts_in_every_episode():
     motion, _ = retarget_human(human_from_clip(generate("walk"), "walk"), RetargetConfig(progress=False))
     # Thresholds no state can meet: every episode terminates after its first step.
     cfg = EnvConfig(terminations=TerminationConfig(anchor_z_m=-1.0, anchor_gravity=-1.0, end_effector_z_m=-1.0))
-    metrics = evaluate_motion(motion, lambda obs: torch.zeros(obs["actor"].shape[0], 29), cfg, rollouts=5, seed=0)
+    metrics = evaluate_episodes(motion, lambda obs: torch.zeros(obs["actor"].shape[0], 29), cfg, rollouts=5, seed=0).metrics
     assert metrics.episodes == 5 and metrics.success_rate == 0.0
     assert np.isfinite(metrics.mpjpe_mm) and np.isnan(metrics.dacc_mm_per_frame2)

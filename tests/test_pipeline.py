@@ -57,6 +57,18 @@ def workdir(tmp_path: Path) -> Path:
     return work
 
 
+TABLE1 = ("scratch", "mlp_unified", "flow", "flow_posttrain")
+EVALUATION_STAGES = (
+    "train_scratch",
+    "evaluate@scratch",
+    "evaluate@mlp_unified",
+    "evaluate@flow",
+    "evaluate_posttrain",
+    "videos",
+    "table1",
+)
+
+
 def _bad_bvh(tmp_path: Path) -> Path:
     lines = fixture_file("cmu_12_01_walk.bvh").read_text().splitlines()
     path = tmp_path / "cut.bvh"
@@ -98,14 +110,53 @@ def _stages_run(output: str) -> set[str]:
     return {line.split("'")[1] for line in output.splitlines() if line.startswith("Running stage '")}
 
 
-def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
-    """Two motions end to end; a second repro is a no-op; editing one motion reruns only its stages."""
+def _edit_motion_expert_and_rounds(workdir: Path, tmp_path: Path, params: dict) -> None:
+    params["motions"]["jump"]["set"] = "hard"
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    third = _run(["dvc", "repro"], workdir, tmp_path)
+    # The reports read the motion table (for the synthetic caption) but walk's expert stays cached; the
+    # evaluation reads it for the test sets, and the from-scratch baseline reads the retargeted folder
+    # (it resumes its finished checkpoint: same bytes, so what it feeds stays cached).
+    assert _stages_run(third.stdout) == {
+        "retarget@jump", "score@jump", "difficulty_report", "experts_report", "distill_report", "posttrain_report",
+        "ablation_report", "train_scratch", "evaluate@scratch", "evaluate@mlp_unified", "evaluate@flow",
+        "evaluate_posttrain", "videos", "table1",
+    }  # fmt: skip
+    assert "| jump | hard |" in (workdir / "reports" / "difficulty.md").read_text()
+
+    params["expert"]["iterations"] = 3
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    fourth = _run(["dvc", "repro"], workdir, tmp_path)
+    assert _stages_run(fourth.stdout) == {
+        "train_expert@walk", "experts_report", "distill@flow", "distill@mlp_unified", "distill_report", "posttrain",
+        "posttrain_report", "bench_log", "sysid",  # the on-ground log is the walk expert's
+        # The from-scratch baseline reruns (its record names the experts' budget) but resumes its finished
+        # checkpoint, so its evaluation stays cached; every student and what reads them reruns.
+        "train_scratch", "evaluate@mlp_unified", "evaluate@flow", "evaluate_posttrain", "videos", "table1",
+    }  # fmt: skip
+    assert "resuming at iteration 2" in fourth.stdout
+
+    params["dagger"]["rounds"] = 3
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    fifth = _run(["dvc", "repro", "distill@flow"], workdir, tmp_path)
+    # The experts are unchanged since the fourth run: only the extra round runs.
+    assert "flow: resuming after round 2" in fifth.stdout and "flow round   3" in fifth.stdout
+
+
+@pytest.mark.parametrize("edits", [pytest.param(True, marks=pytest.mark.slow), False], ids=["with-edits", "default"])
+def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path, edits):
+    """Two motions end to end; a second repro is a no-op; an ablation experiment reruns only
+    post-training and what reads it. `with-edits` (slow): editing one motion reruns only its stages,
+    more expert iterations resume the expert, one more DAgger round resumes the student."""
     params = yaml.safe_load((workdir / "params.yaml").read_text())
     params["motions"] = {k: params["motions"][k] for k in ("walk", "jump")}
     params["expert_motions"] = ["walk"]
     params["expert"] |= {"num_envs": 8, "iterations": 2, "eval_rollouts": 2, "log_every": 1, "source": "train"}
     params["dagger"] |= {"num_envs": 4, "rounds": 2, "steps_per_round": 20, "epochs": 1, "batch_size": 32, "eval_rollouts": 2}
     params["posttrain"] |= {"num_envs": 4, "iterations": 2, "eval_rollouts": 2}
+    params["scratch"] |= {"num_envs": 8, "env_steps": 8 * 24 * 2}
+    params["evaluate"] |= {"rollouts": 2}
+    params["videos"] |= {"seconds": 0.2, "width": 64, "height": 48}
     params["bench_log"] |= {"duration_s": 3.0}
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     _run(["git", "add", "-A"], workdir, tmp_path)
@@ -129,7 +180,19 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
         "ablation_report",
         "bench_log",
         "sysid",
+        *EVALUATION_STAGES,
     }
+    table1 = (workdir / "reports" / "table1.md").read_text()
+    # jump has no expert, so no extreme motion was trained, and no motion of this library is unseen.
+    assert "- **extreme (training motions of set extreme)**: no motion" in table1 and "| walk | full |" in table1
+    assert "trained for 384 env steps" in table1 and table1.count("| *paper:") == 4
+    assert {p.name for p in (workdir / "reports" / "videos").glob("*.gif")} == {f"{m}_walk.gif" for m in TABLE1}
+    import pyarrow.parquet as pq
+
+    episodes = pq.read_table(workdir / "reports" / "metrics" / "flow.parquet").to_pylist()
+    assert {r["motion"] for r in episodes} == {"walk"} and len(episodes) == 2 * yaml.safe_load(
+        (workdir / "reports" / "metrics" / "flow.json").read_text()
+    )["motions"]["walk"]["clips"]
     assert "| walk | trained | 2 |" in (workdir / "reports" / "experts.md").read_text()
     posttrain = (workdir / "reports" / "posttrain.md").read_text()
     assert "synthetic" in posttrain and posttrain.count("| base only |") == 3 and posttrain.count("| base + residual |") == 3
@@ -148,37 +211,15 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path):
     second = _run(["dvc", "repro"], workdir, tmp_path)
     assert _stages_run(second.stdout) == set()
 
-    params["motions"]["jump"]["set"] = "hard"
-    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
-    third = _run(["dvc", "repro"], workdir, tmp_path)
-    # The reports read the motion table (for the synthetic caption) but walk's expert stays cached.
-    assert _stages_run(third.stdout) == {
-        "retarget@jump", "score@jump", "difficulty_report", "experts_report", "distill_report", "posttrain_report",
-        "ablation_report",
-    }  # fmt: skip
-    assert "| jump | hard |" in (workdir / "reports" / "difficulty.md").read_text()
-
-    params["expert"]["iterations"] = 3
-    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
-    fourth = _run(["dvc", "repro"], workdir, tmp_path)
-    assert _stages_run(fourth.stdout) == {
-        "train_expert@walk", "experts_report", "distill@flow", "distill@mlp_unified", "distill_report", "posttrain",
-        "posttrain_report", "bench_log", "sysid",  # the on-ground log is the walk expert's
-    }  # fmt: skip
-    assert "resuming at iteration 2" in fourth.stdout
-
-    params["dagger"]["rounds"] = 3
-    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
-    fifth = _run(["dvc", "repro", "distill@flow"], workdir, tmp_path)
-    # The experts are unchanged since the fourth run: only the extra round runs.
-    assert "flow: resuming after round 2" in fifth.stdout and "flow round   3" in fifth.stdout
+    if edits:
+        _edit_motion_expert_and_rounds(workdir, tmp_path, params)
 
     _run(["dvc", "repro"], workdir, tmp_path)
     _run(["git", "add", "-A"], workdir, tmp_path)
     _run(["git", "commit", "-qm", "baseline"], workdir, tmp_path)
     # An ablation experiment reruns only the post-training stage.
     exp = _run(["dvc", "exp", "run", "-n", "no-adr", "-S", "posttrain.adr=false"], workdir, tmp_path)
-    assert _stages_run(exp.stdout) == {"posttrain", "posttrain_report"}
+    assert _stages_run(exp.stdout) == {"posttrain", "posttrain_report", "evaluate_posttrain", "videos", "table1"}
     _run([sys.executable, "-m", "pipeline.ablation_record", "no-adr"], workdir, tmp_path)
     record = yaml.safe_load((workdir / "reports" / "ablation" / "no-adr.json").read_text())
     assert record["params"]["adr"] is False and record["metrics"]["flags"]["adr"] is False
@@ -208,7 +249,14 @@ def test_an_unseen_motion_is_refused_by_every_training_stage(workdir, tmp_path):
     params = yaml.safe_load((workdir / "params.yaml").read_text())
     params["expert_motions"] = ["walk", "unseen_00"]
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
-    for stage, args in (("train_expert", ["unseen_00"]), ("train_expert", ["walk"]), ("distill", ["flow"]), ("posttrain", [])):
+    stages = (
+        ("train_expert", ["unseen_00"]),
+        ("train_expert", ["walk"]),
+        ("distill", ["flow"]),
+        ("posttrain", []),
+        ("train_scratch", []),
+    )
+    for stage, args in stages:
         proc = _stage(stage, *args, cwd=workdir, tmp=tmp_path)
         assert proc.returncode == 2, (stage, proc.stderr)
         assert "expert_motions: ['unseen_00'] belong to the held-out 'unseen' set" in proc.stderr

@@ -24,3 +24,11 @@ if ! .venv/bin/python tools/check_lock.py; then
   echo "warning: running against versions other than requirements.lock (OMX_ALLOW_UNLOCKED=1)" >&2
 fi
 .venv/bin/python -c "from omx_lib.robot.model import g1_xml_path; g1_xml_path()"
+# The videos stage renders offscreen through EGL (Mesa's software renderer where there is no GPU).
+if ! ldconfig -p 2>/dev/null | grep -q "libEGL.so.1"; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
+    apt-get update -qq && apt-get install -y -qq libegl1 libegl-mesa0 libgl1-mesa-dri >/dev/null
+  else
+    echo "warning: no libEGL.so.1: the videos stage needs EGL (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri) or OSMesa" >&2
+  fi
+fi

@@ -19,20 +19,25 @@ from omx_lib.train.ppo import PpoConfig
 FLOW_PRESETS = {"small": FlowPolicyConfig(), "paper": PAPER_FLOW}
 
 
-def load_expert(folder: Path, device: str = "cpu") -> nn.Module:
-    """The deterministic actor of an expert folder's rsl-rl checkpoint (normalizer + MLP), as rsl-rl
-    builds it: actor observation (N, ACTOR_DIM) -> action (N, 29)."""
+def load_actor(checkpoint: Path, obs_dim: int, ppo: PpoConfig, device: str = "cpu") -> nn.Module:
+    """The deterministic actor (normalizer + MLP) of an rsl-rl PPO checkpoint, as rsl-rl builds it:
+    observation (N, obs_dim) -> action (N, 29)."""
     from rsl_rl.models import MLPModel
 
-    ppo = PpoConfig()
-    obs = TensorDict({"actor": torch.zeros(1, ACTOR_DIM)}, batch_size=[1])
+    obs = TensorDict({"actor": torch.zeros(1, obs_dim)}, batch_size=[1])
     model = MLPModel(
         obs, {"actor": ["actor"]}, "actor", 29, list(ppo.hidden_dims), ppo.activation, obs_normalization=True,
         distribution_cfg={"class_name": "GaussianDistribution", "init_std": 1.0},
     )  # fmt: skip
-    state = torch.load(folder / "checkpoint.pt", map_location="cpu", weights_only=False)
+    state = torch.load(checkpoint, map_location="cpu", weights_only=False)
     model.load_state_dict(state["actor_state_dict"])
     return model.as_jit().eval().to(device)
+
+
+def load_expert(folder: Path, device: str = "cpu") -> nn.Module:
+    """The actor of an expert folder (or the from-scratch policy's): actor observation (N, ACTOR_DIM)
+    -> action (N, 29)."""
+    return load_actor(folder / "checkpoint.pt", ACTOR_DIM, PpoConfig(), device)
 
 
 def flow_config(values: dict, where: Path) -> FlowPolicyConfig:
@@ -59,10 +64,18 @@ def build_student(kind: str, flow_cfg: FlowPolicyConfig, mlp_depth: int) -> tupl
     return MlpPolicy(cfg), asdict(cfg)
 
 
-def load_flow(folder: Path, device: str = "cpu") -> FlowPolicy:
-    """The distilled flow policy of a student folder (config.json + checkpoint.pt)."""
-    config = json.loads((folder / "config.json").read_text())["student_cfg"]
-    cfg = FlowPolicyConfig(**{k: tuple(v) if isinstance(v, list) else v for k, v in config.items()})
-    policy = FlowPolicy(cfg)
+def load_student(folder: Path, device: str = "cpu") -> FlowPolicy | MlpPolicy:
+    """The distilled student of a student folder (config.json + checkpoint.pt): flow or MLP."""
+    config = json.loads((folder / "config.json").read_text())
+    values = {k: tuple(v) if isinstance(v, list) else v for k, v in config["student_cfg"].items()}
+    policy = FlowPolicy(FlowPolicyConfig(**values)) if config["student"] == "flow" else MlpPolicy(MlpPolicyConfig(**values))
     policy.load_state_dict(torch.load(folder / "checkpoint.pt", map_location=device, weights_only=False)["student"])
-    return policy.to(device)
+    return policy.to(device).eval()
+
+
+def load_flow(folder: Path, device: str = "cpu") -> FlowPolicy:
+    """The distilled flow policy of a student folder; an error if the folder holds another kind."""
+    policy = load_student(folder, device)
+    if not isinstance(policy, FlowPolicy):
+        raise InputError(folder / "config.json", "the student here is not a flow policy")
+    return policy

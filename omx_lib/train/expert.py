@@ -61,8 +61,20 @@ class ExpertStageConfig:
         return PpoConfig(init_noise_std=self.init_noise_std)
 
 
+@dataclass(frozen=True)
+class ScratchStageConfig(ExpertStageConfig):
+    """The from-scratch multi-motion baseline (BeyondMimic-style): the expert runner over every
+    training motion at once. Its budget is `env_steps`, not `iterations`."""
+
+    env_steps: int = 0  # PPO env steps; 0: the sum of the experts' (the students' teachers' budget)
+
+    def with_budget(self, env_steps: int) -> ScratchStageConfig:
+        per_iteration = self.num_envs * PpoConfig.num_steps_per_env
+        return replace(self, iterations=max(1, -(-env_steps // per_iteration)))
+
+
 # Budget, evaluation and thread knobs do not change what a checkpoint holds, so they do not stop a resume.
-NOT_RESUME_KEYS = ("iterations", "eval_rollouts", "max_train_minutes", "source", "nthread", "torch_threads")
+NOT_RESUME_KEYS = ("iterations", "env_steps", "eval_rollouts", "max_train_minutes", "source", "nthread", "torch_threads")
 
 
 def termination_scale(cfg: ExpertStageConfig, iteration: int) -> float:
@@ -83,14 +95,15 @@ class TrainedExpert:
     env_changes: list[str] | None = None  # shipped: how the current env differs from its training env
 
 
-def train(cfg: ExpertStageConfig, name: str, motion: Motion, motion_file: Path, out: Path) -> TrainedExpert:
-    """Train (or resume) the expert of one motion in `out`: checkpoint.pt and timing.json are
-    written every `checkpoint_every` iterations and at the end."""
+def train(cfg: ExpertStageConfig, name: str, motions: list[Motion], motion_files: list[Path], out: Path) -> TrainedExpert:
+    """Train (or resume) in `out` one tracking policy over `motions`: an expert (one motion) or the
+    from-scratch multi-motion baseline (motion and phase sampled per episode, adaptively).
+    checkpoint.pt and timing.json are written every `checkpoint_every` iterations and at the end."""
     env_cfg, ppo = cfg.env_config(), cfg.ppo_config()
     checkpoint, timing_file = out / "checkpoint.pt", out / "timing.json"
     torch.manual_seed(cfg.seed)
-    runner, vec = make_runner(TrackingEnv(env_cfg, [motion]), ppo)
-    fingerprint = digest({k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}, [motion_file])
+    runner, vec = make_runner(TrackingEnv(env_cfg, motions), ppo)
+    fingerprint = digest({k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}, motion_files)
     curve: list[dict] = []
     timing: dict = {"train_wall_s": 0.0, "row_wall_s": []}
     if checkpoint.exists():
@@ -101,7 +114,7 @@ def train(cfg: ExpertStageConfig, name: str, motion: Motion, motion_file: Path, 
                 timing = json.loads(timing_file.read_text())
             print(f"{name}: resuming at iteration {runner.current_learning_iteration}")
         else:
-            runner, vec = make_runner(TrackingEnv(env_cfg, [motion]), ppo)
+            runner, vec = make_runner(TrackingEnv(env_cfg, motions), ppo)
     earlier_wall_s = timing["train_wall_s"]  # training time of the runs this one resumes
     start = time.time()
     done_steps = runner.current_learning_iteration

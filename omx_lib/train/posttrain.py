@@ -23,12 +23,13 @@ import torch
 
 from omx_lib.policy.flow import FlowPolicy
 from omx_lib.sim.env import TrackingEnv
-from omx_lib.sim.obs_layout import History, command, proprio, term_columns
+from omx_lib.sim.obs_layout import PROPRIO_DIM, History, command, proprio, term_columns
 from omx_lib.train.ppo import PpoConfig, make_runner
 
 RESIDUAL_PPO = PpoConfig(hidden_dims=(1024, 512, 256, 128, 64), init_noise_std=0.1)
 _LAST_ACTION = term_columns(("last_action",))
 _REFERENCE = term_columns(("anchor_ori_b", "ref_joint_pos", "ref_joint_vel"))
+RESIDUAL_ACTOR_DIM = PROPRIO_DIM + len(_REFERENCE) + 29  # proprioception, reference, base action
 
 
 class ResidualEnv:

@@ -1,0 +1,67 @@
+"""Stage evaluate@<policy>: one Table 1 method on the test sets full / extreme / unseen ->
+reports/metrics/<policy>.parquet (one row per episode) and reports/metrics/<policy>.json.
+
+Every method runs in the same conditions (params `evaluate`): the distillation env (the training
+observation noise and base randomization, the paper's termination thresholds; with
+`actuator_model: true`, the actuator model instead of ideal PD servos), the same clips, rollouts
+and seed, each policy with the PD-target convention it was trained with. Every episode counts.
+The JSON holds, per test set, the metrics averaged over its episodes (the paper's) and over its
+motions (each motion weighing the same), and per motion.
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import asdict
+from pathlib import Path
+
+import torch
+
+from omx_lib.errors import InputError
+from omx_lib.eval.policies import TABLE1_METHODS, EvaluateStageConfig, load_policy
+from omx_lib.eval.rollout import evaluate_episodes, mean_over_motions, summarize
+from omx_lib.eval.test_sets import TEST_SETS, evaluation_sets
+from omx_lib.io import write_json, write_parquet
+from omx_lib.layout import EVAL_DIR
+from omx_lib.motion.canonical import load_canonical
+from pipeline.common import load_params, main_guard, section, training_motions, typed_config
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("policy", choices=list(TABLE1_METHODS))
+    args = ap.parse_args()
+    params = load_params()
+    cfg: EvaluateStageConfig = typed_config(EvaluateStageConfig, section(params, "evaluate"), "evaluate")
+    torch.set_num_threads(cfg.torch_threads)
+    motion_sets = {m: str(spec.get("set", "")) for m, spec in section(params, "motions").items()}
+    sets = evaluation_sets(motion_sets, training_motions(params))
+    policy = load_policy(args.policy, cfg.device)
+    env_cfg = cfg.env_config(policy.action_prior)
+    rows, per_motion = [], {}
+    for m in dict.fromkeys(sets["full"] + sets["unseen"]):
+        motion_file = Path("data/retargeted") / f"{m}.npz"
+        if not motion_file.exists():
+            raise InputError(motion_file, f"motion '{m}' of the test sets has not been retargeted")
+        result = evaluate_episodes(load_canonical(motion_file), policy.act, env_cfg, cfg.rollouts, cfg.seed + 1, policy.make_env)
+        meta = {"policy": args.policy, "motion": m, "motion_set": motion_sets[m], "trained": m in sets["full"]}
+        rows += [meta | r | {"length_s": r["steps"] * env_cfg.control_dt_s} for r in result.episodes]
+        per_motion[m] = result.metrics.as_dict()
+        print(f"{args.policy} on {m}: success {result.metrics.success_rate:.2f}, MPJPE {result.metrics.mpjpe_mm:.1f} mm")
+    by_set = {}
+    for name in TEST_SETS:
+        members = sets[name]
+        set_rows = [r for r in rows if r["motion"] in members]
+        by_set[name] = {
+            "motions": members,
+            "over_episodes": {k: round(v, 4) for k, v in summarize(set_rows).items()} if set_rows else None,
+            "over_motions": mean_over_motions({m: per_motion[m] for m in members}) if members else None,
+        }
+    EVAL_DIR.mkdir(parents=True, exist_ok=True)
+    write_parquet(EVAL_DIR / f"{args.policy}.parquet", rows)
+    record = {"policy": args.policy, "method": TABLE1_METHODS[args.policy], "evaluate": asdict(cfg)}
+    write_json(EVAL_DIR / f"{args.policy}.json", record | {"env": asdict(env_cfg), "sets": by_set, "motions": per_motion})
+
+
+if __name__ == "__main__":
+    main_guard(main)
