@@ -1,4 +1,4 @@
-commit: 1edbd688f4d3315a5e8b32587363bb5ae3d9afee
+commit: 0ff6bedca27ff694e4f60823d5ab2f289d79e846
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
