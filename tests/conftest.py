@@ -7,6 +7,10 @@ from pathlib import Path
 
 import pytest
 
+# MuJoCo picks its OpenGL platform when first imported: offscreen EGL for the video tests, set
+# before any test module imports mujoco.
+os.environ.setdefault("MUJOCO_GL", "egl")
+
 REPO = Path(__file__).resolve().parents[1]
 FIXTURES = REPO.parent / "shared" / "fixtures" / "motions"
 
