@@ -24,7 +24,7 @@ from omx_lib.eval.test_sets import TEST_SETS, evaluation_sets
 from omx_lib.io import write_json, write_parquet
 from omx_lib.layout import EVAL_DIR
 from omx_lib.motion.canonical import load_canonical
-from pipeline.common import load_params, main_guard, section, training_motions, typed_config
+from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 
 def main() -> None:
@@ -33,6 +33,8 @@ def main() -> None:
     args = ap.parse_args()
     params = load_params()
     cfg: EvaluateStageConfig = typed_config(EvaluateStageConfig, section(params, "evaluate"), "evaluate")
+    if cfg.problem():
+        raise InputError(PARAMS_FILE, cfg.problem())
     torch.set_num_threads(cfg.torch_threads)
     motion_sets = {m: str(spec.get("set", "")) for m, spec in section(params, "motions").items()}
     sets = evaluation_sets(motion_sets, training_motions(params))

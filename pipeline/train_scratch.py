@@ -33,6 +33,8 @@ def main() -> None:
         if key in values:
             raise InputError(PARAMS_FILE, f"scratch.{key}: the from-scratch baseline is always trained, for scratch.env_steps")
     cfg: ScratchStageConfig = typed_config(ScratchStageConfig, values, "scratch")
+    if cfg.env_steps < 0:
+        raise InputError(PARAMS_FILE, f"scratch.env_steps must be >= 0 (0: the experts' sum), not {cfg.env_steps}")
     motions = training_motions(params)
     if not motions:
         raise InputError(PARAMS_FILE, "expert_motions is empty: the from-scratch baseline trains on them")

@@ -12,17 +12,19 @@ import os
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
+import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
 import torch
 
+from omx_lib.errors import InputError
 from omx_lib.eval.policies import TABLE1_METHODS, EvaluateStageConfig, load_policy
 from omx_lib.eval.test_sets import TEST_SETS, evaluation_sets
 from omx_lib.eval.video import record_rollout, render_frames, write_gif
 from omx_lib.layout import VIDEOS_DIR
 from omx_lib.motion.canonical import load_canonical
-from pipeline.common import load_params, main_guard, section, training_motions, typed_config
+from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 
 @dataclass(frozen=True)
@@ -32,18 +34,31 @@ class VideosStageConfig:
     width: int = 240
     height: int = 180
 
+    def problem(self) -> str | None:
+        """What makes these values unusable (None: nothing)."""
+        if self.seconds <= 0 or not 0 < self.fps <= 50:
+            return f"videos: seconds must be > 0 and fps in (0, 50] (the control rate), not {self.seconds} and {self.fps}"
+        if min(self.width, self.height) < 16:
+            return f"videos: width and height must be at least 16 pixels, not {self.width} x {self.height}"
+        return None
+
 
 def main() -> None:
     params = load_params()
     cfg: VideosStageConfig = typed_config(VideosStageConfig, section(params, "videos"), "videos")
     conditions: EvaluateStageConfig = typed_config(EvaluateStageConfig, section(params, "evaluate"), "evaluate")
+    for problem in (cfg.problem(), conditions.problem()):
+        if problem:
+            raise InputError(PARAMS_FILE, problem)
     torch.set_num_threads(conditions.torch_threads)
     motion_sets = {m: str(spec.get("set", "")) for m, spec in section(params, "motions").items()}
     sets = evaluation_sets(motion_sets, training_motions(params))
     shown = list(dict.fromkeys(sets[s][0] for s in TEST_SETS if sets[s]))
-    VIDEOS_DIR.mkdir(parents=True, exist_ok=True)
-    for old in VIDEOS_DIR.glob("*.gif"):
-        old.unlink()
+    # Rendered into a fresh folder that replaces the old one at the end: a failed run leaves the
+    # previous videos, never a mix.
+    staging = VIDEOS_DIR.with_name(VIDEOS_DIR.name + ".partial")
+    shutil.rmtree(staging, ignore_errors=True)
+    staging.mkdir(parents=True)
     for name in TABLE1_METHODS:
         policy = load_policy(name, conditions.device)
         env_cfg = conditions.env_config(policy.action_prior)
@@ -52,9 +67,11 @@ def main() -> None:
             motion = load_canonical(Path("data/retargeted") / f"{m}.npz")
             robot, ref, completed = record_rollout(motion, policy.act, env_cfg, policy.make_env, cfg.seconds, conditions.seed + 1)
             frames = render_frames(robot, ref, cfg.width, cfg.height, every)
-            path = VIDEOS_DIR / f"{name}_{m}.gif"
-            write_gif(path, frames, 1.0 / (every * env_cfg.control_dt_s))
-            print(f"{path}: {len(robot) * env_cfg.control_dt_s:.2f} s, {'to the end' if completed else 'terminated'}")
+            write_gif(staging / f"{name}_{m}.gif", frames, 1.0 / (every * env_cfg.control_dt_s))
+            outcome = "to the end" if completed else "terminated"
+            print(f"{VIDEOS_DIR / f'{name}_{m}.gif'}: {len(robot) * env_cfg.control_dt_s:.2f} s, {outcome}")
+    shutil.rmtree(VIDEOS_DIR, ignore_errors=True)
+    staging.rename(VIDEOS_DIR)
 
 
 if __name__ == "__main__":

@@ -106,6 +106,25 @@ def test_unknown_params_key_is_refused(workdir, tmp_path):
     assert "params.yaml: retarget: unknown keys ['iterations']" in proc.stderr
 
 
+@pytest.mark.parametrize(
+    ("stage", "args", "section", "values", "message", "output"),
+    [
+        ("evaluate", ["flow"], "evaluate", {"rollouts": 0}, "evaluate.rollouts must be at least 1, not 0", "reports/metrics"),
+        ("videos", [], "videos", {"fps": 0}, "fps in (0, 50] (the control rate), not 3.0 and 0", "reports/videos"),
+        ("train_scratch", [], "scratch", {"env_steps": -1}, "scratch.env_steps must be >= 0", "models/scratch"),
+        ("train_scratch", [], "scratch", {"iterations": 5}, "scratch.iterations: the from-scratch baseline", "models/scratch"),
+    ],
+)
+def test_table1_stages_refuse_bad_params_in_one_line(workdir, tmp_path, stage, args, section, values, message, output):
+    params = yaml.safe_load((workdir / "params.yaml").read_text())
+    params[section] |= values
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    proc = _stage(stage, *args, cwd=workdir, tmp=tmp_path)
+    assert proc.returncode == 2 and proc.stderr.count("\n") == 1, proc.stderr
+    assert proc.stderr.startswith("error: params.yaml: ") and message in proc.stderr
+    assert not (workdir / output).exists()
+
+
 def _stages_run(output: str) -> set[str]:
     return {line.split("'")[1] for line in output.splitlines() if line.startswith("Running stage '")}
 

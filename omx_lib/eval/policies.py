@@ -44,6 +44,12 @@ class EvaluateStageConfig:
     device: str = "cpu"
     torch_threads: int = 1
 
+    def problem(self) -> str | None:
+        """What makes these values unusable (None: nothing)."""
+        if self.rollouts < 1:
+            return f"evaluate.rollouts must be at least 1, not {self.rollouts}"
+        return None
+
     def env_config(self, action_prior: bool) -> EnvConfig:
         """The distillation env (training noise, base randomization, the paper's terminations)."""
         cfg = distillation(action_prior, self.seed, num_envs=self.rollouts, backend=self.backend, device=self.device)
