@@ -33,8 +33,9 @@ def main() -> None:
     args = ap.parse_args()
     params = load_params()
     cfg: EvaluateStageConfig = typed_config(EvaluateStageConfig, section(params, "evaluate"), "evaluate")
-    if cfg.problem():
-        raise InputError(PARAMS_FILE, cfg.problem())
+    problem = cfg.problem()
+    if problem:
+        raise InputError(PARAMS_FILE, problem)
     torch.set_num_threads(cfg.torch_threads)
     motion_sets = {m: str(spec.get("set", "")) for m, spec in section(params, "motions").items()}
     sets = evaluation_sets(motion_sets, training_motions(params))

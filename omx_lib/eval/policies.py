@@ -24,13 +24,6 @@ TABLE1_METHODS: dict[str, str] = {
     "flow": "OmniXtreme (pretrain only)",
     "flow_posttrain": "OmniXtreme (pretrain + post-train)",
 }
-# The folders each method's policy is read from (the evaluate stages' data deps).
-POLICY_DIRS = {
-    "scratch": [SCRATCH_DIR],
-    "mlp_unified": [STUDENT_DIRS["mlp_unified"]],
-    "flow": [STUDENT_DIRS["flow"]],
-    "flow_posttrain": [STUDENT_DIRS["flow"], RESIDUAL_DIR],
-}
 
 
 @dataclass(frozen=True)
