@@ -234,6 +234,7 @@ stages:
       - omx_lib/train/dagger.py
       - omx_lib/train/dagger_data.py
       - omx_lib/train/ppo.py
+      - omx_lib/train/student.py
       - pipeline/__init__.py
       - pipeline/common.py
       - pipeline/distill.py
@@ -505,6 +506,176 @@ stages:
     - videos
     outs:
     - reports/videos:
+        cache: false
+  scalability:
+    foreach: ${scalability.library_sizes}
+    do:
+      cmd: python -m pipeline.experiment scalability ${item}
+      deps:
+      - data/retargeted
+      - models/experts
+      - omx_lib/__init__.py
+      - omx_lib/errors.py
+      - omx_lib/eval/__init__.py
+      - omx_lib/eval/metrics.py
+      - omx_lib/eval/policies.py
+      - omx_lib/eval/rollout.py
+      - omx_lib/eval/test_sets.py
+      - omx_lib/io.py
+      - omx_lib/layout.py
+      - omx_lib/motion/__init__.py
+      - omx_lib/motion/canonical.py
+      - omx_lib/motion/clips.py
+      - omx_lib/motion/quat.py
+      - omx_lib/policy/__init__.py
+      - omx_lib/policy/export.py
+      - omx_lib/policy/flow.py
+      - omx_lib/policy/loaders.py
+      - omx_lib/policy/metadata.py
+      - omx_lib/policy/mlp.py
+      - omx_lib/robot/__init__.py
+      - omx_lib/robot/g1.py
+      - omx_lib/robot/model.py
+      - omx_lib/sim/__init__.py
+      - omx_lib/sim/actuator.py
+      - omx_lib/sim/backends.py
+      - omx_lib/sim/config.py
+      - omx_lib/sim/env.py
+      - omx_lib/sim/fingerprint.py
+      - omx_lib/sim/mdp.py
+      - omx_lib/sim/obs_layout.py
+      - omx_lib/sim/terms.py
+      - omx_lib/sim/terrain.py
+      - omx_lib/sim/tmath.py
+      - omx_lib/train/__init__.py
+      - omx_lib/train/dagger.py
+      - omx_lib/train/dagger_data.py
+      - omx_lib/train/experiments.py
+      - omx_lib/train/expert.py
+      - omx_lib/train/posttrain.py
+      - omx_lib/train/ppo.py
+      - omx_lib/train/student.py
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/distill.py
+      - pipeline/experiment.py
+      params:
+      - expert_motions
+      - motions
+      - dagger
+      - scratch
+      - flow
+      - mlp_unified
+      - evaluate
+      - experiments
+      - scalability.eval_motions
+      - scalability.methods
+      outs:
+      - models/experiments/scalability/${item}:
+          persist: true
+          cache: false
+      metrics:
+      - reports/metrics/scalability/${item}.json:
+          cache: false
+  capacity:
+    foreach: ${capacity.sizes}
+    do:
+      cmd: python -m pipeline.experiment capacity ${key}
+      deps:
+      - data/retargeted
+      - models/experts
+      - omx_lib/__init__.py
+      - omx_lib/errors.py
+      - omx_lib/eval/__init__.py
+      - omx_lib/eval/metrics.py
+      - omx_lib/eval/policies.py
+      - omx_lib/eval/rollout.py
+      - omx_lib/eval/test_sets.py
+      - omx_lib/io.py
+      - omx_lib/layout.py
+      - omx_lib/motion/__init__.py
+      - omx_lib/motion/canonical.py
+      - omx_lib/motion/clips.py
+      - omx_lib/motion/quat.py
+      - omx_lib/policy/__init__.py
+      - omx_lib/policy/export.py
+      - omx_lib/policy/flow.py
+      - omx_lib/policy/loaders.py
+      - omx_lib/policy/metadata.py
+      - omx_lib/policy/mlp.py
+      - omx_lib/robot/__init__.py
+      - omx_lib/robot/g1.py
+      - omx_lib/robot/model.py
+      - omx_lib/sim/__init__.py
+      - omx_lib/sim/actuator.py
+      - omx_lib/sim/backends.py
+      - omx_lib/sim/config.py
+      - omx_lib/sim/env.py
+      - omx_lib/sim/fingerprint.py
+      - omx_lib/sim/mdp.py
+      - omx_lib/sim/obs_layout.py
+      - omx_lib/sim/terms.py
+      - omx_lib/sim/terrain.py
+      - omx_lib/sim/tmath.py
+      - omx_lib/train/__init__.py
+      - omx_lib/train/dagger.py
+      - omx_lib/train/dagger_data.py
+      - omx_lib/train/experiments.py
+      - omx_lib/train/expert.py
+      - omx_lib/train/posttrain.py
+      - omx_lib/train/ppo.py
+      - omx_lib/train/student.py
+      - pipeline/__init__.py
+      - pipeline/common.py
+      - pipeline/distill.py
+      - pipeline/experiment.py
+      params:
+      - expert_motions
+      - motions
+      - dagger
+      - scratch
+      - flow
+      - mlp_unified
+      - evaluate
+      - experiments
+      - capacity.sizes.${key}
+      - capacity.methods
+      outs:
+      - models/experiments/capacity/${key}:
+          persist: true
+          cache: false
+      metrics:
+      - reports/metrics/capacity/${key}.json:
+          cache: false
+  scaling_report:
+    cmd: python -m pipeline.scaling_report
+    deps:
+    - reports/metrics/scalability
+    - reports/metrics/capacity
+    - omx_lib/__init__.py
+    - omx_lib/errors.py
+    - omx_lib/eval/__init__.py
+    - omx_lib/eval/test_sets.py
+    - omx_lib/io.py
+    - omx_lib/layout.py
+    - omx_lib/report/__init__.py
+    - omx_lib/report/common.py
+    - omx_lib/report/scaling.py
+    - pipeline/__init__.py
+    - pipeline/common.py
+    - pipeline/scaling_report.py
+    params:
+    - expert_motions
+    - motions
+    - scalability.library_sizes
+    - capacity.sizes
+    outs:
+    - reports/scaling.md:
+        cache: false
+    plots:
+    - reports/figures/scalability.png:
+        cache: false
+    - reports/figures/capacity.png:
         cache: false
   table1:
     cmd: python -m pipeline.table1

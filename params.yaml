@@ -150,6 +150,33 @@ evaluate:
   device: cpu
   torch_threads: 1
 
+# The paper's Q2 and Q3 (stages scalability@<size>, capacity@<size>; report stage scaling_report ->
+# reports/scaling.md, figures scalability.png and capacity.png). Every run of both trains at this one
+# budget, for each seed, and is evaluated in the `evaluate` conditions. `dagger` and `scratch`
+# override those sections' keys. The CPU default is a tiny budget (every run fails; the report says so).
+experiments:
+  seeds: [0, 1, 2]
+  dagger: {num_envs: 32, rounds: 3, steps_per_round: 100, epochs: 3}
+  scratch: {env_steps: 15360, num_envs: 32}  # env_steps 0: the sum of the library's experts' env steps
+
+# Q2: each method trained on the first N motions of expert_motions for N in library_sizes (nested
+# libraries), all evaluated on the same first `eval_motions` (the paper: libraries growing to its
+# whole set, evaluated on the first 10).
+scalability:
+  library_sizes: [1, 2]
+  eval_motions: 1
+  methods: [flow, scratch]  # of flow, mlp_unified, scratch
+
+# Q3: flow students of each size (fields of omx_lib.policy.flow.FlowPolicyConfig over the `flow`
+# section; `preset: paper` is the paper's size) and MLPs of the same parameter counts, on every expert
+# motion. The paper's size takes minutes per DAgger round on 2 CPU cores: add it on a GPU.
+capacity:
+  sizes:
+    tiny: {token_mlp: [64, 64], embed_dim: 128, head_mlp: [256, 256]}
+    small: {}
+    medium: {token_mlp: [256, 256], embed_dim: 512, head_mlp: [1024, 1024]}
+  methods: [flow, mlp_unified]
+
 # Rollout GIFs (stage videos -> reports/videos/): each Table 1 method on the first motion of each test
 # set, in the evaluate conditions, the reference drawn as a green ghost.
 videos:

@@ -16,3 +16,5 @@ RESIDUAL_DIR = Path("models/residual")
 # Per-policy evaluation on the test sets: <policy>.parquet (one row per episode) and <policy>.json.
 EVAL_DIR = Path("reports/metrics")
 VIDEOS_DIR = Path("reports/videos")
+# The scaling experiments' runs (Q2 scalability, Q3 capacity): <experiment>/<point>/<method>-seed<k>/.
+EXPERIMENTS_DIR = Path("models/experiments")

@@ -19,7 +19,7 @@ import torch
 
 from omx_lib.errors import InputError
 from omx_lib.eval.policies import TABLE1_METHODS, EvaluateStageConfig, load_policy
-from omx_lib.eval.rollout import evaluate_episodes, mean_over_motions, summarize
+from omx_lib.eval.rollout import evaluate_motions, mean_over_motions, summarize
 from omx_lib.eval.test_sets import TEST_SETS, evaluation_sets
 from omx_lib.io import write_json, write_parquet
 from omx_lib.layout import EVAL_DIR
@@ -41,16 +41,19 @@ def main() -> None:
     sets = evaluation_sets(motion_sets, training_motions(params))
     policy = load_policy(args.policy, cfg.device)
     env_cfg = cfg.env_config(policy.action_prior)
-    rows, per_motion = [], {}
+    motions = {}
     for m in dict.fromkeys(sets["full"] + sets["unseen"]):
         motion_file = Path("data/retargeted") / f"{m}.npz"
         if not motion_file.exists():
             raise InputError(motion_file, f"motion '{m}' of the test sets has not been retargeted")
-        result = evaluate_episodes(load_canonical(motion_file), policy.act, env_cfg, cfg.rollouts, cfg.seed + 1, policy.make_env)
-        meta = {"policy": args.policy, "motion": m, "motion_set": motion_sets[m], "trained": m in sets["full"]}
-        rows += [meta | r | {"length_s": r["steps"] * env_cfg.control_dt_s} for r in result.episodes]
-        per_motion[m] = result.metrics.as_dict()
-        print(f"{args.policy} on {m}: success {result.metrics.success_rate:.2f}, MPJPE {result.metrics.mpjpe_mm:.1f} mm")
+        motions[m] = load_canonical(motion_file)
+    episodes, per_motion = evaluate_motions(motions, policy.act, env_cfg, cfg.rollouts, cfg.seed + 1, policy.make_env)
+    rows = []
+    for r in episodes:
+        meta = {"policy": args.policy, "motion": r["motion"], "motion_set": motion_sets[r["motion"]]}
+        rows.append(meta | {"trained": r["motion"] in sets["full"]} | r)
+    for m, metrics in per_motion.items():
+        print(f"{args.policy} on {m}: success {metrics['success_rate']:.2f}, MPJPE {metrics['mpjpe_mm']:.1f} mm")
     by_set = {}
     for name in TEST_SETS:
         members = sets[name]

@@ -112,3 +112,18 @@ def test_video_frames_show_the_robot_moving_and_its_ghost(walk):
     posed = render_frames(np.stack([bent]), np.stack([ref[0]]), 96, 72)[0]
     ghostless = render_frames(np.stack([bent]), np.stack([bent]), 96, 72)[0]
     assert np.abs(posed.astype(int) - ghostless.astype(int)).sum() > 0
+
+
+def test_experiment_runs_are_summarized_per_method_over_seeds():
+    from omx_lib.train.experiments import RUN_METRICS, over_seeds
+
+    def run(method: str, seed: int, success: float) -> dict:
+        metrics = dict.fromkeys(RUN_METRICS, 10.0 * seed) | {"success_rate": success}
+        return {"method": method, "seed": seed, "parameters": 100 * (seed + 1), "over_episodes": metrics}
+
+    stats = over_seeds([run("flow", 0, 0.0), run("flow", 1, 0.5), run("flow", 2, 1.0), run("scratch", 0, 0.2)])
+    assert list(stats) == ["flow", "scratch"]
+    assert stats["flow"]["success_rate"] == {"mean": 0.5, "std": 0.5, "min": 0.0, "max": 1.0, "n": 3}
+    assert stats["flow"]["mpjpe_mm"]["mean"] == 10.0 and stats["flow"]["parameters"]["mean"] == 200
+    # One seed has no spread (NaN, shown without ±), not a spread of zero.
+    assert stats["scratch"]["success_rate"]["n"] == 1 and np.isnan(stats["scratch"]["success_rate"]["std"])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -58,7 +59,10 @@ def workdir(tmp_path: Path) -> Path:
 
 
 TABLE1 = ("scratch", "mlp_unified", "flow", "flow_posttrain")
+# The small library's experiments: one library size, two capacity sizes (params below).
+EXPERIMENT_STAGES = ("scalability@1", "capacity@narrow", "capacity@wide", "scaling_report")
 EVALUATION_STAGES = (
+    *EXPERIMENT_STAGES,
     "train_scratch",
     "evaluate@scratch",
     "evaluate@mlp_unified",
@@ -113,9 +117,60 @@ def test_unknown_params_key_is_refused(workdir, tmp_path):
         ("videos", [], "videos", {"fps": 0}, "fps in (0, 50] (the control rate), not 3.0 and 0", "reports/videos"),
         ("train_scratch", [], "scratch", {"env_steps": -1}, "scratch.env_steps must be >= 0", "models/scratch"),
         ("train_scratch", [], "scratch", {"iterations": 5}, "scratch.iterations: the from-scratch baseline", "models/scratch"),
+        (
+            "experiment",
+            ["scalability", "3"],
+            "scalability",
+            {},
+            "scalability: library size '3' must be 1..2",
+            "models/experiments",
+        ),
+        (
+            "experiment",
+            ["scalability", "2"],
+            "scalability",
+            {"eval_motions": 3},
+            "scalability.eval_motions must be 1..2",
+            "reports/metrics",
+        ),
+        (
+            "experiment",
+            ["scalability", "1"],
+            "scalability",
+            {"methods": ["flow", "ppo"]},
+            "methods: ['ppo'] not among",
+            "models/experiments",
+        ),
+        ("experiment", ["capacity", "huge"], "capacity", {}, "capacity.sizes: no mapping for size 'huge'", "models/experiments"),
+        (
+            "experiment",
+            ["capacity", "small"],
+            "experiments",
+            {"seeds": [1, 1]},
+            "experiments.seeds must be a list of distinct",
+            "reports/metrics",
+        ),
+        (
+            "experiment",
+            ["capacity", "small"],
+            "experiments",
+            {"dagger": {"roundz": 2}},
+            "experiments.dagger: unknown keys ['roundz']",
+            "models/experiments",
+        ),
+        (
+            "experiment",
+            ["capacity", "small"],
+            "experiments",
+            {"scratch": {"env_steps": -5}},
+            "experiments.scratch.env_steps must be >= 0",
+            "models/experiments",
+        ),
     ],
 )
-def test_table1_stages_refuse_bad_params_in_one_line(workdir, tmp_path, stage, args, section, values, message, output):
+def test_evaluation_and_experiment_stages_refuse_bad_params_in_one_line(
+    workdir, tmp_path, stage, args, section, values, message, output
+):
     params = yaml.safe_load((workdir / "params.yaml").read_text())
     params[section] |= values
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
@@ -139,7 +194,7 @@ def _edit_motion_expert_and_rounds(workdir: Path, tmp_path: Path, params: dict) 
     assert _stages_run(third.stdout) == {
         "retarget@jump", "score@jump", "difficulty_report", "experts_report", "distill_report", "posttrain_report",
         "ablation_report", "train_scratch", "evaluate@scratch", "evaluate@mlp_unified", "evaluate@flow",
-        "evaluate_posttrain", "videos", "table1",
+        "evaluate_posttrain", "videos", "table1", *EXPERIMENT_STAGES,
     }  # fmt: skip
     assert "| jump | hard |" in (workdir / "reports" / "difficulty.md").read_text()
 
@@ -152,6 +207,7 @@ def _edit_motion_expert_and_rounds(workdir: Path, tmp_path: Path, params: dict) 
         # The from-scratch baseline reruns (its record names the experts' budget) but resumes its finished
         # checkpoint, so its evaluation stays cached; every student and what reads them reruns.
         "train_scratch", "evaluate@mlp_unified", "evaluate@flow", "evaluate_posttrain", "videos", "table1",
+        *EXPERIMENT_STAGES,  # they distil the walk expert
     }  # fmt: skip
     assert "resuming at iteration 2" in fourth.stdout
 
@@ -160,6 +216,35 @@ def _edit_motion_expert_and_rounds(workdir: Path, tmp_path: Path, params: dict) 
     fifth = _run(["dvc", "repro", "distill@flow"], workdir, tmp_path)
     # The experts are unchanged since the fourth run: only the extra round runs.
     assert "flow: resuming after round 2" in fifth.stdout and "flow round   3" in fifth.stdout
+
+
+def _check_experiments(workdir: Path, tmp_path: Path) -> None:
+    """Q2/Q3 of the small library: every run of every seed evaluated, the report's rows and figures;
+    a finished point run again resumes every run and writes the same bytes."""
+    metrics = workdir / "reports" / "metrics"
+    q2 = json.loads((metrics / "scalability" / "1.json").read_text())
+    assert [(r["method"], r["seed"]) for r in q2["runs"]] == [("flow", 0), ("flow", 1), ("scratch", 0), ("scratch", 1)]
+    assert q2["library"] == ["walk"] and q2["budget"]["scratch_env_steps"] == 8 * 24
+    mpjpe = [r["over_episodes"]["mpjpe_mm"] for r in q2["runs"]]
+    assert q2["over_seeds"]["flow"]["mpjpe_mm"]["mean"] == pytest.approx(sum(mpjpe[:2]) / 2, abs=1e-3)
+    narrow, wide = (json.loads((metrics / "capacity" / f"{s}.json").read_text()) for s in ("narrow", "wide"))
+    flow_params = [p["over_seeds"]["flow"]["parameters"]["mean"] for p in (narrow, wide)]
+    assert flow_params[0] < flow_params[1]
+    for p in (narrow, wide):  # the MLP is matched to the flow policy of its size
+        assert p["over_seeds"]["mlp_unified"]["parameters"]["mean"] == pytest.approx(
+            p["over_seeds"]["flow"]["parameters"]["mean"], rel=0.1
+        )
+    report = (workdir / "reports" / "scaling.md").read_text()
+    assert (
+        report.count("| 1 | walk |") == 2 and "| narrow | flow student (DAgger) |" in report and "| wide | MLP student" in report
+    )
+    assert "seeds [0, 1]" in report and "synthetic" in report
+    for figure in ("scalability.png", "capacity.png"):
+        assert (workdir / "reports" / "figures" / figure).stat().st_size > 10_000
+    before = (metrics / "capacity" / "wide.json").read_bytes()
+    again = _stage("experiment", "capacity", "wide", cwd=workdir, tmp=tmp_path)
+    assert again.returncode == 0, again.stderr
+    assert again.stdout.count("resuming after round 1") == 4 and (metrics / "capacity" / "wide.json").read_bytes() == before
 
 
 @pytest.mark.parametrize("edits", [pytest.param(True, marks=pytest.mark.slow), False], ids=["with-edits", "default"])
@@ -177,6 +262,10 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path, edits):
     params["evaluate"] |= {"rollouts": 2}
     params["videos"] |= {"seconds": 0.2, "width": 64, "height": 48}
     params["bench_log"] |= {"duration_s": 3.0}
+    params["experiments"] = {"seeds": [0, 1], "dagger": {"rounds": 1}, "scratch": {"env_steps": 8 * 24}}
+    params["scalability"] |= {"library_sizes": [1], "eval_motions": 1}
+    narrow = {"token_mlp": [16, 16], "embed_dim": 32, "head_mlp": [32]}
+    params["capacity"]["sizes"] = {"narrow": narrow, "wide": narrow | {"head_mlp": [128, 128]}}
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     _run(["git", "add", "-A"], workdir, tmp_path)
     _run(["git", "commit", "-qm", "init"], workdir, tmp_path)
@@ -226,6 +315,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path, edits):
     assert "synthetic" in report and "| walk | standard |" in report and "| jump | extreme |" in report
     assert (workdir / "reports" / "figures" / "difficulty_radar.png").stat().st_size > 10_000
     assert yaml.safe_load((workdir / "data" / "retargeted" / "walk.json").read_text())["quality"]["max_penetration_m"] <= 0.01
+    _check_experiments(workdir, tmp_path)
 
     second = _run(["dvc", "repro"], workdir, tmp_path)
     assert _stages_run(second.stdout) == set()
@@ -274,6 +364,8 @@ def test_an_unseen_motion_is_refused_by_every_training_stage(workdir, tmp_path):
         ("distill", ["flow"]),
         ("posttrain", []),
         ("train_scratch", []),
+        ("experiment", ["scalability", "1"]),
+        ("experiment", ["capacity", "small"]),
     )
     for stage, args in stages:
         proc = _stage(stage, *args, cwd=workdir, tmp=tmp_path)

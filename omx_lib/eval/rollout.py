@@ -85,6 +85,24 @@ EPISODE_COLUMNS = (
 )  # fmt: skip
 
 
+def evaluate_motions(
+    motions: dict[str, Motion],
+    policy: Policy,
+    env_cfg: EnvConfig,
+    rollouts: int,
+    seed: int,
+    make_env: Callable[[EnvConfig, list[Motion]], TrackingEnv] = TrackingEnv,
+) -> tuple[list[dict], dict[str, dict]]:
+    """`evaluate_episodes` on each named motion: every episode's row (with `motion` and its
+    `length_s`), and each motion's averaged metrics."""
+    rows, per_motion = [], {}
+    for name, motion in motions.items():
+        result = evaluate_episodes(motion, policy, env_cfg, rollouts, seed, make_env)
+        rows += [{"motion": name} | r | {"length_s": r["steps"] * env_cfg.control_dt_s} for r in result.episodes]
+        per_motion[name] = result.metrics.as_dict()
+    return rows, per_motion
+
+
 @torch.inference_mode()
 def evaluate_episodes(
     motion: Motion,

@@ -1,0 +1,100 @@
+"""Distil the experts of some motions into one student (flow or MLP): what the distill stage and the
+experiment stages (Q2 scalability, Q3 capacity) share."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import torch
+from torch import nn
+
+from omx_lib.errors import InputError
+from omx_lib.io import digest
+from omx_lib.layout import EXPERTS_DIR
+from omx_lib.motion.canonical import Motion, load_canonical
+from omx_lib.policy.flow import FlowPolicyConfig
+from omx_lib.policy.loaders import build_student, load_expert
+from omx_lib.sim.config import EnvConfig, distillation
+from omx_lib.sim.env import TrackingEnv
+from omx_lib.sim.obs_layout import student_inputs
+from omx_lib.train.dagger import DaggerConfig, DistillResult, ExpertPanel, distill
+
+
+@dataclass(frozen=True)
+class DistillStageConfig:
+    num_envs: int = 64
+    backend: str = "batch"
+    device: str = "cpu"
+    torch_threads: int = 1
+    eval_rollouts: int = 10
+    # Experts below this evaluation success are distilled anyway (the CPU demo's are), with a warning
+    # here and in the reports: a student of failing experts learns to fail.
+    min_expert_success: float = 0.9
+    dagger: DaggerConfig = field(default_factory=DaggerConfig)
+
+
+@dataclass
+class Distilled:
+    student: nn.Module
+    student_cfg: dict
+    library: list[Motion]  # the motions, in the order given
+    env_cfg: EnvConfig
+    expert_seed: int  # the experts' own seed (their evaluations use seed + 1)
+    keyed: dict  # everything the student was made from (config.json)
+    result: DistillResult
+    weak_experts: dict[str, float]  # motion -> evaluation success, for experts below min_expert_success
+
+    def act(self, obs: dict[str, torch.Tensor]) -> torch.Tensor:
+        with torch.no_grad():
+            return self.student.act(*student_inputs(obs))
+
+
+def _expert_env(motions: list[str]) -> dict:
+    """The experts' env settings; all experts must share the action convention."""
+    envs = {m: json.loads((EXPERTS_DIR / m / "config.json").read_text())["env"] for m in motions}
+    if len({e["action_prior"] for e in envs.values()}) > 1:
+        raise InputError(EXPERTS_DIR, f"experts disagree on action_prior ({sorted(envs)}): distill experts of one convention")
+    return envs[motions[0]]
+
+
+def distill_student(
+    kind: str,
+    motions: list[str],
+    cfg: DistillStageConfig,
+    flow_cfg: FlowPolicyConfig,
+    mlp_depth: int,
+    out: Path,
+    data_dir: Path,
+    log_name: str,
+) -> Distilled:
+    """DAgger-distil the experts of `motions` (models/experts/<m>/) into a fresh student of `kind`
+    (flow, or the MLP with `flow_cfg`'s parameter count), in the distillation env; checkpoints to
+    out/checkpoint.pt (resumed when it matches) and the rounds' rows to `data_dir`."""
+    expert_env = _expert_env(motions)
+    expert_success = {m: json.loads((EXPERTS_DIR / m / "metrics.json").read_text())["success_rate"] for m in motions}
+    weak = {m: s for m, s in sorted(expert_success.items()) if s < cfg.min_expert_success}
+    for m, s in weak.items():
+        print(
+            f"WARNING: the expert of {m} succeeds in {s:.0%} of its evaluation episodes "
+            f"(below dagger.min_expert_success = {cfg.min_expert_success:.0%}); distilling it anyway"
+        )
+    torch.manual_seed(cfg.dagger.seed)
+    motion_files = [Path("data/retargeted") / f"{m}.npz" for m in motions]
+    library = [load_canonical(f) for f in motion_files]
+    experts = ExpertPanel([load_expert(EXPERTS_DIR / m, cfg.device) for m in motions])
+    env_cfg = distillation(
+        expert_env["action_prior"], cfg.dagger.seed,
+        num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, action_check_every=cfg.dagger.steps_per_round,
+    )  # fmt: skip
+    student, student_cfg = build_student(kind, flow_cfg, mlp_depth)
+    student = student.to(cfg.device)
+    keyed = {"student": kind, "student_cfg": student_cfg, "dagger": asdict(cfg.dagger), "env": asdict(env_cfg)}
+    # What a checkpoint must match to be resumed: everything but the number of rounds.
+    resumable = keyed | {"dagger": asdict(cfg.dagger) | {"rounds": None}}
+    fingerprint = digest(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
+    env = TrackingEnv(env_cfg, library)
+    out.mkdir(parents=True, exist_ok=True)
+    result = distill(env, student, experts, motions, cfg.dagger, data_dir, out / "checkpoint.pt", fingerprint, log_name)
+    return Distilled(student, student_cfg, library, env_cfg, int(expert_env["seed"]), keyed, result, weak)
