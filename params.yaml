@@ -156,8 +156,8 @@ evaluate:
 # override those sections' keys. The CPU default is a tiny budget (every run fails; the report says so).
 experiments:
   seeds: [0, 1, 2]
-  dagger: {num_envs: 32, rounds: 3, steps_per_round: 100, epochs: 3}
-  scratch: {env_steps: 15360, num_envs: 32}  # env_steps 0: the sum of the library's experts' env steps
+  dagger: {num_envs: 32, rounds: 2, steps_per_round: 50, epochs: 2}
+  scratch: {env_steps: 7680, num_envs: 32}  # env_steps 0: the sum of the library's experts' env steps
 
 # Q2: each method trained on the first N motions of expert_motions for N in library_sizes (nested
 # libraries), all evaluated on the same first `eval_motions` (the paper: libraries growing to its

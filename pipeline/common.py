@@ -53,6 +53,11 @@ def training_motions(params: dict[str, Any]) -> list[str]:
     return names
 
 
+def motion_set_labels(params: dict[str, Any]) -> dict[str, str]:
+    """Motion name -> its `set` label ("" when it has none)."""
+    return {m: str(spec.get("set", "")) for m, spec in section(params, "motions").items()}
+
+
 def typed_config(cls: type, values: dict[str, Any], where: str, path: Path = PARAMS_FILE) -> Any:
     """Build dataclass `cls` from a params section; unknown keys are an error, not silently dropped."""
     known = {f.name for f in fields(cls)}

@@ -24,7 +24,7 @@ from omx_lib.eval.test_sets import TEST_SETS, evaluation_sets
 from omx_lib.io import write_json, write_parquet
 from omx_lib.layout import EVAL_DIR
 from omx_lib.motion.canonical import load_canonical
-from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
+from pipeline.common import PARAMS_FILE, load_params, main_guard, motion_set_labels, section, training_motions, typed_config
 
 
 def main() -> None:
@@ -37,7 +37,7 @@ def main() -> None:
     if problem:
         raise InputError(PARAMS_FILE, problem)
     torch.set_num_threads(cfg.torch_threads)
-    motion_sets = {m: str(spec.get("set", "")) for m, spec in section(params, "motions").items()}
+    motion_sets = motion_set_labels(params)
     sets = evaluation_sets(motion_sets, training_motions(params))
     policy = load_policy(args.policy, cfg.device)
     env_cfg = cfg.env_config(policy.action_prior)

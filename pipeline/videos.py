@@ -24,7 +24,7 @@ from omx_lib.eval.test_sets import TEST_SETS, evaluation_sets
 from omx_lib.eval.video import record_rollout, render_frames, write_gif
 from omx_lib.layout import VIDEOS_DIR
 from omx_lib.motion.canonical import load_canonical
-from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
+from pipeline.common import PARAMS_FILE, load_params, main_guard, motion_set_labels, section, training_motions, typed_config
 
 
 @dataclass(frozen=True)
@@ -51,7 +51,7 @@ def main() -> None:
         if problem:
             raise InputError(PARAMS_FILE, problem)
     torch.set_num_threads(conditions.torch_threads)
-    motion_sets = {m: str(spec.get("set", "")) for m, spec in section(params, "motions").items()}
+    motion_sets = motion_set_labels(params)
     sets = evaluation_sets(motion_sets, training_motions(params))
     shown = list(dict.fromkeys(sets[s][0] for s in TEST_SETS if sets[s]))
     # Rendered into a fresh folder that replaces the old one at the end: a failed run leaves the
