@@ -33,10 +33,14 @@ def test_retarget_output_is_a_canonical_50fps_motion(retargeted):
 
 
 def test_feet_touch_the_ground_and_nothing_penetrates_beyond_1cm(retargeted):
-    _, motion, quality = retargeted
+    human, motion, quality = retargeted
     qpos = np.concatenate([motion.body_pos_w[:, 0], motion.body_quat_w[:, 0], motion.joint_pos], axis=1).astype(float)
-    foot_z, all_z, _ = lowest_points(qpos)
-    assert foot_z.min() == pytest.approx(0.0, abs=2e-3)  # ground offset: the lowest foot touches z = 0
+    _, all_z, per_foot = lowest_points(qpos)
+    # Ground offset: the soles of the frames where the human's foot is planted are on the floor, in
+    # all but the lowest 5 % of them (those sink at most the allowed penetration).
+    planted = per_foot[_planted_mask(human)]
+    assert np.percentile(planted, 5.0) == pytest.approx(0.0, abs=3e-3)
+    assert 0.0 < quality.planted_sole_on_floor_share <= 1.0
     assert -all_z.min() <= 0.01
     assert quality.max_penetration_m <= 0.01
 
@@ -101,3 +105,54 @@ def test_foot_orientation_targets_stay_continuous_when_the_foot_turns_past_90_de
     # The target follows the foot: its x axis points from the ankle to the toe, seen from above.
     heading = np.rad2deg(np.arctan2(foot[:, 1, 0], foot[:, 0, 0]))
     assert np.allclose(heading, np.rad2deg(yaw), atol=1.0)
+
+
+def _planted_mask(human: bvh.HumanMotion) -> np.ndarray:
+    from omx_lib.motion.canonical import output_times
+    from omx_lib.motion.retarget import _pin_feet, _scaled_keypoints
+
+    _, times = output_times(human.keypoint_pos_w.shape[0], human.fps, CFG.fps)
+    kp, _, _ = _scaled_keypoints(human, times)
+    return _pin_feet(kp, 1.0 / CFG.fps, CFG)
+
+
+def test_a_sunk_stretch_of_frames_is_lifted_alone_not_the_whole_clip():
+    """The 4-minute LAFAN1 clip floated 6 cm: a few frames whose sole sank 6 cm set the ground offset
+    of the whole clip. The offset comes from the planted frames; a sunk stretch is lifted alone."""
+    from omx_lib.motion.retarget import ground_root
+
+    human = _crop(bvh.load_human_bvh(fixture_file("cmu_12_01_walk.bvh")), 4.0)
+    motion, _ = retarget_human(human, CFG)
+    planted = _planted_mask(human)
+    qpos = np.concatenate([motion.body_pos_w[:, 0], motion.body_quat_w[:, 0], motion.joint_pos], axis=1).astype(float)
+    sunk = qpos.copy()
+    sunk[100:107, 2] -= 0.06
+    grounded = ground_root(sunk, planted, CFG)
+    _, all_z, per_foot = lowest_points(grounded)
+    # The planted soles stay on the floor (the single-lowest-frame rule lifted them all by 6 cm) ...
+    assert np.percentile(per_foot[planted], 5.0) == pytest.approx(0.0, abs=3e-3)
+    # ... and the sunk frames are lifted out of the floor.
+    assert -all_z.min() <= 0.01
+    far = np.r_[0:80, 127 : qpos.shape[0]]  # the smoothed lift reaches a few frames around the stretch
+    assert np.allclose(grounded[far, 2], ground_root(qpos, planted, CFG)[far, 2], atol=1e-3)
+
+
+def test_one_bad_target_stretch_cannot_throw_a_joint_faster_than_its_motor():
+    """The left toe keypoint swung behind the ankle for five frames (the foot target turns 180 degrees
+    and back, as the LAFAN1 clip's flip did): the IK follows only at the motors' no-load speeds."""
+    human = _crop(bvh.load_human_bvh(fixture_file("cmu_12_01_walk.bvh")), 2.0)
+    pos = human.keypoint_pos_w.copy()
+    toe, ankle = bvh.KEYPOINTS.index("left_toe"), bvh.KEYPOINTS.index("left_ankle")
+    mid = pos.shape[0] // 2
+    foot = pos[mid : mid + 5, toe] - pos[mid : mid + 5, ankle]
+    foot[:, :2] *= -1.0
+    pos[mid : mid + 5, toe] = pos[mid : mid + 5, ankle] + foot
+    glitched = bvh.HumanMotion(human.fps, pos, human.skeleton, human.source)
+
+    def speed_over_limit(cfg: RetargetConfig) -> np.ndarray:
+        motion, _ = retarget_human(glitched, cfg)
+        return np.abs(np.diff(motion.joint_pos, axis=0)) * motion.fps / g1.JOINT_SPEED_LIMIT_RAD_S
+
+    assert speed_over_limit(CFG).max() <= 1.02
+    # Without the limit the same frames turn the knee ~1.8x faster than its motor can (what the limit fixes).
+    assert speed_over_limit(RetargetConfig(progress=False, joint_speed_scale=0.0)).max() > 1.5

@@ -78,6 +78,9 @@ class RetargetConfig:
     # of its frames is refused with the flag and frames named (1.0: never refused).
     max_flagged_share: float = 1.0
     max_target_turn_deg: float = 30.0  # between consecutive frames: a larger turn is a target flip
+    # IK joint speeds at most this multiple of each motor's no-load speed (0: unlimited), so that one
+    # bad target frame cannot throw a joint across its range.
+    joint_speed_scale: float = 1.0
 
 
 @dataclass
@@ -94,6 +97,9 @@ class RetargetQuality:
     # Ready-made G1 input: joint values found beyond their limits (then clamped) and the height shift applied.
     input_joint_limit_violations: int | None = None
     input_ground_shift_m: float | None = None
+    # Human input: share of the foot-frames in which the human's foot is planted where the robot's
+    # lowest sole point is within 1 cm of the floor.
+    planted_sole_on_floor_share: float | None = None
     # Frames in which a hand's or a knee's collision geometry is within contact_height_m of the floor.
     hand_contact_frames: int = 0
     knee_contact_frames: int = 0
@@ -320,6 +326,14 @@ def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetC
     # a straight arm free, and without this it can spin through that null space between frames.
     posture = mink.PostureTask(model, cost=cfg.posture_cost)
     limits = [mink.ConfigurationLimit(model)]
+    if cfg.joint_speed_scale > 0:
+        # The first frame starts from the default pose, unbounded; afterwards each frame's iterations
+        # (each integrating one frame time) share the speed limit, so a frame moves a joint at most
+        # speed x dt in all.
+        speeds = cfg.joint_speed_scale * g1.JOINT_SPEED_LIMIT_RAD_S / cfg.iterations_per_frame
+        tracking_limits = [*limits, mink.VelocityLimit(model, dict(zip(g1.JOINT_NAMES, speeds, strict=True)))]
+    else:
+        tracking_limits = limits
     n = next(iter(kp.values())).shape[0]
     q0 = model.qpos0.copy()
     q0[:3] = kp["pelvis"][0]
@@ -340,7 +354,9 @@ def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetC
         # The first frame starts from the default pose, far from its target: it gets a fixed
         # number of iterations, since its error can fall slowly for a while before converging.
         for _ in range(cfg.first_frame_iterations if first else cfg.iterations_per_frame):
-            vel = mink.solve_ik(configuration, [*tasks, posture], dt, cfg.solver, cfg.damping, limits=limits)
+            vel = mink.solve_ik(
+                configuration, [*tasks, posture], dt, cfg.solver, cfg.damping, limits=limits if first else tracking_limits
+            )
             configuration.integrate_inplace(vel, dt)
             if first:
                 continue
@@ -360,13 +376,27 @@ def lowest_points(qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     return per_foot.min(axis=1), z.min(axis=1), per_foot
 
 
-def ground_root(qpos: np.ndarray, cfg: RetargetConfig) -> np.ndarray:
-    """Shift the root so the lowest foot point over the motion touches z = 0, then lift frames in
-    which any other body part would sink deeper than the allowed penetration."""
+# Planted soles at or above the floor in all but this share (%) of their frames.
+PLANTED_SOLE_PERCENTILE = 5.0
+
+
+def planted_ground_shift_m(per_foot_z: np.ndarray, planted: np.ndarray) -> float:
+    """Height shift (m) that puts the planted soles on the floor: minus a low percentile of each foot's
+    lowest point over the frames where that foot is planted (`planted`, (T, 2)), so that no single
+    frame decides it; minus the lowest point over the motion when no foot is ever planted."""
+    heights = per_foot_z[planted]
+    return -float(np.percentile(heights, PLANTED_SOLE_PERCENTILE)) if heights.size else -float(per_foot_z.min())
+
+
+def ground_root(qpos: np.ndarray, planted: np.ndarray, cfg: RetargetConfig) -> np.ndarray:
+    """Shift the root so that the soles touch z = 0 where the human's feet are planted (`planted`,
+    (T, 2) left/right), then lift the frames in which any body part would sink deeper than the
+    allowed penetration (a glitch frame is lifted alone, not the whole clip with it)."""
     qpos = qpos.copy()
-    foot_z, all_z, _ = lowest_points(qpos)
-    qpos[:, 2] -= foot_z.min()
-    all_z -= foot_z.min()
+    _, all_z, per_foot = lowest_points(qpos)
+    shift = planted_ground_shift_m(per_foot, planted)
+    qpos[:, 2] += shift
+    all_z += shift
     lift = np.maximum(0.0, -all_z - 0.5 * cfg.max_penetration_m)
     if lift.any():
         # Widen and smooth the lift so that it does not add a velocity spike.
@@ -441,18 +471,17 @@ def retarget_human(human: HumanMotion, cfg: RetargetConfig | None = None) -> tup
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         qpos = _ik(kp, frames, cfg, human.source)
-    grounded = ground_root(qpos, cfg)
+    grounded = ground_root(qpos, planted, cfg)
     motion = motion_from_root_and_joints(grounded[:, :3], grounded[:, 3:7], grounded[:, 7:], cfg.fps, human.source, cfg.fps)
     human_flags = {"target_turn": _target_turns_deg(frames) > cfg.max_target_turn_deg}
     _, _, per_foot = lowest_points(grounded)
     human_flags["airborne_while_planted"] = (planted & (per_foot > cfg.contact_height_m)).any(axis=1)
     q = quality(motion, cfg, _keypoint_error_mm(motion, kp, grounded[:, 2] - qpos[:, 2]), human_flags)
     q.human_height_m = human_height_m(human)
+    on_floor = np.abs(per_foot[planted]) <= 0.01
+    q.planted_sole_on_floor_share = float(on_floor.mean()) if on_floor.size else None
     q.scales = scales
     return motion, q
-
-
-PLANTED_SOLE_PERCENTILE = 5.0
 
 
 def condition_g1_input(motion: Motion, cfg: RetargetConfig, path: str) -> tuple[Motion, int, float]:
@@ -477,8 +506,7 @@ def condition_g1_input(motion: Motion, cfg: RetargetConfig, path: str) -> tuple[
         speed = np.stack(
             [np.linalg.norm(np.gradient(motion.body_pos_w[:, b, :2], motion.dt_s, axis=0), axis=-1) for b in feet], axis=1
         )
-        planted = per_foot[speed < cfg.contact_speed_m_s]
-        shift = -float(np.percentile(planted, PLANTED_SOLE_PERCENTILE)) if planted.size else -float(per_foot.min())
+        shift = planted_ground_shift_m(per_foot, speed < cfg.contact_speed_m_s)
         qpos[:, 2] += shift
     out = motion_from_root_and_joints(qpos[:, :3], qpos[:, 3:7], qpos[:, 7:], motion.fps, motion.source, motion.fps)
     return out, violations, shift

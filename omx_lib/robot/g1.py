@@ -127,6 +127,9 @@ def _per_joint(fn) -> np.ndarray:
     return np.array([fn(j) for j in JOINT_NAMES], dtype=np.float64)
 
 
+# No-load speed of each joint's motor (rad/s; the envelope's zero-torque speed, 1:1 linkages): the
+# fastest the real joint can turn.
+JOINT_SPEED_LIMIT_RAD_S: np.ndarray = _per_joint(lambda j: motor_of(j).v_x2_rad_s)
 ARMATURE: np.ndarray = _per_joint(lambda j: motors_per_joint(j) * motor_of(j).armature_kg_m2)
 KP: np.ndarray = ARMATURE * NATURAL_FREQ_RAD_S**2
 KD: np.ndarray = 2.0 * ARMATURE * DAMPING_RATIO * NATURAL_FREQ_RAD_S
