@@ -211,3 +211,4 @@ sysid:
   top_k: 3
   max_effects: 6
   seed: 0
+  gains_if_missing: refuse  # a log without kp/kd: refuse, or nominal (the G1's built-in gains)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +20,7 @@ import yaml
 from omx_lib.errors import InputError
 from omx_lib.io import commit, write_text
 from omx_lib.report.sysid import residual_figure, sysid_markdown
+from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams
 from omx_lib.sysid.identify import effects_from_fits, identify
 from omx_lib.sysid.mcap_log import JointLog, read_log
@@ -39,6 +40,9 @@ class SysidStageConfig:
     top_k: int = 3  # candidates tried for acceptance per round, best first
     max_effects: int = 6
     seed: int = 0
+    # A log whose /joint_commands channel carries no kp/kd: "refuse" it, or model it with the G1's
+    # built-in gains ("nominal", stated in the outputs).
+    gains_if_missing: str = "refuse"
 
 
 def main() -> None:
@@ -49,8 +53,17 @@ def main() -> None:
         raise InputError(IN_DIR, "no *.mcap logs to identify from")
     params = ActuatorParams.g1_nominal()
     reports, records = [], []
+    if cfg.gains_if_missing not in ("refuse", "nominal"):
+        raise InputError(PARAMS_FILE, f"sysid.gains_if_missing must be 'refuse' or 'nominal', not {cfg.gains_if_missing!r}")
     for path in logs:
         log = read_log(path)
+        gains = "the log's"
+        if log.kp.size == 0 or log.kd.size == 0:
+            if cfg.gains_if_missing == "refuse":
+                fix = "sysid.gains_if_missing: nominal models it with the G1's built-in gains"
+                raise InputError(path, f"/joint_commands carries no kp/kd, so the PD the robot ran is unknown ({fix})")
+            log = replace(log, kp=g1.KP.astype(np.float32), kd=g1.KD.astype(np.float32))
+            gains = "the G1's built-in (the log has none)"
         if log.base_mode not in ("fixed", "floating"):
             raise InputError(path, f"base_mode '{log.base_mode}' is neither 'fixed' (hoisted) nor 'floating'")
         if log.base_mode == "floating" and (log.base_pose is None or log.imu_angular_velocity is None):
@@ -67,15 +80,16 @@ def main() -> None:
         )  # fmt: skip
         synthetic = log.metadata.get("synthetic") == "true"
         replay = replay_errors(log, joints, params, res)
-        reports.append((path.name, synthetic, res, replay))
+        facts = {"control_rate_hz": log.control_rate_hz, "gains": gains, "truncated": log.truncated}
+        facts["dropped_samples"] = log.dropped_samples
+        reports.append((path.name, synthetic, res, replay, facts))
         residual_figure(res, log.t_s, REPORT.parent / "figures" / f"sysid_{path.stem}.png")
         records.append(
             {
                 "log": str(path),
                 "sha256": hashlib.sha256(path.read_bytes()).hexdigest(),
                 "synthetic": synthetic,
-                "truncated": log.truncated,
-                "control_rate_hz": log.control_rate_hz,
+                **facts,
                 "accepted_effects": [
                     asdict(f) | {"ci95": {k: list(v) for k, v in f.ci95.items()}, "drop_ci95": list(f.drop_ci95)}
                     for f in res.accepted

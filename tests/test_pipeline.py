@@ -372,3 +372,31 @@ def test_an_unseen_motion_is_refused_by_every_training_stage(workdir, tmp_path):
         assert proc.returncode == 2, (stage, proc.stderr)
         assert "expert_motions: ['unseen_00'] belong to the held-out 'unseen' set" in proc.stderr
     assert not (workdir / "data" / "dagger").exists() and not (workdir / "models" / "experts").exists()
+
+
+@pytest.mark.parametrize(("setting", "refused"), [("refuse", True), ("nominal", False)])
+def test_a_log_without_gains_is_refused_unless_params_supply_them(workdir, tmp_path, setting, refused):
+    from dataclasses import replace
+
+    import numpy as np
+
+    from omx_lib.sysid.benchlog import BenchConfig, generate_bench_log
+    from omx_lib.sysid.mcap_log import write_log
+    from omx_lib.sysid.plant import Effects
+
+    log = generate_bench_log(BenchConfig(duration_s=1.0), Effects())
+    (workdir / "data" / "measured").mkdir(parents=True)
+    write_log(workdir / "data" / "measured" / "bench_synthetic_left_leg.mcap", replace(log, kp=np.zeros(0), kd=np.zeros(0)))
+    params = yaml.safe_load((workdir / "params.yaml").read_text())
+    params["sysid"] |= {"gains_if_missing": setting, "max_effects": 1}
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    proc = _stage("sysid", cwd=workdir, tmp=tmp_path)
+    identified = workdir / "models" / "actuator" / "identified.yaml"
+    if refused:
+        assert proc.returncode == 2 and proc.stderr.count("\n") == 1, proc.stderr
+        assert "bench_synthetic_left_leg.mcap: /joint_commands carries no kp/kd" in proc.stderr
+        assert not identified.exists()
+    else:
+        assert proc.returncode == 0, proc.stderr
+        assert yaml.safe_load(identified.read_text())["logs"][0]["gains"] == "the G1's built-in (the log has none)"
+        assert "PD gains: the G1's built-in (the log has none)" in (workdir / "reports" / "sysid.md").read_text()

@@ -166,3 +166,47 @@ def test_replay_residuals_sit_at_the_noise_floor_only_with_the_true_model(nomina
     right = replay_fixed_base(log, params, effects).rmse()["position_rad"]
     assert wrong[group].max() > 10 * floor[group].max()
     assert np.all(right[group] < 1.5 * floor[group])
+
+
+def test_a_rate_in_the_metadata_that_the_timestamps_contradict_is_refused(nominal_log, tmp_path):
+    path = tmp_path / "bench_synthetic.mcap"
+    write_log(path, replace(nominal_log, control_rate_hz=50.0))  # the 50 Hz target rate, samples at 500 Hz
+    with pytest.raises(InputError, match=r"control_rate_hz is 50 in the 'omx' metadata, but the timestamps say 500.0 Hz"):
+        read_log(path)
+
+
+def test_gains_of_the_log_are_the_ones_modelled(tmp_path):
+    """A robot run with 1.4x the built-in gains: the nominal actuator on the measured state explains the
+    logged torque with the log's gains (to the effort noise), and not with the built-in ones."""
+    from omx_lib.sim.actuator import ActuatorParams
+    from omx_lib.sysid.identify import nominal_torque, signals
+    from omx_lib.sysid.plant import JOINT_GROUPS
+
+    path = tmp_path / "bench_synthetic.mcap"
+    write_log(path, generate_bench_log(replace(SHORT, gain_scale=1.4), Effects()))
+    log = read_log(path)
+    assert log.kp == pytest.approx(1.4 * g1.KP, rel=1e-6)
+    joints = list(JOINT_GROUPS[SHORT.group])
+
+    def residual_rms_nm(log) -> float:
+        s = signals(log, joints)
+        return float(np.sqrt(np.mean((s.effort - nominal_torque(s, ActuatorParams.g1_nominal())[0]) ** 2)))
+
+    # The floor: effort noise plus the gains times the position and velocity noise, on the studied joints.
+    k = [g1.JOINT_NAMES.index(j) for j in joints]
+    floor = np.sqrt(
+        SHORT.effort_noise_nm**2
+        + np.mean((log.kp[k] * SHORT.position_noise_rad) ** 2 + (log.kd[k] * SHORT.velocity_noise_rad_s) ** 2)
+    )
+    assert residual_rms_nm(log) < 1.5 * floor  # measured: 0.20 N m against a floor of 0.17
+    built_in = replace(log, kp=g1.KP.astype(np.float32), kd=g1.KD.astype(np.float32))
+    assert residual_rms_nm(built_in) > 10 * floor  # measured: 3.1 N m
+    with pytest.raises(ValueError, match="no kp/kd"):
+        replace(log, kp=np.zeros(0, np.float32)).gains()
+
+
+def test_gains_that_are_not_one_per_joint_are_refused(nominal_log, tmp_path):
+    path = tmp_path / "bench_synthetic.mcap"
+    write_log(path, replace(nominal_log, kp=nominal_log.kp[:28]))
+    with pytest.raises(InputError, match=r"kp must be 29 finite values >= 0, one per joint \(got 28\)"):
+        read_log(path)

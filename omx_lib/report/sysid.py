@@ -13,10 +13,18 @@ def _overall(per_joint: dict[str, float]) -> float:
     return float(np.sqrt(np.mean(np.square(list(per_joint.values())))))
 
 
-def sysid_markdown(logs: list[tuple[str, bool, Identification, dict]]) -> str:
+def sysid_markdown(logs: list[tuple[str, bool, Identification, dict, dict]]) -> str:
+    """`logs`: per log its name, whether it is synthetic, the identification, the replay errors and
+    its facts (control_rate_hz, gains, truncated, dropped_samples)."""
     lines = ["# System identification: residual -> missing effect -> fitted effect", ""]
-    for name, synthetic, res, replay in logs:
+    for name, synthetic, res, replay, facts in logs:
         lines += [f"## `{name}`" + (" (**synthetic** log)" if synthetic else ""), ""]
+        cut = "; **the file ends mid-record**: the samples before the cut" if facts["truncated"] else ""
+        lines += [
+            f"Sampled at {facts['control_rate_hz']:g} Hz (the timestamps agree with the metadata); PD gains: "
+            f"{facts['gains']}; {facts['dropped_samples']} isolated NaN samples dropped{cut}.",
+            "",
+        ]
         lines += [
             "Residuals (N m): *actuator*, measured effort minus the nominal actuator model on the measured state;",
             "*dynamics*, measured effort minus the inverse dynamics of the measured motion (smoothed, off joint-limit",

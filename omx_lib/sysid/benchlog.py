@@ -41,6 +41,7 @@ class BenchConfig:
     position_noise_rad: float = 2e-4
     velocity_noise_rad_s: float = 0.02
     effort_noise_nm: float = 0.1
+    gain_scale: float = 1.0  # the robot's PD gains (run and recorded in the log) over the built-in ones
     seed: int = 0
 
 
@@ -67,11 +68,12 @@ def generate_bench_log(cfg: BenchConfig, effects: Effects) -> JointLog:
     commands = chirp_targets(cfg, t_s)
     params = ActuatorParams.g1_nominal()
     dt = 1.0 / cfg.rate_hz
+    kp, kd = cfg.gain_scale * g1.KP, cfg.gain_scale * g1.KD
     q_log, qd_log, tau_log = np.zeros((n, 29)), np.zeros((n, 29)), np.zeros((n, 29))
     for k in range(n):
         q, qdot = data.qpos.copy(), data.qvel.copy()
         active = commands[max(k - effects.delay_samples, 0)]
-        tau = true_torque(effects, params, active, q, qdot, dt)
+        tau = true_torque(effects, params, active, q, qdot, dt, kp, kd)
         q_log[k], qd_log[k], tau_log[k] = q, qdot, tau
         data.ctrl[:] = tau
         mujoco.mj_step(model, data)
@@ -84,8 +86,8 @@ def generate_bench_log(cfg: BenchConfig, effects: Effects) -> JointLog:
         velocity=(qd_log + rng.normal(0, cfg.velocity_noise_rad_s, qd_log.shape)).astype(f32),
         effort=(tau_log + rng.normal(0, cfg.effort_noise_nm, tau_log.shape)).astype(f32),
         command_position=commands.astype(f32),
-        kp=g1.KP.astype(f32),
-        kd=g1.KD.astype(f32),
+        kp=kp.astype(f32),
+        kd=kd.astype(f32),
         control_rate_hz=cfg.rate_hz,
         base_mode="fixed",
         metadata={"synthetic": "true", "bench": json.dumps(asdict(cfg)), "injected_effects": json.dumps(asdict(effects))},
@@ -114,7 +116,7 @@ class TruePlant:
 
     def __call__(self, target: torch.Tensor, q: torch.Tensor, qdot: torch.Tensor) -> torch.Tensor:
         t, qq, qd = (x[0].double().numpy() for x in (target, q, qdot))
-        tau = true_torque(self.effects, self.params, t, qq, qd, self.dt_s)
+        tau = true_torque(self.effects, self.params, t, qq, qd, self.dt_s, g1.KP, g1.KD)  # the env's gains
         self.substeps.append((t, qq, qd, tau))
         return torch.from_numpy(tau).float()[None]
 

@@ -58,6 +58,8 @@ class Signals:
     q: np.ndarray
     qdot: np.ndarray
     effort: np.ndarray
+    kp: np.ndarray  # (J,) the log's PD gains of the studied joints
+    kd: np.ndarray
     dt_s: float  # the step the actuator model's friction cap is taken over (see `signals`)
     qacc: np.ndarray  # smoothed, as the dynamics residual used it
     dynamics: np.ndarray  # dynamics residual, 0 on the rows where it does not hold
@@ -72,8 +74,7 @@ def nominal_torque(s: Signals, params: ActuatorParams, command: np.ndarray | Non
     """The nominal actuator's net torque on the measured state, (T, J); also tau_c and the limit."""
     cmd = s.command if command is None else command
     j = s.joints
-    kp, kd = g1.KP[j], g1.KD[j]
-    tau_c = kp * (cmd - s.q) - kd * s.qdot
+    tau_c = s.kp * (cmd - s.q) - s.kd * s.qdot
     full = lambda x: torch.from_numpy(_embed(x, j)).float()  # noqa: E731
     limit = torque_limit_nm(full(s.qdot), full(tau_c), params).double().numpy()[:, j]
     cap = stop_cap_nm(full(s.qdot), torch.tensor(g1.ARMATURE, dtype=torch.float32), s.dt_s).double().numpy()[:, j]
@@ -122,7 +123,7 @@ def candidates(s: Signals, params: ActuatorParams) -> list[Candidate]:
     qacc = s.qacc * s.dynamics_valid[:, None]
     out = []
     for i, jj in enumerate(s.joints):
-        kp = g1.KP[jj]
+        kp = s.kp[i]
         friction = np.stack([-np.tanh(s.qdot[:, i] / 0.01), -s.qdot[:, i]], -1)
         # Near rest the stop cap bounds friction (see omx_lib.sim.actuator): fit where it does not.
         free = g1.ARMATURE[jj] * np.abs(s.qdot[:, i]) / s.dt_s > FRICTION_FIT_MIN_CAP_NM
@@ -227,7 +228,7 @@ def signals(log: JointLog, joints: list[str]) -> Signals:
         # The friction cap of `omx_lib.sim.actuator` belongs to the physics step: the log's own
         # step for hoisted logs simulated at the log rate, the 5 ms physics for slower (on-ground) logs.
         model_index, f(log.command_position), f(log.position), f(log.velocity), f(log.effort),
-        min(1.0 / log.control_rate_hz, SIM_DT_S),
+        *(g[index] for g in log.gains()), min(1.0 / log.control_rate_hz, SIM_DT_S),
         **_dynamics(log, index),
     )  # fmt: skip
 

@@ -33,6 +33,8 @@ from omx_lib.io import atomic_path
 from omx_lib.robot import g1
 
 MAX_NAN_SHARE = 0.01  # more samples with NaN than this (or two in a row) is a broken log, not a glitch
+# The sample rate is the timestamps' (median interval); the metadata's control_rate_hz must agree this well.
+RATE_TOLERANCE = 0.02
 
 IMU_SCHEMA = {
     "type": "object",
@@ -77,6 +79,12 @@ class JointLog:
     @property
     def num_samples(self) -> int:
         return self.t_s.shape[0]
+
+    def gains(self) -> tuple[np.ndarray, np.ndarray]:
+        """The PD gains the robot ran, (J,) kp and kd as float64; a log without them has none to give."""
+        if self.kp.size != len(self.joint_names) or self.kd.size != len(self.joint_names):
+            raise ValueError("the log holds no kp/kd per joint (the /joint_commands channel metadata)")
+        return self.kp.astype(np.float64), self.kd.astype(np.float64)
 
 
 def _stamp(t_s: float) -> tuple[int, Timestamp]:
@@ -228,6 +236,12 @@ def read_log(path: Path) -> JointLog:
         back = np.flatnonzero(np.diff(np.asarray(stamps[:n], np.int64)) <= 0)
         if back.size:
             raise InputError(path, f"{topic}: timestamps not increasing at sample {back[0] + 1} (of {n})")
+    rate_hz = float(meta["control_rate_hz"])
+    measured_hz = 1e9 / float(np.median(np.diff(np.asarray(times["/joint_commands"][:n], np.int64))))
+    if abs(measured_hz / rate_hz - 1.0) > RATE_TOLERANCE:
+        raise InputError(
+            path, f"control_rate_hz is {rate_hz:g} in the 'omx' metadata, but the timestamps say {measured_hz:.1f} Hz"
+        )
     t0 = times["/joint_commands"][0]
     state = cols["state"].array()[:n]
     command = cols["command"].array()[:n]
@@ -244,6 +258,9 @@ def read_log(path: Path) -> JointLog:
         return x if order == list(range(j)) else x[:, order]
 
     kp, kd = (np.asarray(json.loads(gains.get(k, "[]")), np.float32) for k in ("kp", "kd"))
+    for name, g in (("kp", kp), ("kd", kd)):
+        if g.size not in (0, j) or not np.all(np.isfinite(g)) or np.any(g < 0):
+            raise InputError(path, f"/joint_commands: {name} must be {j} finite values >= 0, one per joint (got {g.size})")
     extra = {k: v for k, v in meta.items() if k not in ("robot", "base_mode", "control_rate_hz", "joint_names")}
     return JointLog(
         joint_names=list(g1.JOINT_NAMES),
@@ -254,7 +271,7 @@ def read_log(path: Path) -> JointLog:
         command_position=by_model(command[:, :j]),
         kp=kp[order] if kp.size == j else kp,
         kd=kd[order] if kd.size == j else kd,
-        control_rate_hz=float(meta["control_rate_hz"]),
+        control_rate_hz=rate_hz,
         base_mode=meta["base_mode"],
         robot=meta["robot"],
         imu_angular_velocity=imu[keep] if imu is not None else None,

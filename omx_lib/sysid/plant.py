@@ -68,10 +68,17 @@ def fixed_base_model(rate_hz: float, armature_extra: np.ndarray) -> mujoco.MjMod
 
 
 def true_torque(
-    effects: Effects, params: ActuatorParams, target: np.ndarray, q: np.ndarray, qdot: np.ndarray, dt_s: float
+    effects: Effects,
+    params: ActuatorParams,
+    target: np.ndarray,
+    q: np.ndarray,
+    qdot: np.ndarray,
+    dt_s: float,
+    kp: np.ndarray,
+    kd: np.ndarray,
 ) -> np.ndarray:
-    """The true plant's joint torque for one step (nominal actuator model + the effects)."""
-    kp, kd = g1.KP, g1.KD
+    """The true plant's joint torque for one step (nominal actuator model + the effects) under the PD
+    gains `kp` (N m/rad) and `kd` (N m s/rad) per joint, (29,)."""
     q_seen = q.copy()
     play = 0.5 * effects.vector("backlash_rad")
     # A deadband of +-play between motor and joint: inside it the motor's PD sees no error.

@@ -56,12 +56,13 @@ def replay_fixed_base(log: JointLog, params: ActuatorParams, effects: Effects | 
     data.qvel[:] = log.velocity[0]
     mujoco.mj_forward(model, data)
     dt = 1.0 / log.control_rate_hz
+    kp, kd = log.gains()
     n = log.num_samples
     q, qd, tau = np.zeros((n, model.nq)), np.zeros((n, model.nv)), np.zeros((n, model.nu))
     for k in range(n):
         q[k], qd[k] = data.qpos, data.qvel
         active = log.command_position[max(k - effects.delay_samples, 0)].astype(np.float64)
-        tau[k] = true_torque(effects, params, active, data.qpos.copy(), data.qvel.copy(), dt)
+        tau[k] = true_torque(effects, params, active, data.qpos.copy(), data.qvel.copy(), dt, kp, kd)
         data.ctrl[:] = tau[k]
         mujoco.mj_step(model, data)
     q_measured_model = q + bias
@@ -86,6 +87,7 @@ def replay_windows(log: JointLog, params: ActuatorParams, effects: Effects | Non
     data = mujoco.MjData(model)
     substeps = max(1, round(1.0 / (log.control_rate_hz * SIM_DT_S)))
     bias = effects.vector("encoder_bias_rad")
+    kp, kd = log.gains()
     n = log.num_samples
     window = max(2, round(window_s * log.control_rate_hz))
     pose = log.base_pose.astype(np.float64)
@@ -100,7 +102,7 @@ def replay_windows(log: JointLog, params: ActuatorParams, effects: Effects | Non
             q[k], qd[k] = data.qpos[7:], data.qvel[6:]
             active = log.command_position[max(k - effects.delay_samples, start)].astype(np.float64)
             for sub in range(substeps):
-                torque = true_torque(effects, params, active, data.qpos[7:].copy(), data.qvel[6:].copy(), SIM_DT_S)
+                torque = true_torque(effects, params, active, data.qpos[7:].copy(), data.qvel[6:].copy(), SIM_DT_S, kp, kd)
                 if sub == 0:
                     tau[k] = torque
                 data.ctrl[:] = torque
