@@ -108,6 +108,7 @@ def scaling_figure(points: list[dict], x_of: Callable[[dict, str], float], xlabe
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator, NullFormatter
 
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.2))
     methods = list(dict.fromkeys(m for p in points for m in p["over_seeds"]))
@@ -116,10 +117,14 @@ def scaling_figure(points: list[dict], x_of: Callable[[dict, str], float], xlabe
         xs = [x_of(p, method) for p in mine]
         _plot(axes[0], xs, [p["over_seeds"][method]["success_rate"] for p in mine], 100.0, METHOD_LABELS[method])
         _plot(axes[1], xs, [p["over_seeds"][method]["mpjpe_mm"] for p in mine], 1.0, METHOD_LABELS[method])
+    axes[0].set_ylim(-3.0, 103.0)  # the whole range, so that an all-zero curve reads as failure
     for ax, ylabel in zip(axes, ("success (%)", "MPJPE (mm)"), strict=True):
         ax.set(xlabel=xlabel, ylabel=ylabel)
         if log_x:
             ax.set_xscale("log")
+            ax.xaxis.set_minor_formatter(NullFormatter())
+        else:
+            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     axes[0].legend()
     fig.tight_layout()
     write_atomic(path, lambda p: fig.savefig(p, format="png", dpi=120))
