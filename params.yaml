@@ -56,7 +56,7 @@ expert:
   # provenance.json says how it was made) when there is one, else train; train: always train here.
   source: shipped
   num_envs: 64
-  iterations: 200
+  iterations: 100  # the CPU default's budget (about 30 min for the whole run); a shipped expert replaces it
   backend: batch
   device: cpu
   action_prior: false  # true: PD target q_ref + alpha a (learns faster, not the paper's q0 + alpha a)
@@ -83,12 +83,12 @@ dagger:
   torch_threads: 2  # the physics is idle while the student trains
   eval_rollouts: 10
   min_expert_success: 0.9  # experts below it are distilled anyway, with a warning in the log and reports
-  rounds: 12
+  rounds: 6
   steps_per_round: 250  # control steps per world and round (5 s)
   keep_rounds: 1  # 1 = Alg. 1's buffer reset; K = train on the last K rounds
   beta_start: 0.0  # probability that the expert acts in round 0 (Alg. 1: 0) ...
   beta_decay: 0.5  # ... times decay**round afterwards
-  epochs: 5  # passes over the kept rounds after each round
+  epochs: 3  # passes over the kept rounds after each round
   batch_size: 1024
   learning_rate: 3.0e-4
   seed: 0
@@ -108,9 +108,9 @@ mlp_unified:
 # The from-scratch multi-motion RL baseline (stage train_scratch): one PPO policy over every motion of
 # expert_motions, the expert knobs (omx_lib/train/expert.py ScratchStageConfig) with an env-step
 # budget. env_steps 0: the sum of the experts' env steps (the paper's matched comparison); the CPU
-# default is a tiny fixed budget (100 iterations of 64 worlds), far below the experts' (reports say so).
+# default is a tiny fixed budget (50 iterations of 64 worlds), far below the experts' (reports say so).
 scratch:
-  env_steps: 153600
+  env_steps: 76800
   num_envs: 64
   backend: batch
   device: cpu
@@ -131,7 +131,7 @@ posttrain:
   ps: true  # knee negative-power penalty
   actuator: nominal  # the actuator model's parameters: nominal (paper's table)
   num_envs: 64
-  iterations: 100
+  iterations: 60
   max_train_minutes: 0.0  # > 0: stop training after this wall time (the GPU profile sets it)
   backend: batch
   device: cpu
@@ -181,7 +181,7 @@ capacity:
 # Rollout GIFs (stage videos -> reports/videos/): each Table 1 method on the first motion of each test
 # set, in the evaluate conditions, the reference drawn as a green ghost.
 videos:
-  seconds: 3.0  # at most: an episode that terminates earlier ends its video there
+  seconds: 2.0  # at most: an episode that terminates earlier ends its video there
   fps: 12.5  # a divisor of the 50 Hz control rate
   width: 240
   height: 180
