@@ -1,11 +1,13 @@
-commit: 0ff6bedca27ff694e4f60823d5ab2f289d79e846
+commit: 56137e3076742aaf5dc0605348cad1d081687428
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
-  sha256: e4b1b9c426eb886762f1332d8f06099d9b4c9bf8de3643462ec7535554e5e5ff
+  sha256: 7976524a464dc909117cc76d783f2b1d33f4df549a02de1e33324fd9e5fb55d2
   synthetic: true
-  truncated: false
   control_rate_hz: 500.0
+  gains: the log's
+  truncated: false
+  dropped_samples: 0
   accepted_effects:
   - effect: delay
     joint: null
@@ -15,53 +17,53 @@ logs:
       d_samples:
       - 3.0
       - 3.0
-    heldout_rmse_before: 4.698392404280636
-    heldout_rmse_after: 0.9200358515147142
+    heldout_rmse_before: 4.698392403148531
+    heldout_rmse_after: 0.9200357650008474
     drop_ci95:
-    - 2.4712942835241973
-    - 2.6393801540258504
-    bic_before: 96167.46630523034
-    bic_after: -93529.3844076795
+    - 2.471294331139464
+    - 2.6393802076310933
+    bic_before: 96167.4610294923
+    bic_after: -93529.40354202152
     accepted: true
-    diagnostic: 0.8954856425157863
+    diagnostic: 0.8954856597589169
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.4974311316256717
-      Fv_nm_s_rad: 0.0014497727316871184
+      Fc_nm: 1.4974311047477797
+      Fv_nm_s_rad: 0.0014496640958955949
     ci95:
       Fc_nm:
-      - 1.4921027460766683
-      - 1.5030712716490282
+      - 1.492102716747939
+      - 1.5030712459338382
       Fv_nm_s_rad:
-      - -0.0008281195782621786
-      - 0.003829369453384069
-    heldout_rmse_before: 1.4986723226069871
-    heldout_rmse_after: 0.237582500491737
+      - -0.0008282306499965156
+      - 0.0038292622416249826
+    heldout_rmse_before: 1.49867210232838
+    heldout_rmse_after: 0.23758249808843895
     drop_ci95:
-    - 0.12176119569676354
-    - 0.12798605034696284
-    bic_before: -93529.3844076795
-    bic_after: -160018.6769418738
+    - 0.1217611640333415
+    - 0.12798601835987278
+    bic_before: -93529.40354202152
+    bic_after: -160018.68503591037
     accepted: true
-    diagnostic: 0.5469755415700361
+    diagnostic: 0.5469754820280273
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.14939205316066875
+      g: 0.14939203290162326
     ci95:
       g:
-      - 0.1489601265984995
-      - 0.14992872681671152
-    heldout_rmse_before: 1.6621862932557971
-    heldout_rmse_after: 0.18685549474331872
+      - 0.14896010502945725
+      - 0.14992870564355051
+    heldout_rmse_before: 1.662186206053841
+    heldout_rmse_after: 0.18685549526174325
     drop_ci95:
-    - 0.1893506211681208
-    - 0.2104855393601853
-    bic_before: -160018.6769418738
-    bic_after: -204005.4356634398
+    - 0.18935060245984334
+    - 0.21048552141578006
+    bic_before: -160018.68503591037
+    bic_after: -204005.43568238246
     accepted: true
-    diagnostic: 0.4077265681129114
+    diagnostic: 0.40772651117643743
   - effect: armature
     joint: left_ankle_pitch_joint
     params:
@@ -73,21 +75,21 @@ logs:
     heldout_rmse_before: 0.5239828009292318
     heldout_rmse_after: 0.042599847182902884
     drop_ci95:
-    - 0.023157072227327546
-    - 0.026346638028223398
-    bic_before: -204005.4356634398
-    bic_after: -206949.51099285064
+    - 0.02315707223724564
+    - 0.026346638066301248
+    bic_before: -204005.43568238246
+    bic_after: -206949.51101247163
     accepted: true
-    diagnostic: 0.034571754948048206
+    diagnostic: 0.03457175495584419
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 6.5781397309411
-        left_hip_roll_joint: 6.811031721775479
-        left_hip_yaw_joint: 2.7533141430033203
-        left_knee_joint: 5.248627297365605
-        left_ankle_pitch_joint: 1.9613847231224224
-        left_ankle_roll_joint: 1.9522843962862133
+        left_hip_pitch_joint: 6.578139701719218
+        left_hip_roll_joint: 6.811031642072123
+        left_hip_yaw_joint: 2.7533145517659516
+        left_knee_joint: 5.248627152350982
+        left_ankle_pitch_joint: 1.9613848055449652
+        left_ankle_roll_joint: 1.9522844870448264
       dynamics:
         left_hip_pitch_joint: 1.0771494034208107
         left_hip_roll_joint: 0.8959270307392034
@@ -97,12 +99,12 @@ logs:
         left_ankle_roll_joint: 0.035427132570292806
     identified:
       actuator:
-        left_hip_pitch_joint: 0.237582500491737
-        left_hip_roll_joint: 0.1801718326119856
-        left_hip_yaw_joint: 0.11378171260565037
-        left_knee_joint: 0.18685549474331872
-        left_ankle_pitch_joint: 0.11042814060309947
-        left_ankle_roll_joint: 0.11095612994093328
+        left_hip_pitch_joint: 0.23758249808843895
+        left_hip_roll_joint: 0.18017182933529333
+        left_hip_yaw_joint: 0.1137816949386855
+        left_knee_joint: 0.18685549526174325
+        left_ankle_pitch_joint: 0.11042813906048603
+        left_ankle_roll_joint: 0.1109561323480159
       dynamics:
         left_hip_pitch_joint: 1.0771494034208107
         left_hip_roll_joint: 0.8959270307392034
@@ -113,41 +115,41 @@ logs:
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.0144585254203118
-        lag1_autocorr: 0.03158207703652195
-        corr_q: 0.017760572004179957
-        corr_qdot: 0.00090577943479311
-        corr_tau: 0.00204435176532528
+        rmse_over_noise_floor: 1.014458525176437
+        lag1_autocorr: 0.03158207618096928
+        corr_q: 0.017760661783923038
+        corr_qdot: 0.0009058027211203993
+        corr_tau: 0.002044509699591082
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.0055631583633582
-        lag1_autocorr: 0.003211837172267344
-        corr_q: 0.0022682590206864156
-        corr_qdot: 0.006141874527479846
-        corr_tau: 0.01536392433076889
+        rmse_over_noise_floor: 1.0055631532141738
+        lag1_autocorr: 0.0032118278078065135
+        corr_q: 0.0022682762078667165
+        corr_qdot: 0.006143190645578987
+        corr_tau: 0.015362875464243954
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0100705432459078
-        lag1_autocorr: 0.015583913610239841
-        corr_q: 0.006329776827721574
-        corr_qdot: 0.01727637683196804
-        corr_tau: 0.0032549231962480407
+        rmse_over_noise_floor: 1.0100704784793444
+        lag1_autocorr: 0.015583784494686432
+        corr_q: 0.0063307992918379425
+        corr_qdot: 0.017272796462470805
+        corr_tau: 0.0032524015643368136
       left_knee_joint:
-        rmse_over_noise_floor: 0.9901158748600081
-        lag1_autocorr: -0.013331604140874474
-        corr_q: 0.00895354587190301
-        corr_qdot: 0.002887804618021007
-        corr_tau: 0.007572704604210347
+        rmse_over_noise_floor: 0.9901158907540913
+        lag1_autocorr: -0.013331571664730708
+        corr_q: 0.00895396974286173
+        corr_qdot: 0.0028903802681379044
+        corr_tau: 0.007572761286047616
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 1.0024447672346264
-        lag1_autocorr: 0.002334216216886098
-        corr_q: 0.0032873551341624256
-        corr_qdot: 0.00734944091630796
-        corr_tau: 8.020254179935428e-05
+        rmse_over_noise_floor: 1.002444756429032
+        lag1_autocorr: 0.0023341950308977746
+        corr_q: 0.0032872301737538784
+        corr_qdot: 0.007347630277253158
+        corr_tau: 8.062474358688402e-05
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 1.0076169200936986
-        lag1_autocorr: 0.007726732182620891
-        corr_q: 0.0044422308386255025
-        corr_qdot: 0.0008676019143821473
-        corr_tau: 0.005951029065201255
+        rmse_over_noise_floor: 1.0076169189999278
+        lag1_autocorr: 0.007726730152517128
+        corr_q: 0.004442299944125573
+        corr_qdot: 0.0008659709685715583
+        corr_tau: 0.005950546874099744
     dynamics:
       left_hip_pitch_joint:
         rmse_over_noise_floor: 1.0074446708646287
@@ -175,166 +177,168 @@ logs:
         corr_qacc: 0.05973471439782877
   replay_rmse:
     position_mrad:
-      nominal: 23.687099815325766
-      identified: 0.20314433185739425
-      injected: 0.20169427500377507
+      nominal: 23.687099779994362
+      identified: 0.2031443641235344
+      injected: 0.20169430150422948
     velocity_rad_s:
-      nominal: 0.6087391632382633
-      identified: 0.020013157046282884
-      injected: 0.020001432682046467
+      nominal: 0.6087391719899806
+      identified: 0.020013157068759495
+      injected: 0.020001432617559683
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: e7ee5fbae4a9fc9a03579d59a88446a7138cfddc090e9cf15bb2dfbd1d79ee7f
+  sha256: ef4af17edd62aca39baf27e3504153a051861d897df59a0f865565ed482ca4fa
   synthetic: true
-  truncated: false
   control_rate_hz: 50.0
+  gains: the log's
+  truncated: false
+  dropped_samples: 0
   accepted_effects:
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.15207484104572755
+      g: 0.15200821002291137
     ci95:
       g:
-      - 0.14939276064051796
-      - 0.15421111651912647
-    heldout_rmse_before: 0.8952083721747718
-    heldout_rmse_after: 0.22836564207223628
+      - 0.14935896685375827
+      - 0.15408830472483612
+    heldout_rmse_before: 0.9220034715423548
+    heldout_rmse_after: 0.22845371474340373
     drop_ci95:
-    - 0.03543763112365443
-    - 0.07492031939108314
-    bic_before: -8065.1263165291375
-    bic_after: -14519.45943335003
+    - 0.03713603285297744
+    - 0.08004869764044885
+    bic_before: -7987.207119336227
+    bic_after: -14471.724684920546
     accepted: true
-    diagnostic: 0.6698462700922445
+    diagnostic: 0.6715506191556122
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.4603620877923187
-      Fv_nm_s_rad: 0.010153472690902273
+      Fc_nm: 1.488804366014418
+      Fv_nm_s_rad: -0.0024219994082001987
     ci95:
       Fc_nm:
-      - 1.382535581471886
-      - 1.5267264676519507
+      - 1.4138231252422968
+      - 1.5608080550994192
       Fv_nm_s_rad:
-      - -0.025168071708884014
-      - 0.046569477057276855
-    heldout_rmse_before: 1.161850655664416
-    heldout_rmse_after: 0.7146742124505961
+      - -0.04428575951464791
+      - 0.033569517012041875
+    heldout_rmse_before: 1.1656823698148244
+    heldout_rmse_after: 0.7096183409555182
     drop_ci95:
-    - 0.03200105129991071
-    - 0.12013880218334726
-    bic_before: -14519.45943335003
-    bic_after: -21042.830340494493
+    - 0.034928451914756756
+    - 0.12032402667641706
+    bic_before: -14471.724684920546
+    bic_after: -21319.29182404037
     accepted: true
-    diagnostic: 0.6742162486306741
+    diagnostic: 0.6918321448156476
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.161850655664416
-        left_hip_roll_joint: 0.2192985278536767
-        left_hip_yaw_joint: 0.12521542601990765
-        left_knee_joint: 0.8952083721747718
-        left_ankle_pitch_joint: 0.1233779260434391
-        left_ankle_roll_joint: 0.1276179928854968
-        right_hip_pitch_joint: 0.2238587731280374
-        right_hip_roll_joint: 0.19973411759138582
-        right_hip_yaw_joint: 0.1411568862174191
-        right_knee_joint: 0.23345796041535893
-        right_ankle_pitch_joint: 0.12013466664889283
-        right_ankle_roll_joint: 0.11851667700778656
+        left_hip_pitch_joint: 1.1656823698148244
+        left_hip_roll_joint: 0.22103512671791947
+        left_hip_yaw_joint: 0.12475779897164922
+        left_knee_joint: 0.9220034715423548
+        left_ankle_pitch_joint: 0.12419479727704592
+        left_ankle_roll_joint: 0.1282984599437229
+        right_hip_pitch_joint: 0.22396137309205708
+        right_hip_roll_joint: 0.1949509171968482
+        right_hip_yaw_joint: 0.1408520201581008
+        right_knee_joint: 0.2404656593564687
+        right_ankle_pitch_joint: 0.12087804505994713
+        right_ankle_roll_joint: 0.11890643375889187
     identified:
       actuator:
-        left_hip_pitch_joint: 0.7146742124505961
-        left_hip_roll_joint: 0.2192985278536767
-        left_hip_yaw_joint: 0.12521542601990765
-        left_knee_joint: 0.22836564207223628
-        left_ankle_pitch_joint: 0.1233779260434391
-        left_ankle_roll_joint: 0.1276179928854968
-        right_hip_pitch_joint: 0.2238587731280374
-        right_hip_roll_joint: 0.19973411759138582
-        right_hip_yaw_joint: 0.1411568862174191
-        right_knee_joint: 0.23345796041535893
-        right_ankle_pitch_joint: 0.12013466664889283
-        right_ankle_roll_joint: 0.11851667700778656
+        left_hip_pitch_joint: 0.7096183409555182
+        left_hip_roll_joint: 0.22103512671791947
+        left_hip_yaw_joint: 0.12475779897164922
+        left_knee_joint: 0.22845371474340373
+        left_ankle_pitch_joint: 0.12419479727704592
+        left_ankle_roll_joint: 0.1282984599437229
+        right_hip_pitch_joint: 0.22396137309205708
+        right_hip_roll_joint: 0.1949509171968482
+        right_hip_yaw_joint: 0.1408520201581008
+        right_knee_joint: 0.2404656593564687
+        right_ankle_pitch_joint: 0.12087804505994713
+        right_ankle_roll_joint: 0.11890643375889187
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.335014142936444
-        lag1_autocorr: 0.36135743278183957
-        corr_q: 0.01706886415869565
-        corr_qdot: 0.03528888721452346
-        corr_tau: 0.04963385932673021
+        rmse_over_noise_floor: 1.33349585713762
+        lag1_autocorr: 0.3649545009814918
+        corr_q: 0.008871057236307314
+        corr_qdot: 0.04587090566571092
+        corr_tau: 0.030465792154314084
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.0370850573592278
-        lag1_autocorr: 0.05082912277866992
-        corr_q: 0.00897058112629971
-        corr_qdot: 0.0431330677736823
-        corr_tau: 0.013921976518826961
+        rmse_over_noise_floor: 1.0349370066813113
+        lag1_autocorr: 0.04834002638570042
+        corr_q: 0.004383985187075014
+        corr_qdot: 0.054177634508963096
+        corr_tau: 0.02119811515183132
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0120191424980909
-        lag1_autocorr: -0.011932186547088415
-        corr_q: 0.002174866267092363
-        corr_qdot: 0.03328451367637532
-        corr_tau: 0.001683184305517489
+        rmse_over_noise_floor: 1.0082766504028664
+        lag1_autocorr: -0.01787495209757742
+        corr_q: 0.005962569045386242
+        corr_qdot: 0.017057772270684043
+        corr_tau: 0.0242934816697187
       left_knee_joint:
-        rmse_over_noise_floor: 0.9551569112993703
-        lag1_autocorr: -0.04815218695892849
-        corr_q: 0.02255128551598971
-        corr_qdot: 0.15233536185315336
-        corr_tau: 0.01206992880179504
+        rmse_over_noise_floor: 0.9499448444568888
+        lag1_autocorr: -0.05627639015669904
+        corr_q: 0.021382606230837386
+        corr_qdot: 0.1460186848383702
+        corr_tau: 0.015063178077071844
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9878305796842928
-        lag1_autocorr: -0.03859886996595118
-        corr_q: 0.0028138128627704477
-        corr_qdot: 0.029754376701345914
-        corr_tau: 0.009003199261075439
+        rmse_over_noise_floor: 0.9867873899803068
+        lag1_autocorr: -0.03812755246354221
+        corr_q: 0.012997843112136415
+        corr_qdot: 0.0434212517670981
+        corr_tau: 0.04104065645079759
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9675318300392438
-        lag1_autocorr: -0.07228926797083274
-        corr_q: 0.12885539023354514
-        corr_qdot: 0.04263489519042872
-        corr_tau: 0.0018862859766847011
+        rmse_over_noise_floor: 0.9666012673417048
+        lag1_autocorr: -0.07345278231223677
+        corr_q: 0.11839180263269473
+        corr_qdot: 0.005537130547029742
+        corr_tau: 0.04314917096707682
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.9782934388939217
-        lag1_autocorr: -0.04636270007243139
-        corr_q: 0.05835866055894733
-        corr_qdot: 0.0713407741212606
-        corr_tau: 0.002085884807246249
+        rmse_over_noise_floor: 0.9814137384350893
+        lag1_autocorr: -0.04268679191419448
+        corr_q: 0.05914198593159207
+        corr_qdot: 0.07324170318022262
+        corr_tau: 0.01862217118548306
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.9513255482604214
-        lag1_autocorr: -0.061437301832119505
-        corr_q: 0.07746525216307124
-        corr_qdot: 0.03953652419520526
-        corr_tau: 0.03557287688570869
+        rmse_over_noise_floor: 0.9563480788931539
+        lag1_autocorr: -0.05228096171527393
+        corr_q: 0.07424529409204839
+        corr_qdot: 0.03608068749206375
+        corr_tau: 0.03259527630228267
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.962819345480711
-        lag1_autocorr: -0.08074897577954135
-        corr_q: 0.03600324777904872
-        corr_qdot: 0.08905073618005091
-        corr_tau: 0.0777447648882496
+        rmse_over_noise_floor: 0.959040165501004
+        lag1_autocorr: -0.08775813245268073
+        corr_q: 0.03775620693913161
+        corr_qdot: 0.07398891787451276
+        corr_tau: 0.06998141810021043
       right_knee_joint:
-        rmse_over_noise_floor: 1.0286279764150155
-        lag1_autocorr: 0.009713973536569782
-        corr_q: 0.0569906657031393
-        corr_qdot: 0.02033914736909855
-        corr_tau: 0.030617303918874118
+        rmse_over_noise_floor: 1.0214990675262505
+        lag1_autocorr: -0.0005557235128877692
+        corr_q: 0.05720376507765572
+        corr_qdot: 0.020283541603698982
+        corr_tau: 0.026065238247062122
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9831326719108189
-        lag1_autocorr: -0.026820729022718696
-        corr_q: 0.022358637556453686
-        corr_qdot: 0.04229087738217098
-        corr_tau: 0.015672594973136757
+        rmse_over_noise_floor: 0.9826199201088716
+        lag1_autocorr: -0.028109863868043854
+        corr_q: 0.020666878675344277
+        corr_qdot: 0.027513727850821294
+        corr_tau: 0.013237993895476212
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9442623974172584
-        lag1_autocorr: -0.08060066656397703
-        corr_q: 0.043602548932284706
-        corr_qdot: 0.026963948333287364
-        corr_tau: 0.08344909521787457
+        rmse_over_noise_floor: 0.9508727720340951
+        lag1_autocorr: -0.07078697848917877
+        corr_q: 0.06893010204860327
+        corr_qdot: 0.014932688998383419
+        corr_tau: 0.11291192189400241
   replay_rmse:
     position_mrad:
-      nominal: 7.64211924848745
-      identified: 6.987716432776322
-      injected: 7.051506868602862
+      nominal: 7.574045199741685
+      identified: 7.012428493907075
+      injected: 7.010473492858002
     velocity_rad_s:
-      nominal: 0.2602504666032466
-      identified: 0.2433832890243065
-      injected: 0.24476213472083977
+      nominal: 0.2517482145977677
+      identified: 0.2809395638728485
+      injected: 0.28116256058730155
