@@ -114,7 +114,7 @@ def test_unknown_params_key_is_refused(workdir, tmp_path):
     ("stage", "args", "section", "values", "message", "output"),
     [
         ("evaluate", ["flow"], "evaluate", {"rollouts": 0}, "evaluate.rollouts must be at least 1, not 0", "reports/metrics"),
-        ("videos", [], "videos", {"fps": 0}, "fps in (0, 50] (the control rate), not 3.0 and 0", "reports/videos"),
+        ("videos", [], "videos", {"seconds": 3.0, "fps": 0}, "(the control rate), not 3.0 and 0", "reports/videos"),
         ("train_scratch", [], "scratch", {"env_steps": -1}, "scratch.env_steps must be >= 0", "models/scratch"),
         ("train_scratch", [], "scratch", {"iterations": 5}, "scratch.iterations: the from-scratch baseline", "models/scratch"),
         (
