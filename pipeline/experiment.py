@@ -16,7 +16,7 @@ those sections) for each of `experiments.seeds`, and is evaluated under Table 1'
 from __future__ import annotations
 
 import argparse
-from dataclasses import asdict
+from dataclasses import asdict, replace
 
 import torch
 
@@ -26,8 +26,8 @@ from omx_lib.io import write_json
 from omx_lib.layout import EVAL_DIR, EXPERIMENTS_DIR
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.loaders import flow_config
-from omx_lib.train.experiments import METHODS, Budget, evaluate_run, experts_env_steps, motion_file, over_seeds, train_run
-from omx_lib.train.expert import ScratchStageConfig
+from omx_lib.train.experiments import METHODS, Budget, evaluate_run, motion_file, over_seeds, train_run
+from omx_lib.train.expert import ScratchStageConfig, experts_env_steps
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 from pipeline.distill import distill_config
 
@@ -101,7 +101,7 @@ def main() -> None:
     if problem:
         raise InputError(PARAMS_FILE, problem)
     env_steps = budget.scratch.env_steps or experts_env_steps(motions)
-    budget = Budget(budget.seeds, budget.distill, budget.scratch.with_budget(env_steps), budget.mlp_depth)
+    budget = replace(budget, scratch=budget.scratch.with_budget(env_steps))
     torch.set_num_threads(budget.distill.torch_threads)
     eval_motions = {m: load_canonical(motion_file(m)) for m in eval_names}
     folder = EXPERIMENTS_DIR / args.experiment / args.point

@@ -9,7 +9,7 @@ from pathlib import Path
 from omx_lib.io import write_text
 from omx_lib.layout import EVAL_DIR
 from omx_lib.report.scaling import scaling_figure, scaling_markdown
-from pipeline.common import PARAMS_FILE, experts_are_synthetic, load_params, main_guard, section
+from pipeline.common import experts_are_synthetic, load_params, main_guard, section
 
 REPORT = Path("reports/scaling.md")
 FIGURES = Path("reports/figures")
@@ -29,7 +29,7 @@ def main() -> None:
     scaling_figure(
         capacity, lambda p, m: p["over_seeds"][m]["parameters"]["mean"], "parameters", FIGURES / "capacity.png", log_x=True
     )
-    print(f"wrote {REPORT} ({PARAMS_FILE} points: {len(scalability)} library sizes, {len(capacity)} sizes)")
+    print(f"wrote {REPORT}")
 
 
 if __name__ == "__main__":

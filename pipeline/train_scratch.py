@@ -10,7 +10,6 @@ config.json and metrics.json (the budget beside the experts'); the evaluate@scra
 
 from __future__ import annotations
 
-import json
 from dataclasses import asdict
 from pathlib import Path
 
@@ -18,10 +17,10 @@ import torch
 
 from omx_lib.errors import InputError
 from omx_lib.io import write_csv, write_json
-from omx_lib.layout import EXPERTS_DIR, SCRATCH_DIR
+from omx_lib.layout import SCRATCH_DIR
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.metadata import EXPERT_INPUTS, policy_metadata
-from omx_lib.train.expert import ScratchStageConfig, train
+from omx_lib.train.expert import ScratchStageConfig, experts_env_steps, train
 from omx_lib.train.ppo import export_onnx
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
@@ -38,8 +37,8 @@ def main() -> None:
     motions = training_motions(params)
     if not motions:
         raise InputError(PARAMS_FILE, "expert_motions is empty: the from-scratch baseline trains on them")
-    experts_env_steps = sum(json.loads((EXPERTS_DIR / m / "metrics.json").read_text())["env_steps"] for m in motions)
-    cfg = cfg.with_budget(cfg.env_steps or experts_env_steps)
+    experts_steps = experts_env_steps(motions)
+    cfg = cfg.with_budget(cfg.env_steps or experts_steps)
     torch.set_num_threads(cfg.torch_threads)
     motion_files = [Path("data/retargeted") / f"{m}.npz" for m in motions]
     SCRATCH_DIR.mkdir(parents=True, exist_ok=True)
@@ -52,8 +51,8 @@ def main() -> None:
     write_json(SCRATCH_DIR / "config.json", config)
     iterations = trained.runner.current_learning_iteration
     record = {"motions": motions, "iterations": iterations, "env_steps": iterations * cfg.num_envs * ppo.num_steps_per_env}
-    write_json(SCRATCH_DIR / "metrics.json", record | {"experts_env_steps": experts_env_steps})
-    print(f"scratch: {iterations} iterations over {motions} ({record['env_steps']} env steps; the experts': {experts_env_steps})")
+    write_json(SCRATCH_DIR / "metrics.json", record | {"experts_env_steps": experts_steps})
+    print(f"scratch: {iterations} iterations over {motions} ({record['env_steps']} env steps; the experts': {experts_steps})")
 
 
 if __name__ == "__main__":

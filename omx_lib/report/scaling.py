@@ -10,6 +10,7 @@ from pathlib import Path
 from omx_lib.io import write_atomic
 from omx_lib.report.common import header
 
+METRIC_COLUMNS = ("success (%)", "MPJPE (mm)", "Δvel (mm/frame)", "Δacc (mm/frame²)")
 METHOD_LABELS = {"flow": "flow student (DAgger)", "mlp_unified": "MLP student (DAgger)", "scratch": "from-scratch RL"}
 
 
@@ -25,6 +26,26 @@ def _metric_cells(stats: dict) -> str:
         f"{_mean_std(stats['success_rate'], 100.0)} | {_mean_std(stats['mpjpe_mm'])} | "
         f"{_mean_std(stats['dvel_mm_per_frame'], digits=2)} | {_mean_std(stats['dacc_mm_per_frame2'], digits=2)}"
     )
+
+
+def _table(
+    points: list[dict],
+    lead_columns: list[str],
+    lead: Callable[[dict, str], list[str]],
+    trail_columns: list[str],
+    trail: Callable[[dict, str], list[str]],
+    parameters: bool = False,
+) -> list[str]:
+    """A row per point and method: the point's lead cells, the method (and its parameter count), the
+    metrics (mean ± std over seeds), the trailing cells."""
+    columns = [*lead_columns, "method", *(["parameters"] if parameters else []), *METRIC_COLUMNS, *trail_columns]
+    lines = ["| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
+    for p in points:
+        for method, stats in p["over_seeds"].items():
+            count = [f"{round(stats['parameters']['mean']):,}"] if parameters else []
+            cells = [*lead(p, method), METHOD_LABELS[method], *count, _metric_cells(stats), *trail(p, method)]
+            lines.append("| " + " | ".join(cells) + " |")
+    return lines
 
 
 def _budget_lines(point: dict) -> list[str]:
@@ -55,14 +76,11 @@ def scalability_markdown(points: list[dict]) -> list[str]:
         "library and evaluates on its first 10 motions.",
         "",
         *_budget_lines(first),
-        "| library size | motions | method | success (%) | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | episodes per seed |",
-        "|---|---|---|---|---|---|---|---|",
     ]
-    for p in points:
-        for method, stats in p["over_seeds"].items():
-            episodes = next(r["over_episodes"]["episodes"] for r in p["runs"] if r["method"] == method)
-            library = f"{len(p['library'])} | {', '.join(p['library'])}"
-            lines.append(f"| {library} | {METHOD_LABELS[method]} | {_metric_cells(stats)} | {episodes} |")
+    lines += _table(
+        points, ["library size", "motions"], lambda p, _: [str(len(p["library"])), ", ".join(p["library"])],
+        ["episodes per seed"], lambda p, m: [str(next(r["over_episodes"]["episodes"] for r in p["runs"] if r["method"] == m))],
+    )  # fmt: skip
     return [*lines, "", "Figure: `reports/figures/scalability.png`.", ""]
 
 
@@ -76,13 +94,8 @@ def capacity_markdown(points: list[dict]) -> list[str]:
         f"motion ({', '.join(first['library'])}) with the same data recipe and evaluated on them.",
         "",
         *_budget_lines(first),
-        "| size | method | parameters | success (%) | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) |",
-        "|---|---|---|---|---|---|---|",
     ]
-    for p in points:
-        for method, stats in p["over_seeds"].items():
-            parameters = round(stats["parameters"]["mean"])
-            lines.append(f"| {p['point']} | {METHOD_LABELS[method]} | {parameters:,} | {_metric_cells(stats)} |")
+    lines += _table(points, ["size"], lambda p, _: [p["point"]], [], lambda p, m: [], parameters=True)
     return [*lines, "", "Figure: `reports/figures/capacity.png`.", ""]
 
 

@@ -10,7 +10,6 @@ interrupted stage resumes run by run.
 
 from __future__ import annotations
 
-import json
 import shutil
 import statistics
 from dataclasses import dataclass, replace
@@ -18,7 +17,6 @@ from pathlib import Path
 
 from omx_lib.eval.policies import EvaluateStageConfig
 from omx_lib.eval.rollout import Policy, evaluate_motions, summarize
-from omx_lib.layout import EXPERTS_DIR
 from omx_lib.motion.canonical import Motion, load_canonical
 from omx_lib.policy.flow import FlowPolicyConfig, parameter_count
 from omx_lib.policy.loaders import load_expert
@@ -77,11 +75,6 @@ def evaluate_run(run: Run, eval_motions: dict[str, Motion], cfg: EvaluateStageCo
     rows, per_motion = evaluate_motions(eval_motions, run.act, cfg.env_config(run.action_prior), cfg.rollouts, cfg.seed + 1)
     record = {"method": run.method, "seed": run.seed, "parameters": run.parameters}
     return record | {"over_episodes": {k: round(v, 4) for k, v in summarize(rows).items()}, "motions": per_motion}
-
-
-def experts_env_steps(motions: list[str]) -> int:
-    """The sum of the env steps of the experts of `motions` (the matched from-scratch budget)."""
-    return sum(int(json.loads((EXPERTS_DIR / m / "metrics.json").read_text())["env_steps"]) for m in motions)
 
 
 def over_seeds(runs: list[dict]) -> dict[str, dict[str, dict[str, float]]]:

@@ -20,6 +20,7 @@ from pathlib import Path
 import torch
 
 from omx_lib.io import digest, write_json
+from omx_lib.layout import EXPERTS_DIR
 from omx_lib.motion.canonical import Motion
 from omx_lib.sim.config import EnvConfig, expert_training
 from omx_lib.sim.env import TrackingEnv
@@ -75,6 +76,11 @@ class ScratchStageConfig(ExpertStageConfig):
 
 # Budget, evaluation and thread knobs do not change what a checkpoint holds, so they do not stop a resume.
 NOT_RESUME_KEYS = ("iterations", "env_steps", "eval_rollouts", "max_train_minutes", "source", "nthread", "torch_threads")
+
+
+def experts_env_steps(motions: list[str]) -> int:
+    """The sum of the env steps of the experts of `motions` (the from-scratch baseline's matched budget)."""
+    return sum(int(json.loads((EXPERTS_DIR / m / "metrics.json").read_text())["env_steps"]) for m in motions)
 
 
 def termination_scale(cfg: ExpertStageConfig, iteration: int) -> float:
