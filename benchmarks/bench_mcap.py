@@ -4,8 +4,10 @@
     ... --baseline /tmp/old_mcap_log.py   # also read the same file with another version of the reader
 
 The log is synthetic random data in the real schema (29 joints: /joint_states and /joint_commands
-as foxglove.JointStates, /imu JSON). Peak memory is the Python heap's (tracemalloc) during
-`read_log`, plus the process's peak RSS at the end.
+as foxglove.JointStates, /imu JSON). Each reader reads the file twice: timed, then under tracemalloc
+for the Python heap's peak (tracemalloc slows numpy's allocations, so it is not timed); plus the
+process's peak RSS at the end. `decompress_s`: zstd decompression of every chunk alone, the floor
+of any reader of this file on one core.
 """
 
 from __future__ import annotations
@@ -23,6 +25,9 @@ import tracemalloc
 from pathlib import Path
 
 import numpy as np
+import zstandard
+from mcap.records import Chunk
+from mcap.stream_reader import StreamReader
 
 from omx_lib.robot import g1
 from omx_lib.sysid.mcap_log import JointLog, read_log, write_log
@@ -59,17 +64,30 @@ def main() -> None:
             sys.modules[spec.name] = module  # its dataclasses look their module up there
             spec.loader.exec_module(module)
             readers = {f"baseline {args.baseline.name}": module.read_log} | readers
+        with open(path, "rb") as f:
+            t0 = time.perf_counter()
+            chunks = [r for r in StreamReader(f, emit_chunks=True).records if isinstance(r, Chunk)]
+            read_chunks_s = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        for chunk in chunks:
+            zstandard.ZstdDecompressor().decompress(chunk.data, max_output_size=chunk.uncompressed_size)
+        decompress_s = time.perf_counter() - t0
+        del chunks
         for name, reader in readers.items():
-            tracemalloc.start()
             t0 = time.perf_counter()
             back = reader(path)
             read_s = time.perf_counter() - t0
+            del back
+            tracemalloc.start()
+            back = reader(path)
             _, peak = tracemalloc.get_traced_memory()
             tracemalloc.stop()
             rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3
             print(json.dumps({
                 "reader": name, "samples": back.num_samples, "file_mb": round(path.stat().st_size / 1e6),
-                "write_s": round(write_s, 1), "read_s": round(read_s, 1), "read_samples_s": round(back.num_samples / read_s),
+                "write_s": round(write_s, 1), "read_s": round(read_s, 2), "read_samples_s": round(back.num_samples / read_s),
+                "decompress_s": round(decompress_s, 2), "decompress_bound_samples_s": round(back.num_samples / decompress_s),
+                "chunk_records_read_s": round(read_chunks_s, 2),
                 "read_peak_heap_mb": round(peak / 1e6), "process_peak_rss_mb": round(rss_mb),
             }), flush=True)  # fmt: skip
             del back

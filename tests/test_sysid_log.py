@@ -9,12 +9,13 @@ import numpy as np
 import pytest
 from foxglove_schemas_protobuf.JointStates_pb2 import JointStates
 from mcap.reader import make_reader
-from mcap.writer import Writer
+from mcap.writer import CompressionType, IndexType, Writer
 from mcap_protobuf.schema import build_file_descriptor_set
 
 from omx_lib.errors import InputError
 from omx_lib.robot import g1
 from omx_lib.sysid.benchlog import BenchConfig, generate_bench_log
+from omx_lib.sysid.mcap_decode import McapBatches, decode_joint_states
 from omx_lib.sysid.mcap_log import _joint_states, _stamp, read_log, write_log
 from omx_lib.sysid.plant import Effects
 
@@ -85,6 +86,99 @@ def test_log_without_joint_commands_is_refused(nominal_log, tmp_path):
             w.add_message(states, ns, _joint_states(ts, list(g1.JOINT_NAMES), nominal_log.position[k]), ns)
         w.finish()
     with pytest.raises(InputError, match=r"states_only\.mcap.*no /joint_commands channel"):
+        read_log(path)
+
+
+def _write_raw(path, names, states, commands, **writer_options):
+    """A joint log written straight with mcap's Writer (layouts other than write_log's); states (T, 3, J)."""
+    with open(path, "wb") as f:
+        w = Writer(f, **writer_options)
+        w.start()
+        fds = build_file_descriptor_set(JointStates).SerializeToString()
+        schema = w.register_schema(name="foxglove.JointStates", encoding="protobuf", data=fds)
+        gains = {"kp": json.dumps(g1.KP.tolist()), "kd": json.dumps(g1.KD.tolist())}
+        state_ch = w.register_channel("/joint_states", "protobuf", schema)
+        command_ch = w.register_channel("/joint_commands", "protobuf", schema, metadata=gains)
+        meta = {"robot": "g1", "base_mode": "fixed", "control_rate_hz": "500", "joint_names": json.dumps(names)}
+        w.add_metadata("omx", meta)
+        for k in range(states.shape[0]):
+            ns, ts = _stamp(k / 500)
+            w.add_message(command_ch, ns, _joint_states(ts, names, commands[k]), ns)
+            w.add_message(state_ch, ns, _joint_states(ts, names, *states[k]), ns)
+        w.finish()
+
+
+def _protobuf_rows(path, topic):
+    """(T, 3 J) float64 [position, velocity, effort] of every message on `topic`, by the protobuf library."""
+    rows = []
+    with open(path, "rb") as f:
+        for _, _, message in make_reader(f).iter_messages(topics=[topic]):
+            msg = JointStates()
+            msg.ParseFromString(message.data)
+            rows.append([getattr(js, a) for a in ("position", "velocity", "effort") for js in msg.joints])
+    return np.array(rows)
+
+
+@pytest.mark.parametrize(
+    "writer_options",
+    [
+        {"compression": CompressionType.ZSTD, "chunk_size": 1 << 14},  # many small chunks, indexed
+        {"compression": CompressionType.LZ4, "index_types": IndexType.NONE},  # chunks walked record by record
+        {"use_chunking": False},  # loose messages
+    ],
+    ids=["zstd-indexed", "lz4-unindexed", "unchunked"],
+)
+def test_batch_decoding_matches_the_protobuf_library_bit_for_bit(tmp_path, writer_options):
+    """The fast path (template layout) and the fallback (messages where proto3 left out an exact 0.0)
+    both give the protobuf library's float64 values, in every file layout."""
+    rng = np.random.default_rng(3)
+    names = list(g1.JOINT_NAMES)
+    states = rng.standard_normal((300, 3, 29)) * np.logspace(-30, 30, 29)
+    states[rng.random(states.shape) < 0.002] = 0.0  # omitted by proto3: those messages take the fallback
+    states[7, 1, 4] = -0.0
+    commands = rng.standard_normal((300, 29))
+    commands[::50, 0] = 0.0
+    path = tmp_path / "layout.mcap"
+    _write_raw(path, names, states, commands, **writer_options)
+    for topic in ("/joint_states", "/joint_commands"):
+        expect = _protobuf_rows(path, topic)
+        got = []
+        with open(path, "rb") as f:
+            walk = McapBatches(f, batch_bytes=1 << 16)
+            for batch in walk:
+                (channel_id,) = [c.id for c in walk.channels.values() if c.topic == topic]
+                offsets, lengths, _ = batch.channel(channel_id)
+                got.append(decode_joint_states(batch.data, offsets, lengths, names, pytest.fail))
+        got = np.concatenate(got)
+        assert got.shape == expect.shape
+        assert np.array_equal(got.view(np.uint64), expect.view(np.uint64)), topic
+    back = read_log(path)
+    assert np.array_equal(back.velocity, states[:, 1].astype(np.float32))
+
+
+def test_a_message_with_other_joint_names_is_refused_wherever_it_is(tmp_path):
+    names = list(g1.JOINT_NAMES)
+    rng = np.random.default_rng(0)
+    states, commands = rng.standard_normal((400, 3, 29)), rng.standard_normal((400, 29))
+    path = tmp_path / "renamed.mcap"
+    with open(path, "wb") as f:
+        w = Writer(f, chunk_size=1 << 14)
+        w.start()
+        fds = build_file_descriptor_set(JointStates).SerializeToString()
+        schema = w.register_schema(name="foxglove.JointStates", encoding="protobuf", data=fds)
+        state_ch = w.register_channel("/joint_states", "protobuf", schema)
+        command_ch = w.register_channel("/joint_commands", "protobuf", schema)
+        w.add_metadata("omx", {"robot": "g1", "base_mode": "fixed", "control_rate_hz": "500", "joint_names": json.dumps(names)})
+        # Two names of the same length swapped: the message keeps its size, only its bytes differ.
+        i, j = next((i, j) for i in range(29) for j in range(i + 1, 29) if len(names[i]) == len(names[j]))
+        swapped = list(names)
+        swapped[i], swapped[j] = names[j], names[i]
+        for k in range(400):
+            ns, ts = _stamp(k / 500)
+            w.add_message(command_ch, ns, _joint_states(ts, names, commands[k]), ns)
+            w.add_message(state_ch, ns, _joint_states(ts, swapped if k == 333 else names, *states[k]), ns)
+        w.finish()
+    with pytest.raises(InputError, match=r"renamed\.mcap: /joint_states: joints .* do not match the metadata's joint_names"):
         read_log(path)
 
 

@@ -16,21 +16,21 @@ samples kept (float32), not the file; a truncated file yields the samples before
 from __future__ import annotations
 
 import json
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import zstandard
 from foxglove_schemas_protobuf.JointStates_pb2 import JointStates
 from google.protobuf.timestamp_pb2 import Timestamp
-from mcap.exceptions import McapError
-from mcap.records import Channel, Message, Metadata, Schema
-from mcap.stream_reader import StreamReader
 from mcap.writer import CompressionType, Writer
 from mcap_protobuf.schema import build_file_descriptor_set
 
 from omx_lib.errors import InputError
 from omx_lib.io import atomic_path
 from omx_lib.robot import g1
+from omx_lib.sysid.mcap_decode import McapBatches, Truncated, decode_joint_states, decode_json
 
 MAX_NAN_SHARE = 0.01  # more samples with NaN than this (or two in a row) is a broken log, not a glitch
 # The sample rate is the timestamps' (median interval); the metadata's control_rate_hz must agree this well.
@@ -112,8 +112,9 @@ def write_log(path: Path, log: JointLog) -> None:
     """Write `log` as an MCAP file (zstd chunks), atomically."""
     names = log.joint_names
     with atomic_path(path) as tmp, open(tmp, "wb") as f:
-        # 64 kB chunks (~90 samples of 29 joints): a cut file loses at most one of them.
-        w = Writer(f, compression=CompressionType.ZSTD, chunk_size=1 << 16)
+        # 256 kB chunks (~100 samples of 29 joints with IMU): a cut file loses at most one of them, and the
+        # reader (mcap_decode) pays its per-chunk cost once per ~100 samples.
+        w = Writer(f, compression=CompressionType.ZSTD, chunk_size=1 << 18)
         w.start(profile="", library="omx")
         fds = build_file_descriptor_set(JointStates).SerializeToString()
         joint_schema = w.register_schema(name="foxglove.JointStates", encoding="protobuf", data=fds)
@@ -154,100 +155,84 @@ def write_log(path: Path, log: JointLog) -> None:
         w.finish()
 
 
-class _Columns:
-    """float32 rows gathered in fixed blocks, joined once at the end: the peak is about twice the
-    data (blocks + result), not the three times of a doubling array."""
-
-    BLOCK_ROWS = 8192
-
-    def __init__(self, width: int) -> None:
-        self.blocks: list[np.ndarray] = []
-        self.width = width
-        self.n = 0
-
-    def append(self, row) -> None:
-        if self.n == len(self.blocks) * self.BLOCK_ROWS:
-            self.blocks.append(np.empty((self.BLOCK_ROWS, self.width), np.float32))
-        self.blocks[-1][self.n % self.BLOCK_ROWS] = row
-        self.n += 1
-
-    def array(self) -> np.ndarray:
-        out = np.concatenate(self.blocks)[: self.n] if self.blocks else np.zeros((0, self.width), np.float32)
-        self.blocks = []
-        return out
-
-
 def read_log(path: Path) -> JointLog:
-    """Stream an MCAP log into a `JointLog`. Bad input raises InputError naming the file."""
+    """Read an MCAP log into a `JointLog`, a batch of chunks at a time (omx_lib.sysid.mcap_decode).
+    Bad input raises InputError naming the file."""
     path = Path(path)
-    channels: dict[int, str] = {}
-    schemas: dict[int, str] = {}
-    meta: dict[str, str] | None = None
-    gains: dict[str, str] = {}
-    names: list[str] | None = None
-    cols: dict[str, _Columns] = {}
-    times: dict[str, list[int]] = {"/joint_states": [], "/joint_commands": []}
+    parts: dict[str, list[np.ndarray]] = {topic: [] for topic in ("state", "command", "imu", "pose")}
+    times: dict[str, list[np.ndarray]] = {"/joint_states": [], "/joint_commands": []}
     truncated = False
+    walk: McapBatches | None = None
+
+    def names_from(walk: McapBatches) -> list[str]:
+        if "omx" not in walk.metadata:
+            raise InputError(path, "joint messages before the 'omx' metadata record (joint names)")
+        return json.loads(walk.metadata["omx"]["joint_names"])
+
     with open(path, "rb") as f:
+        walk = McapBatches(f)
         try:
-            for record in StreamReader(f, skip_magic=False).records:
-                if isinstance(record, Schema):
-                    schemas[record.id] = record.name
-                elif isinstance(record, Channel):
-                    channels[record.id] = record.topic
-                    if record.topic == "/joint_commands":
-                        gains = dict(record.metadata)
-                elif isinstance(record, Metadata) and record.name == "omx":
-                    meta = dict(record.metadata)
-                    names = json.loads(meta["joint_names"])
-                elif isinstance(record, Message):
-                    topic = channels.get(record.channel_id)
-                    if topic in times:
-                        if names is None:
-                            raise InputError(path, "joint messages before the 'omx' metadata record (joint names)")
-                        _read_joint_message(topic, record.data, names, cols, path)
-                        times[topic].append(record.log_time)
-                    elif topic == "/imu":
-                        g = json.loads(record.data)["angular_velocity"]
-                        cols.setdefault("imu", _Columns(3)).append([g["x"], g["y"], g["z"]])
-                    elif topic == "/base_pose":
-                        b = json.loads(record.data)
-                        row = [b["position"][k] for k in "xyz"] + [b["orientation"][k] for k in "wxyz"]
-                        cols.setdefault("pose", _Columns(7)).append(row)
-        except (McapError, EOFError, ValueError) as e:
-            if meta is not None:
-                truncated = True
-                print(f"warning: {path}: file ends mid-record ({type(e).__name__}): keeping the samples before the cut")
-            else:
+            for batch in walk:
+                by_topic = {c.topic: c.id for c in walk.channels.values()}
+                for topic, key in (("/joint_states", "state"), ("/joint_commands", "command")):
+                    offsets, lengths, log_times = batch.channel(by_topic.get(topic, -1))
+                    if offsets.size:
+                        names = names_from(walk)
+
+                        def mismatch(got: list[str], topic: str = topic) -> None:
+                            raise InputError(path, f"{topic}: joints {got[:3]}... do not match the metadata's joint_names")
+
+                        rows = decode_joint_states(batch.data, offsets, lengths, names, mismatch)
+                        parts[key].append((rows if key == "state" else rows[:, : len(names)]).astype(np.float32))
+                        times[topic].append(log_times)
+                offsets, lengths, _ = batch.channel(by_topic.get("/imu", -1))
+                if offsets.size:
+                    gyro = [m["angular_velocity"] for m in decode_json(batch.data, offsets, lengths)]
+                    parts["imu"].append(np.array([[g["x"], g["y"], g["z"]] for g in gyro], np.float32))
+                offsets, lengths, _ = batch.channel(by_topic.get("/base_pose", -1))
+                if offsets.size:
+                    rows = [
+                        [b["position"][k] for k in "xyz"] + [b["orientation"][k] for k in "wxyz"]
+                        for b in decode_json(batch.data, offsets, lengths)
+                    ]
+                    parts["pose"].append(np.array(rows, np.float32))
+        except Truncated as e:
+            if "omx" not in walk.metadata:
                 raise InputError(path, f"not a readable MCAP log ({e})") from None
+            truncated = True
+            print(f"warning: {path}: file ends mid-record ({e}): keeping the samples before the cut")
+        except (ValueError, KeyError, struct.error, zstandard.ZstdError) as e:
+            raise InputError(path, f"not a readable MCAP log ({type(e).__name__}: {e})") from None
+    meta = walk.metadata.get("omx")
+    names = json.loads(meta["joint_names"]) if meta else None
+    channels = {c.topic for c in walk.channels.values()}
     if meta is None or names is None:
         raise InputError(path, "no 'omx' metadata record (robot, base_mode, control_rate_hz, joint_names)")
     for topic in times:
-        if topic not in channels.values():
+        if topic not in channels:
             raise InputError(path, f"no {topic} channel: a joint log needs /joint_states and /joint_commands")
     if sorted(names) != sorted(g1.JOINT_NAMES):
         unknown = sorted(set(names) - set(g1.JOINT_NAMES))
         missing = sorted(set(g1.JOINT_NAMES) - set(names))
         raise InputError(path, f"joint names do not match the G1's: unknown {unknown[:3]}, missing {missing[:3]}")
-    n = min(len(times["/joint_states"]), len(times["/joint_commands"]))
+    stamps = {topic: np.concatenate(t) if t else np.zeros(0, np.int64) for topic, t in times.items()}
+    n = min(stamps["/joint_states"].size, stamps["/joint_commands"].size)
     if n < 2:
         raise InputError(path, f"only {n} joint samples")
-    for topic, stamps in times.items():
-        back = np.flatnonzero(np.diff(np.asarray(stamps[:n], np.int64)) <= 0)
+    for topic, t in stamps.items():
+        back = np.flatnonzero(np.diff(t[:n]) <= 0)
         if back.size:
             raise InputError(path, f"{topic}: timestamps not increasing at sample {back[0] + 1} (of {n})")
     rate_hz = float(meta["control_rate_hz"])
-    measured_hz = 1e9 / float(np.median(np.diff(np.asarray(times["/joint_commands"][:n], np.int64))))
+    measured_hz = 1e9 / float(np.median(np.diff(stamps["/joint_commands"][:n])))
     if abs(measured_hz / rate_hz - 1.0) > RATE_TOLERANCE:
         raise InputError(
             path, f"control_rate_hz is {rate_hz:g} in the 'omx' metadata, but the timestamps say {measured_hz:.1f} Hz"
         )
-    t0 = times["/joint_commands"][0]
-    state = cols["state"].array()[:n]
-    command = cols["command"].array()[:n]
+    t0 = stamps["/joint_commands"][0]
+    state, command, imu, pose = (np.concatenate(parts[k])[:n] if parts[k] else None for k in ("state", "command", "imu", "pose"))
+    parts.clear()
     j = len(names)
-    imu = cols["imu"].array()[:n] if "imu" in cols else None
-    pose = cols["pose"].array()[:n] if "pose" in cols else None
     keep = _finite_rows(path, state, command)
     # Columns in the robot model's joint order, whatever order the log used (copies only when needed:
     # a 10-minute log's arrays are ~35 MB each).
@@ -257,6 +242,7 @@ def read_log(path: Path) -> JointLog:
         x = x if keep.all() else x[keep]
         return x if order == list(range(j)) else x[:, order]
 
+    gains = next((dict(c.metadata) for c in walk.channels.values() if c.topic == "/joint_commands"), {})
     kp, kd = (np.asarray(json.loads(gains.get(k, "[]")), np.float32) for k in ("kp", "kd"))
     for name, g in (("kp", kp), ("kd", kd)):
         if g.size not in (0, j) or not np.all(np.isfinite(g)) or np.any(g < 0):
@@ -264,7 +250,7 @@ def read_log(path: Path) -> JointLog:
     extra = {k: v for k, v in meta.items() if k not in ("robot", "base_mode", "control_rate_hz", "joint_names")}
     return JointLog(
         joint_names=list(g1.JOINT_NAMES),
-        t_s=((np.asarray(times["/joint_commands"][:n], np.float64) - t0) / 1e9)[keep],
+        t_s=((stamps["/joint_commands"][:n] - t0) / 1e9)[keep],
         position=by_model(state[:, :j]),
         velocity=by_model(state[:, j : 2 * j]),
         effort=by_model(state[:, 2 * j :]),
@@ -293,16 +279,3 @@ def _finite_rows(path: Path, state: np.ndarray, command: np.ndarray) -> np.ndarr
         raise InputError(path, f"{int(bad.sum())} samples with NaN/inf from sample {first} (not isolated glitches)")
     print(f"warning: {path}: dropped {int(bad.sum())} isolated samples with NaN/inf")
     return ~bad
-
-
-def _read_joint_message(topic: str, data: bytes, names: list[str], cols: dict[str, _Columns], path: Path) -> None:
-    msg = JointStates()
-    msg.ParseFromString(data)
-    got = [js.name for js in msg.joints]
-    if got != names:
-        raise InputError(path, f"{topic}: joints {got[:3]}... do not match the metadata's joint_names")
-    if topic == "/joint_states":
-        row = [js.position for js in msg.joints] + [js.velocity for js in msg.joints] + [js.effort for js in msg.joints]
-        cols.setdefault("state", _Columns(3 * len(names))).append(row)
-    else:
-        cols.setdefault("command", _Columns(len(names))).append([js.position for js in msg.joints])
