@@ -899,6 +899,7 @@ stages:
     - omx_lib/sim/tmath.py
     - omx_lib/sysid/__init__.py
     - omx_lib/sysid/benchlog.py
+    - omx_lib/sysid/mcap_decode.py
     - omx_lib/sysid/mcap_log.py
     - omx_lib/sysid/plant.py
     - omx_lib/train/__init__.py
@@ -928,6 +929,7 @@ stages:
     - omx_lib/sim/actuator.py
     - omx_lib/sysid/__init__.py
     - omx_lib/sysid/identify.py
+    - omx_lib/sysid/mcap_decode.py
     - omx_lib/sysid/mcap_log.py
     - omx_lib/sysid/plant.py
     - omx_lib/sysid/replay.py

@@ -208,7 +208,9 @@ bench_log:
 sysid:
   joints: []  # empty: the excited group named in a bench log's metadata
   train_share: 0.7
-  top_k: 3
-  max_effects: 6
+  top_k: 3  # candidates tried per group of residual columns (a joint's actuator or dynamics column) per round
+  max_effects: 100  # a safety cap only: the loop runs until no candidate passes
+  min_relative_drop: 0.01  # an accepted effect lowers the held-out RMSE of its columns by at least this share
+  max_relative_ci_width: 1.0  # a parameter's 95 % interval (in torque) may span at most this x the effect's torque
   seed: 0
   gains_if_missing: refuse  # a log without kp/kd: refuse, or nominal (the G1's built-in gains)

@@ -22,7 +22,7 @@ from omx_lib.io import commit, write_text
 from omx_lib.report.sysid import residual_figure, sysid_markdown
 from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams
-from omx_lib.sysid.identify import effects_from_fits, identify
+from omx_lib.sysid.identify import effects_from_fits, identify, rejection_summary
 from omx_lib.sysid.mcap_log import JointLog, read_log
 from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 from omx_lib.sysid.replay import replay_fixed_base, replay_windows
@@ -37,8 +37,10 @@ REPORT = Path("reports/sysid.md")
 class SysidStageConfig:
     joints: tuple[str, ...] = ()  # empty: a bench log's excited group, or both legs of an on-ground log
     train_share: float = 0.7  # the first share of each log fits, the rest is the held-out test
-    top_k: int = 3  # candidates tried for acceptance per round, best first
-    max_effects: int = 6
+    top_k: int = 3  # candidates tried per group of residual columns per round, best first
+    max_effects: int = 100  # a safety cap: the loop runs until no candidate passes (sysid.md says if it was hit)
+    min_relative_drop: float = 0.01  # an accepted effect lowers its columns' held-out RMSE by at least this share
+    max_relative_ci_width: float = 1.0  # a parameter's 95 % interval, in torque, against the effect's torque
     seed: int = 0
     # A log whose /joint_commands channel carries no kp/kd: "refuse" it, or model it with the G1's
     # built-in gains ("nominal", stated in the outputs).
@@ -77,6 +79,7 @@ def main() -> None:
             raise InputError(PARAMS_FILE, f"sysid.joints: name the joints to study in {path.name}")
         res = identify(
             log, joints, params, train_share=cfg.train_share, top_k=cfg.top_k, max_effects=cfg.max_effects, seed=cfg.seed,
+            min_relative_drop=cfg.min_relative_drop, max_relative_ci_width=cfg.max_relative_ci_width,
         )  # fmt: skip
         synthetic = log.metadata.get("synthetic") == "true"
         replay = replay_errors(log, joints, params, res)
@@ -94,6 +97,9 @@ def main() -> None:
                     asdict(f) | {"ci95": {k: list(v) for k, v in f.ci95.items()}, "drop_ci95": list(f.drop_ci95)}
                     for f in res.accepted
                 ],
+                "rounds": len(res.ranking),
+                "cap_hit": res.cap_hit,
+                "rejected": rejection_summary(res.rejected),
                 "heldout_rmse_nm": {"nominal": res.heldout_rmse_nominal, "identified": res.heldout_rmse_final},
                 "unexplained": res.unexplained,
                 "replay_rmse": replay,

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
+from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams
 from omx_lib.sysid.benchlog import BenchConfig, generate_bench_log
-from omx_lib.sysid.identify import identify
+from omx_lib.sysid.identify import _judge, _linear_candidate, identify, implausible
 from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 
 P = ActuatorParams.g1_nominal()
@@ -101,3 +103,90 @@ def test_identified_effects_fold_into_the_simulated_actuator():
     assert backend.model.dof_armature[6 + k] == pytest.approx(g1.ARMATURE[k] + 0.02)
     others = [i for i in range(29) if i != k]
     assert backend.model.dof_armature[6:][others] == pytest.approx(g1.ARMATURE[others])
+
+
+ALL = BenchConfig(group="all", duration_s=6.0, f1_hz=6.0, amplitude_rad=0.3)
+FOUR = {  # (effect, joint) -> true parameters, on four joints of a 29-joint log
+    ("torque_gain", "left_knee_joint"): {"g": 0.2},
+    ("friction", "right_hip_pitch_joint"): {"Fc_nm": 2.0, "Fv_nm_s_rad": 0.3},
+    ("encoder_bias", "left_shoulder_roll_joint"): {"b_rad": 0.03},
+    ("backlash", "right_elbow_joint"): {"b_rad": 0.04},
+}
+
+
+@pytest.fixture(scope="module")
+def four_effects_log():
+    effects = Effects(
+        torque_gain={"left_knee_joint": 0.2},
+        coulomb_nm={"right_hip_pitch_joint": 2.0},
+        viscous_nm_s_rad={"right_hip_pitch_joint": 0.3},
+        encoder_bias_rad={"left_shoulder_roll_joint": 0.03},
+        backlash_rad={"right_elbow_joint": 0.04},
+    )
+    return generate_bench_log(ALL, effects)
+
+
+def test_29_joints_with_four_effects_all_found_by_the_loop_without_a_cap(four_effects_log):
+    res = identify(four_effects_log, list(g1.JOINT_NAMES), P)
+    found = {(f.effect, f.joint): f for f in res.accepted}
+    assert set(found) == set(FOUR) and not res.cap_hit
+    assert len(res.ranking) <= 4  # effects on different joints are accepted in the same round
+    for key, truth in FOUR.items():
+        for name, value in truth.items():
+            assert found[key].params[name] == pytest.approx(value, rel=0.10), (key, name)
+    for f in res.accepted:  # the reported values and intervals come from the same (final) refit
+        for name, value in f.params.items():
+            lo, hi = f.ci95[name]
+            assert lo <= value <= hi, (f.effect, f.joint, name)
+    assert all(f.why_rejected for f in res.rejected)
+
+
+def test_the_effect_cap_is_a_safety_limit_reported_when_hit(four_effects_log):
+    res = identify(four_effects_log, list(g1.JOINT_NAMES), P, max_effects=2)
+    assert len(res.accepted) == 2 and res.cap_hit
+
+
+def test_29_joint_null_log_accepts_nothing():
+    res = identify(generate_bench_log(ALL, Effects()), list(g1.JOINT_NAMES), P)
+    assert res.accepted == [] and not res.cap_hit and len(res.ranking) == 1
+
+
+def test_a_degenerate_fit_is_rejected_even_when_it_explains_the_held_out_residual():
+    """Two almost collinear features: their sum is well determined (the held-out drop is real), the
+    two coefficients are not, and no value of them may be reported as identified. The same effect
+    with one term truly ~0 beside a well-determined one is no degenerate fit."""
+    rng = np.random.default_rng(0)
+    n = 4000
+    x = np.sin(np.linspace(0, 60, n))
+    train = np.arange(n) < 0.7 * n
+    r = (x + 0.05 * rng.standard_normal(n))[:, None]
+
+    def judged(second: np.ndarray):
+        c = _linear_candidate("friction", 0, ("Fc_nm", "Fv_nm_s_rad"), np.stack([x, second], -1), 0, r.shape)
+        theta, pred = c.fit(r, train)
+        return _judge(c, theta, pred, r, train, ~train, rng, P, [KNEE], min_relative_drop=0.01, max_relative_ci_width=1.0)
+
+    fit = judged(x + 1e-4 * rng.standard_normal(n))
+    assert fit.heldout_rmse_after < 0.2 * fit.heldout_rmse_before and fit.drop_ci95[0] > 0
+    assert not fit.accepted and fit.why_rejected.startswith("degenerate")
+    fit = judged(np.cos(np.linspace(0, 60, n)))
+    assert fit.accepted and abs(fit.params["Fv_nm_s_rad"]) < 0.01
+
+
+@pytest.mark.parametrize(
+    ("effect", "values", "why"),
+    [
+        ("torque_gain", {"g": -1.2}, "outside (0, 2)"),
+        ("friction", {"Fc_nm": -50.0, "Fv_nm_s_rad": 0.0}, "negative friction"),
+        ("friction", {"Fc_nm": 0.0, "Fv_nm_s_rad": -50.0}, "negative friction"),
+        ("armature", {"dI_kg_m2": -1.0}, "not positive"),
+        ("encoder_bias", {"b_rad": 0.5}, "beyond"),
+        ("backlash", {"b_rad": 0.1995}, "end of its search range"),
+        ("delay", {"d_samples": 20.0}, "end of its search range"),
+    ],
+)
+def test_physically_implausible_values_are_named(effect, values, why):
+    knee = g1.JOINT_NAMES.index(KNEE)
+    assert why in implausible(effect, knee, values, P)
+    assert implausible("torque_gain", knee, {"g": 0.2}, P) == ""
+    assert implausible("friction", knee, {"Fc_nm": 1.0, "Fv_nm_s_rad": -0.01}, P) == ""  # less than nominal, still >= 0

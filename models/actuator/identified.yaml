@@ -1,8 +1,8 @@
-commit: 56137e3076742aaf5dc0605348cad1d081687428
+commit: 1010ffad38e0dfce99b3fb5aa58a1cd515e77451
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
-  sha256: 7976524a464dc909117cc76d783f2b1d33f4df549a02de1e33324fd9e5fb55d2
+  sha256: d7c0482fe55691bb12f59a09feb0a15ccca7f4f37073e0adbca5a59170ff527a
   synthetic: true
   control_rate_hz: 500.0
   gains: the log's
@@ -20,12 +20,14 @@ logs:
     heldout_rmse_before: 4.698392403148531
     heldout_rmse_after: 0.9200357650008474
     drop_ci95:
-    - 2.471294331139464
-    - 2.6393802076310933
-    bic_before: 96167.4610294923
-    bic_after: -93529.40354202152
+    - 3.6546187419778167
+    - 3.8910161696228522
+    bic_before: 76221.0252632356
+    bic_after: -28057.745409298357
     accepted: true
     diagnostic: 0.8954856597589169
+    why_rejected: ''
+    rejected_by: ''
   - effect: friction
     joint: left_hip_pitch_joint
     params:
@@ -33,54 +35,66 @@ logs:
       Fv_nm_s_rad: 0.0014496640958955949
     ci95:
       Fc_nm:
-      - 1.492102716747939
-      - 1.5030712459338382
+      - 1.4918191012760418
+      - 1.503685522359239
       Fv_nm_s_rad:
-      - -0.0008282306499965156
-      - 0.0038292622416249826
+      - -0.0009491351011384306
+      - 0.003482091138457853
     heldout_rmse_before: 1.49867210232838
     heldout_rmse_after: 0.23758249808843895
     drop_ci95:
-    - 0.1217611640333415
-    - 0.12798601835987278
-    bic_before: -93529.40354202152
-    bic_after: -160018.68503591037
+    - 1.2409991348625478
+    - 1.2800735162753143
+    bic_before: 5611.281845186807
+    bic_after: -18233.391370895508
     accepted: true
     diagnostic: 0.5469754820280273
+    why_rejected: ''
+    rejected_by: ''
   - effect: torque_gain
     joint: left_knee_joint
     params:
       g: 0.14939203290162326
     ci95:
       g:
-      - 0.14896010502945725
-      - 0.14992870564355051
+      - 0.14887150319568748
+      - 0.14986011890284232
     heldout_rmse_before: 1.662186206053841
     heldout_rmse_after: 0.18685549526174325
     drop_ci95:
-    - 0.18935060245984334
-    - 0.21048552141578006
-    bic_before: -160018.68503591037
-    bic_after: -204005.43568238246
+    - 1.4222140487106363
+    - 1.5325449450413995
+    bic_before: -1847.9075613191337
+    bic_after: -22502.33514228151
     accepted: true
-    diagnostic: 0.40772651117643743
+    diagnostic: 0.18471010619009975
+    why_rejected: ''
+    rejected_by: ''
   - effect: armature
     joint: left_ankle_pitch_joint
     params:
       dI_kg_m2: 0.0035634446062019123
     ci95:
       dI_kg_m2:
-      - 0.003543211782278895
-      - 0.0035828635307187076
+      - 0.0035342198142617504
+      - 0.003582384911914972
     heldout_rmse_before: 0.5239828009292318
     heldout_rmse_after: 0.042599847182902884
     drop_ci95:
-    - 0.02315707223724564
-    - 0.026346638066301248
-    bic_before: -204005.43568238246
-    bic_after: -206949.51101247163
+    - 0.46271531692642126
+    - 0.4980835078600356
+    bic_before: -23039.50023912336
+    bic_after: -51359.13502266082
     accepted: true
-    diagnostic: 0.03457175495584419
+    diagnostic: 0.009276100095244488
+    why_rejected: ''
+    rejected_by: ''
+  rounds: 3
+  cap_hit: false
+  rejected:
+    by_test:
+      practical drop: 40
+    notable: []
   heldout_rmse_nm:
     nominal:
       actuator:
@@ -185,7 +199,7 @@ logs:
       identified: 0.020013157068759495
       injected: 0.020001432617559683
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: ef4af17edd62aca39baf27e3504153a051861d897df59a0f865565ed482ca4fa
+  sha256: d4a2a7f5e3884ce20d1f3b1bfbc7022f2a8f18d293f5551941e2a7ed23b7f4ee
   synthetic: true
   control_rate_hz: 50.0
   gains: the log's
@@ -198,17 +212,19 @@ logs:
       g: 0.15200821002291137
     ci95:
       g:
-      - 0.14935896685375827
-      - 0.15408830472483612
+      - 0.1496464586224327
+      - 0.1537989732398699
     heldout_rmse_before: 0.9220034715423548
     heldout_rmse_after: 0.22845371474340373
     drop_ci95:
-    - 0.03713603285297744
-    - 0.08004869764044885
-    bic_before: -7987.207119336227
-    bic_after: -14471.724684920546
+    - 0.5097687169488697
+    - 0.8825276544482572
+    bic_before: 345.3077022127928
+    bic_after: -753.5667716070519
     accepted: true
     diagnostic: 0.6715506191556122
+    why_rejected: ''
+    rejected_by: ''
   - effect: friction
     joint: left_hip_pitch_joint
     params:
@@ -216,20 +232,28 @@ logs:
       Fv_nm_s_rad: -0.0024219994082001987
     ci95:
       Fc_nm:
-      - 1.4138231252422968
-      - 1.5608080550994192
+      - 1.4436360201664922
+      - 1.5556329544295504
       Fv_nm_s_rad:
-      - -0.04428575951464791
-      - 0.033569517012041875
+      - -0.03774229007562592
+      - 0.021244119120975305
     heldout_rmse_before: 1.1656823698148244
     heldout_rmse_after: 0.7096183409555182
     drop_ci95:
-    - 0.034928451914756756
-    - 0.12032402667641706
-    bic_before: -14471.724684920546
-    bic_after: -21319.29182404037
+    - 0.2046783568441014
+    - 0.6992087555415578
+    bic_before: 129.63838223243454
+    bic_after: -267.06884755516154
     accepted: true
-    diagnostic: 0.6918321448156476
+    diagnostic: 0.22723183961294424
+    why_rejected: ''
+    rejected_by: ''
+  rounds: 2
+  cap_hit: false
+  rejected:
+    by_test:
+      practical drop: 68
+    notable: []
   heldout_rmse_nm:
     nominal:
       actuator:

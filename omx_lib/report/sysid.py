@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from omx_lib.sysid.identify import Identification
+from omx_lib.sysid.identify import Identification, rejection_summary
 
 
 def _overall(per_joint: dict[str, float]) -> float:
@@ -47,6 +47,19 @@ def sysid_markdown(logs: list[tuple[str, bool, Identification, dict, dict]]) -> 
             )
         if not res.accepted:
             lines.append("| (none accepted) | | | | | |")
+        stop = (
+            f"**stopped at the safety cap of {len(res.accepted)} effects while candidates still passed** (sysid.max_effects)"
+            if res.cap_hit
+            else "ran until no candidate passed"
+        )
+        rejected = rejection_summary(res.rejected)
+        counts = ", ".join(f"{n} by the {test} test" for test, n in rejected["by_test"].items()) or "none"
+        lines += ["", f"The loop {stop} ({len(res.ranking)} rounds). Candidates rejected: {counts}."]
+        if rejected["notable"]:
+            lines += ["", "| rejected candidate | joint | values | why |", "|---|---|---|---|"]
+            for f in rejected["notable"]:
+                values = ", ".join(f"{k} = {v:.4g}" for k, v in f["params"].items())
+                lines.append(f"| {f['effect']} | {f['joint'] or 'all'} | {values} | {f['why']} |")
         lines += [
             "",
             "| residual | joint | held-out RMSE nominal (N m) | identified | residual / noise floor | lag-1 autocorr "

@@ -6,11 +6,11 @@ Two residuals per joint are examined side by side (one matrix, T x 2J, both in N
   the actuator and showing what the rigid-body model lacks.
 Each library effect
 predicts a shape of r from the log's own signals; its diagnostic is how much of r that shape
-explains on the training part (the first `train_share` of the log). The best-ranked candidates
-are fitted (linear least squares; delay, backlash and ceiling by 1-D search), scored on the
-held-out rest, and accepted only if the 95 % block-bootstrap interval of the held-out RMSE drop
-lies above zero, the drop is at least `min_relative_drop` of the RMSE, and the BIC improves.
-Accepted effects are folded into the model and the loop repeats until none passes.
+explains on the training part (the first `train_share` of the log). The best-ranked candidates of
+each group of residual columns are fitted (linear least squares; delay, backlash and ceiling by
+1-D search), scored on the held-out rest of the columns they act on, and accepted only if they
+pass `_judge` (practical drop, BIC, drop interval above zero, physical bounds, a non-degenerate
+fit). Accepted effects are folded into the model and the loop repeats until none passes.
 What remains is reported in multiples of the torque noise floor, with its lag-1 autocorrelation
 and its correlation with q, qdot and tau (structure a white residual would not have).
 
@@ -24,9 +24,9 @@ and its correlation with q, qdot and tau (structure a white residual would not h
 | lower torque ceiling | clip to (1 - s) L - clip to L | s |
 | armature error (dynamics residual) | dI * qddot | dI |
 
-A fit's held-out RMSE before/after is that of the residual columns the effect acts on (its joint,
-or every actuator column for the delay); the acceptance interval, the practical threshold and the
-BIC are on the whole residual.
+A fit's held-out RMSE before/after, its drop interval and its BIC are those of the residual
+columns the effect acts on (its joint, or every actuator column for the delay), so an effect on
+one joint of 29 is judged as it would be on a one-joint log.
 """
 
 from __future__ import annotations
@@ -47,6 +47,14 @@ from omx_lib.sysid.replay import dynamics_noise_floor, dynamics_residual, noise_
 EFFECT_NAMES = ("torque_gain", "friction", "delay", "encoder_bias", "backlash", "torque_ceiling", "armature")
 MAX_DELAY_SAMPLES = 20
 FRICTION_FIT_MIN_CAP_NM = 5.0
+BACKLASH_GRID_RAD = np.arange(0.0, 0.2, 0.0005)
+CEILING_GRID = np.arange(0.0, 0.95, 0.01)
+MAX_ENCODER_BIAS_RAD = 0.2  # a calibration error larger than this is a wrong joint zero, not a bias
+# Effects that change residual columns beyond their own group: the delay every actuator column, an
+# encoder bias the dynamics residual of every joint (gravity at the corrected q). Each is accepted
+# alone in its round, so no other fit of that round is judged on a residual it has changed.
+ALONE_IN_ROUND = ("delay", "encoder_bias")
+REJECTION_TESTS = ("practical drop", "BIC", "drop interval", "implausible", "degenerate")
 
 
 @dataclass
@@ -98,6 +106,12 @@ class Candidate:
     # (residual (T, 2J), training rows) -> (parameters, the residual the effect predicts (T, 2J))
     fit: Callable[[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]
     columns: list[int] = field(default_factory=list)  # residual columns it acts on
+    features: np.ndarray | None = None  # (T, k) of a linear effect: its torque is features @ parameters
+
+
+def _linear_candidate(effect: str, i: int, names: tuple[str, ...], features: np.ndarray, column: int,
+                      shape: tuple[int, int], rows: np.ndarray | None = None) -> Candidate:  # fmt: skip
+    return Candidate(effect, i, names, _linear(features, column, shape, rows), [column], features)
 
 
 def _linear(features: np.ndarray, i: int, shape: tuple[int, int], rows: np.ndarray | None = None):
@@ -128,16 +142,14 @@ def candidates(s: Signals, params: ActuatorParams) -> list[Candidate]:
         # Near rest the stop cap bounds friction (see omx_lib.sim.actuator): fit where it does not.
         free = g1.ARMATURE[jj] * np.abs(s.qdot[:, i]) / s.dt_s > FRICTION_FIT_MIN_CAP_NM
         out += [
-            Candidate("torque_gain", i, ("g",), _linear(clipped[:, i : i + 1], i, shape)),
-            Candidate("friction", i, ("Fc_nm", "Fv_nm_s_rad"), _linear(friction, i, shape, rows=free)),
-            Candidate("encoder_bias", i, ("b_rad",), _linear(np.full((shape[0], 1), kp), i, shape)),
-            Candidate("backlash", i, ("b_rad",), _backlash_fit(err[:, i], kp, i)),
-            Candidate("torque_ceiling", i, ("s",), _ceiling_fit(tau_c, limit, i)),
+            _linear_candidate("torque_gain", i, ("g",), clipped[:, i : i + 1], i, shape),
+            _linear_candidate("friction", i, ("Fc_nm", "Fv_nm_s_rad"), friction, i, shape, rows=free),
+            _linear_candidate("encoder_bias", i, ("b_rad",), np.full((shape[0], 1), kp), i, shape),
+            Candidate("backlash", i, ("b_rad",), _backlash_fit(err[:, i], kp, i), [i]),
+            Candidate("torque_ceiling", i, ("s",), _ceiling_fit(tau_c, limit, i), [i]),
         ]
-        for c in out[-5:]:
-            c.columns = [i]
-        dyn = _linear(qacc[:, i : i + 1], nj + i, shape, rows=s.dynamics_valid)
-        out.append(Candidate("armature", i, ("dI_kg_m2",), dyn, columns=[nj + i]))
+        if s.dynamics_valid.any():  # a floating-base log has no dynamics residual to fit it on
+            out.append(_linear_candidate("armature", i, ("dI_kg_m2",), qacc[:, i : i + 1], nj + i, shape, s.dynamics_valid))
     out.append(Candidate("delay", None, ("d_samples",), _delay_fit(s, params, tau), columns=list(range(nj))))
     return out
 
@@ -157,7 +169,7 @@ def _grid_fit(i: int, grid: np.ndarray, predict: Callable[[float], np.ndarray]):
 
 def _backlash_fit(err: np.ndarray, kp: float, i: int):
     # Inside a play of +-b/2 the motor sees no error: r = -kp sign(e) min(|e|, b/2).
-    return _grid_fit(i, np.arange(0.0, 0.2, 0.0005), lambda b: -kp * np.sign(err) * np.minimum(np.abs(err), b / 2))
+    return _grid_fit(i, BACKLASH_GRID_RAD, lambda b: -kp * np.sign(err) * np.minimum(np.abs(err), b / 2))
 
 
 def _ceiling_fit(tau_c: np.ndarray, limit: np.ndarray, i: int):
@@ -167,7 +179,7 @@ def _ceiling_fit(tau_c: np.ndarray, limit: np.ndarray, i: int):
         lower = (1 - scale) * limit[:, i]
         return np.clip(tau_c[:, i], -lower, lower) - base
 
-    return _grid_fit(i, np.arange(0.0, 0.95, 0.01), predict)
+    return _grid_fit(i, CEILING_GRID, predict)
 
 
 def _delay_fit(s: Signals, params: ActuatorParams, tau: np.ndarray):
@@ -200,6 +212,8 @@ class Fit:
     bic_after: float
     accepted: bool
     diagnostic: float = 0.0
+    why_rejected: str = ""
+    rejected_by: str = ""  # the test that failed: one of REJECTION_TESTS
 
 
 @dataclass
@@ -215,6 +229,7 @@ class Identification:
     residual_nominal: np.ndarray | None = None  # (T, 2J) residuals of the nominal model
     residual_final: np.ndarray | None = None  # (T, 2J) after the accepted effects
     train_rows: int = 0
+    cap_hit: bool = False  # the loop stopped at max_effects while candidates still passed
 
 
 RESIDUALS = ("actuator", "dynamics")
@@ -251,6 +266,20 @@ def _dynamics(log: JointLog, index: list[int], encoder_bias_rad: np.ndarray | No
 def _per_joint(r: np.ndarray, rows: np.ndarray, names: list[str], channels: tuple[str, ...]) -> dict[str, dict[str, float]]:
     nj = len(names)
     return {ch: {nm: _rmse(r[rows, k * nj + i]) for i, nm in enumerate(names)} for k, ch in enumerate(channels)}
+
+
+def rejection_summary(rejected: list[Fit]) -> dict:
+    """Rejected candidates for the record: how many per failed test, and each one rejected for
+    anything but a held-out drop too small to matter (the many noise-level candidates of a long
+    joint list)."""
+    return {
+        "by_test": {t: n for t in REJECTION_TESTS if (n := sum(f.rejected_by == t for f in rejected))},
+        "notable": [
+            {"effect": f.effect, "joint": f.joint, "params": f.params, "test": f.rejected_by, "why": f.why_rejected}
+            for f in rejected
+            if f.rejected_by != "practical drop"
+        ],
+    }
 
 
 def effects_from_fits(fits: list[Fit]) -> Effects:
@@ -320,13 +349,19 @@ def identify(
     params: ActuatorParams,
     train_share: float = 0.7,
     top_k: int = 3,
-    max_effects: int = 6,
+    max_effects: int = 100,
     seed: int = 0,
     min_relative_drop: float = 0.01,
+    max_relative_ci_width: float = 1.0,
 ) -> Identification:
-    """Greedy residual -> effect loop on the actuator torque residual of `joints`: each round
-    refits the accepted effects jointly, ranks the rest, and accepts the first of the top
-    `top_k` that passes the held-out test."""
+    """Residual -> effect loop until no candidate passes (`max_effects` only as a safety cap,
+    reported in `cap_hit`). Each round refits the accepted effects jointly, ranks the rest, and
+    tries, for every group of residual columns (a joint's actuator column, its dynamics column, or
+    all actuator columns for the delay), its best `top_k` candidates: the first that passes
+    (`_judge`) is accepted, so effects on different joints are found in the same round. A delay
+    is accepted alone in its round (it changes every column). The accepted additive effects are
+    finally refitted jointly and their intervals bootstrapped over that whole refit; one that is
+    then implausible is dropped and the rest refitted again."""
     s0 = signals(log, joints)
     n = s0.q.shape[0]
     train = np.arange(n) < int(train_share * n)
@@ -337,19 +372,20 @@ def identify(
     channels = RESIDUALS if s0.dynamics_valid.any() else RESIDUALS[:1]
     out = Identification(heldout_rmse_nominal=_per_joint(r0, held, names, channels), joints=names)
     out.residual_nominal, out.train_rows = r0, int(train.sum())
-    delay, additive, k_total = 0, [], 0
+    delay, additive = 0, []
     bias = np.zeros(len(log.joint_names))  # accepted encoder biases, model joint order
     chosen: dict[tuple, Fit] = {}
+    judge = dict(min_relative_drop=min_relative_drop, max_relative_ci_width=max_relative_ci_width)
 
     def current():
         s = _delayed(s0, delay)
         pool = {(c.effect, c.joint): c for c in candidates(s, params)}
         r_base = s.residual(params)
         fits = _backfit(pool, additive, r_base, train)
-        return pool, fits, r_base - sum((f[1] for f in fits.values()), np.zeros_like(r_base))
+        return pool, fits, r_base, r_base - sum((f[1] for f in fits.values()), np.zeros_like(r_base))
 
-    for _ in range(max_effects):
-        pool, fits, r = current()
+    while True:
+        pool, _, _, r = current()
         scored = []
         for key, c in pool.items():
             if key in chosen or (c.effect == "delay" and delay):
@@ -361,53 +397,195 @@ def identify(
         out.ranking.append(
             [(c.effect, None if c.joint is None else names[c.joint], round(e, 4)) for e, _, c, _, _ in scored[:10]]
         )
-        accepted = None
-        for explained, key, c, theta, pred in scored[:top_k]:
-            after = r - pred
-            lo, hi = _drop_ci(r[held], after[held], rng)
-            fit = Fit(
-                effect=c.effect,
-                joint=None if c.joint is None else names[c.joint],
-                params=dict(zip(c.names, map(float, theta), strict=True)),
-                ci95=_param_ci(c, r, train, rng),
-                heldout_rmse_before=_rmse(r[held][:, c.columns]),
-                heldout_rmse_after=_rmse(after[held][:, c.columns]),
-                drop_ci95=(lo, hi),
-                bic_before=_bic(r[train], k_total),
-                bic_after=_bic(after[train], k_total + len(c.names)),
-                accepted=False,
-                diagnostic=explained,
-            )
-            drop = _rmse(r[held]) - _rmse(after[held])
-            # Beyond its interval clearing zero and the BIC, the drop must be a practical one: on
-            # thousands of samples a 0.1 % improvement is "significant" but not an effect.
-            relevant = drop > min_relative_drop * _rmse(r[held])
-            fit.accepted = lo > 0 and relevant and fit.bic_after < fit.bic_before
-            if fit.accepted:
-                accepted = (key, c, fit)
+        groups: dict[tuple[int, ...], list] = {}
+        for item in scored:  # best first within each group, groups in the order of their best
+            groups.setdefault(tuple(item[2].columns), []).append(item)
+        passed: list[tuple[tuple, Candidate, Fit]] = []
+        for items in groups.values():
+            for explained, key, c, theta, pred in items[:top_k]:
+                fit = _judge(c, theta, pred, r, train, held, rng, params, names, **judge)
+                fit.diagnostic = explained
+                if fit.accepted:
+                    passed.append((key, c, fit))
+                    break
+                out.rejected.append(fit)
+            if passed and passed[-1][1].effect in ALONE_IN_ROUND:
+                passed = passed[-1:]
                 break
-            out.rejected.append(fit)
-        if accepted is None:
+        if not passed:
             break
-        key, c, fit = accepted
-        chosen[key] = fit
-        out.accepted.append(fit)
-        k_total += len(c.names)
-        if c.effect == "delay":
-            delay = int(fit.params["d_samples"])
-        else:
-            additive.append(key)
-        if c.effect == "encoder_bias":
-            bias[s0.joints[c.joint]] = fit.params["b_rad"]
-            s0 = replace(s0, **_dynamics(log, [log.joint_names.index(j) for j in joints], bias))
-    # Report the jointly refitted values of the additive effects.
-    _, fits, r = current()
-    for key in additive:
-        chosen[key].params = dict(zip(chosen[key].params, map(float, fits[key][0]), strict=True))
+        for key, c, fit in passed:
+            if len(out.accepted) == max_effects:
+                out.cap_hit = True
+                break
+            chosen[key] = fit
+            out.accepted.append(fit)
+            if c.effect == "delay":
+                delay = int(fit.params["d_samples"])
+            else:
+                additive.append(key)
+            if c.effect == "encoder_bias":
+                bias[s0.joints[c.joint]] = fit.params["b_rad"]
+                s0 = replace(s0, **_dynamics(log, [log.joint_names.index(j) for j in joints], bias))
+        if out.cap_hit:
+            break
+    # The final model: each additive effect judged again against the residual of all the others
+    # (jointly refitted), the reported values and intervals those of that joint refit; one that no
+    # longer passes is dropped and the rest refitted, until all pass.
+    while True:
+        pool, fits, r_base, r = current()
+        intervals = _refit_intervals(pool, additive, r_base, train, rng)
+        dropped = []
+        for key in additive:
+            theta, pred = fits[key]
+            again = _judge(pool[key], theta, pred, r + pred, train, held, rng, params, names, **judge)
+            fit = chosen[key]
+            fit.params, fit.ci95 = again.params, intervals[key]
+            if not again.accepted:
+                fit.accepted, fit.rejected_by = False, again.rejected_by
+                fit.why_rejected = f"after the joint refit with the other accepted effects: {again.why_rejected}"
+                dropped.append(key)
+        if not dropped:
+            break
+        for key in dropped:
+            additive.remove(key)
+            out.accepted.remove(chosen[key])
+            out.rejected.append(chosen.pop(key))
+            if key[0] == "encoder_bias":
+                bias[s0.joints[key[1]]] = 0.0
+                s0 = replace(s0, **_dynamics(log, [log.joint_names.index(j) for j in joints], bias))
     out.heldout_rmse_final = _per_joint(r, held, names, channels)
     out.residual_final = r
     out.unexplained = characterise_residual(log, s0, params, r, names, channels)
     return out
+
+
+def _judge(
+    c: Candidate,
+    theta: np.ndarray,
+    pred: np.ndarray,
+    r: np.ndarray,
+    train: np.ndarray,
+    held: np.ndarray,
+    rng: np.random.Generator,
+    params: ActuatorParams,
+    names: list[str],
+    min_relative_drop: float,
+    max_relative_ci_width: float,
+) -> Fit:
+    """Accept a candidate fit only if, on the residual columns it acts on: the held-out RMSE drops by
+    at least `min_relative_drop` of itself (on thousands of samples a 0.1 % gain is "significant"
+    but not an effect), the BIC improves, the 95 % block-bootstrap interval of the held-out drop
+    lies above zero, the values are physically plausible, and no parameter's 95 % interval is wide
+    against the effect (`_degenerate`: e.g. two friction terms trading off against each other).
+    The cheap tests run first; `rejected_by` names the first that failed, `why_rejected` says how."""
+    after = r - pred
+    cols = c.columns
+    before_h, after_h = r[held][:, cols], after[held][:, cols]
+    fit = Fit(
+        effect=c.effect,
+        joint=None if c.joint is None else names[c.joint],
+        params=dict(zip(c.names, map(float, theta), strict=True)),
+        ci95={},
+        heldout_rmse_before=_rmse(before_h),
+        heldout_rmse_after=_rmse(after_h),
+        drop_ci95=(0.0, 0.0),
+        bic_before=_bic(r[train][:, cols], 0),
+        bic_after=_bic(after[train][:, cols], len(c.names)),
+        accepted=False,
+    )
+    drop = fit.heldout_rmse_before - fit.heldout_rmse_after
+    if drop <= min_relative_drop * fit.heldout_rmse_before:
+        why = f"held-out drop {drop:.3g} N m is below {100 * min_relative_drop:g} % of the RMSE"
+        return _rejected(fit, "practical drop", why)
+    if fit.bic_after >= fit.bic_before:
+        return _rejected(fit, "BIC", "the BIC does not improve")
+    fit.drop_ci95 = _drop_ci(before_h, after_h, rng)
+    if fit.drop_ci95[0] <= 0:
+        return _rejected(fit, "drop interval", "the held-out drop's 95 % interval reaches 0")
+    fit.ci95 = _param_ci(c, r, train, rng)
+    model_joint = None if c.joint is None else g1.JOINT_NAMES.index(names[c.joint])
+    if why := implausible(c.effect, model_joint, fit.params, params):
+        return _rejected(fit, "implausible", why)
+    if why := _degenerate(c, fit, pred, held, max_relative_ci_width):
+        return _rejected(fit, "degenerate", why)
+    fit.accepted = True
+    return fit
+
+
+def _rejected(fit: Fit, test: str, why: str) -> Fit:
+    fit.rejected_by, fit.why_rejected = test, why
+    return fit
+
+
+def _degenerate(c: Candidate, fit: Fit, pred: np.ndarray, held: np.ndarray, max_relative_ci_width: float) -> str:
+    """Why `fit` is degenerate ('' if not): a parameter whose 95 % interval is wide against the effect
+    is not determined by the log. For a linear effect "wide" is in torque: the interval's width times
+    the RMS of the parameter's feature, against the RMS of the torque the whole effect predicts (so a
+    term that is truly ~0 beside a well-determined one passes); otherwise against the value."""
+    size = _rmse(pred[held][:, c.columns])
+    for k, (name, value) in enumerate(fit.params.items()):
+        lo, hi = fit.ci95[name]
+        if c.features is not None:
+            spread, against = (hi - lo) * _rmse(c.features[held, k]), size
+        else:
+            spread, against = hi - lo, abs(value)
+        if spread > max_relative_ci_width * against:
+            return (
+                f"degenerate: {name} = {value:.3g} with a 95 % interval [{lo:.3g}, {hi:.3g}], "
+                f"too wide for the effect (x{spread / max(against, 1e-12):.2g} > {max_relative_ci_width:g})"
+            )
+    return ""
+
+
+def implausible(effect: str, joint: int | None, values: dict[str, float], params: ActuatorParams) -> str:
+    """Why fitted `values` of `effect` on model joint `joint` are not physical ('' if they are): the
+    identified model must keep friction and armature non-negative, a gain within (0, 2), a bias of a
+    calibration's size, and a grid-searched value inside its search range."""
+    if effect == "torque_gain" and not -1.0 < values["g"] < 1.0:
+        return f"torque gain 1 + g = {1 + values['g']:.3g} outside (0, 2)"
+    if effect == "friction":
+        coulomb = float(params.mu_s_nm[joint]) + values["Fc_nm"]
+        viscous = float(params.mu_d_nm_s_rad[joint]) + values["Fv_nm_s_rad"]
+        if coulomb < 0 or viscous < 0:
+            return f"negative friction: Coulomb {coulomb:.3g} N m, viscous {viscous:.3g} N m s/rad with the nominal"
+    if effect == "armature" and g1.ARMATURE[joint] + values["dI_kg_m2"] <= 0:
+        return f"armature {g1.ARMATURE[joint] + values['dI_kg_m2']:.3g} kg m^2 with the nominal is not positive"
+    if effect == "encoder_bias" and abs(values["b_rad"]) > MAX_ENCODER_BIAS_RAD:
+        return f"encoder bias {values['b_rad']:.3g} rad beyond +-{MAX_ENCODER_BIAS_RAD} rad"
+    edges = {"backlash": ("b_rad", BACKLASH_GRID_RAD), "torque_ceiling": ("s", CEILING_GRID)}
+    edges["delay"] = ("d_samples", np.arange(MAX_DELAY_SAMPLES + 1))
+    if effect in edges:
+        name, grid = edges[effect]
+        if values[name] >= grid[-1]:
+            return f"{name} = {values[name]:.4g} at the end of its search range"
+    return ""
+
+
+def _refit_intervals(pool: dict, keys: list, r_base: np.ndarray, train: np.ndarray, rng: np.random.Generator,
+                     blocks: int = 20, draws: int = 50) -> dict:  # fmt: skip
+    """95 % interval of every parameter of the accepted additive effects, by a block bootstrap of
+    the whole joint refit (`_backfit` on resampled training blocks): key -> {name: (lo, hi)}."""
+    thetas: dict = {k: [] for k in keys}
+    for mask in _block_masks(train, rng, blocks, draws):
+        for k, (theta, _) in _backfit(pool, keys, r_base, mask).items():
+            thetas[k].append(theta)
+    return {k: _percentiles(np.array(thetas[k]), pool[k].names) for k in keys}
+
+
+def _block_masks(train: np.ndarray, rng: np.random.Generator, blocks: int, draws: int):
+    """Training masks of `blocks` blocks drawn with replacement, `draws` times."""
+    rows = np.flatnonzero(train)
+    edges = np.linspace(0, rows.size, blocks + 1).astype(int)
+    for _ in range(draws):
+        pick = rng.integers(0, blocks, blocks)
+        mask = np.zeros_like(train)
+        mask[np.concatenate([rows[edges[b] : edges[b + 1]] for b in pick])] = True
+        yield mask
+
+
+def _percentiles(t: np.ndarray, names: tuple[str, ...]) -> dict[str, tuple[float, float]]:
+    return {nm: (float(np.percentile(t[:, k], 2.5)), float(np.percentile(t[:, k], 97.5))) for k, nm in enumerate(names)}
 
 
 def characterise_residual(
@@ -443,13 +621,5 @@ def characterise_residual(
 
 def _param_ci(c: Candidate, r: np.ndarray, train: np.ndarray, rng: np.random.Generator, blocks: int = 20, draws: int = 50):
     """95 % block-bootstrap interval of each parameter, refitting on resampled training blocks."""
-    rows = np.flatnonzero(train)
-    edges = np.linspace(0, rows.size, blocks + 1).astype(int)
-    thetas = []
-    for _ in range(draws):
-        pick = rng.integers(0, blocks, blocks)
-        mask = np.zeros_like(train)
-        mask[np.concatenate([rows[edges[b] : edges[b + 1]] for b in pick])] = True
-        thetas.append(c.fit(r, mask)[0])
-    t = np.array(thetas)
-    return {nm: (float(np.percentile(t[:, k], 2.5)), float(np.percentile(t[:, k], 97.5))) for k, nm in enumerate(c.names)}
+    thetas = [c.fit(r, mask)[0] for mask in _block_masks(train, rng, blocks, draws)]
+    return _percentiles(np.array(thetas), c.names)

@@ -35,6 +35,7 @@ JOINT_GROUPS: dict[str, tuple[str, ...]] = {
     "waist": tuple(j for j in g1.JOINT_NAMES if j.startswith("waist")),
     "left_arm": tuple(j for j in g1.JOINT_NAMES if j.startswith("left_") and ("shoulder" in j or "elbow" in j or "wrist" in j)),
     "right_arm": tuple(j for j in g1.JOINT_NAMES if j.startswith("right_") and ("shoulder" in j or "elbow" in j or "wrist" in j)),
+    "all": g1.JOINT_NAMES,
 }
 
 
