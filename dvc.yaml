@@ -933,6 +933,7 @@ stages:
     - omx_lib/sysid/mcap_log.py
     - omx_lib/sysid/plant.py
     - omx_lib/sysid/replay.py
+    - omx_lib/sysid/sparse.py
     - pipeline/__init__.py
     - pipeline/common.py
     - pipeline/sysid.py

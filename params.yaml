@@ -201,6 +201,9 @@ bench_log:
     coulomb_nm: {left_hip_pitch_joint: 1.5}
     delay_samples: 3
     armature_kg_m2: {left_ankle_pitch_joint: 0.0036}  # +50 % of the two 5020 rotors' reflected inertia
+    # Out of the library (sysid must propose it, not claim it): a cogging torque A sin(n q).
+    cogging_nm: {left_hip_roll_joint: 1.0}
+    cogging_periods: {left_hip_roll_joint: 10.0}
   # On-ground log of this motion's expert tracking it (falls included), same effects except armature
   # and delay; written when the expert exists.
   tracking: {motion: walk, duration_s: 10.0, seed: 0}

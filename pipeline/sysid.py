@@ -22,7 +22,7 @@ from omx_lib.io import commit, write_text
 from omx_lib.report.sysid import residual_figure, sysid_markdown
 from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams
-from omx_lib.sysid.identify import effects_from_fits, identify, rejection_summary
+from omx_lib.sysid.identify import Proposal, effects_from_fits, identify, propose, rejection_summary
 from omx_lib.sysid.mcap_log import JointLog, read_log
 from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 from omx_lib.sysid.replay import replay_fixed_base, replay_windows
@@ -81,11 +81,12 @@ def main() -> None:
             log, joints, params, train_share=cfg.train_share, top_k=cfg.top_k, max_effects=cfg.max_effects, seed=cfg.seed,
             min_relative_drop=cfg.min_relative_drop, max_relative_ci_width=cfg.max_relative_ci_width,
         )  # fmt: skip
+        proposals = propose(res, params, cfg.min_relative_drop, cfg.max_relative_ci_width, seed=cfg.seed)
         synthetic = log.metadata.get("synthetic") == "true"
         replay = replay_errors(log, joints, params, res)
         facts = {"control_rate_hz": log.control_rate_hz, "gains": gains, "truncated": log.truncated}
         facts["dropped_samples"] = log.dropped_samples
-        reports.append((path.name, synthetic, res, replay, facts))
+        reports.append((path.name, synthetic, res, proposals, replay, facts))
         residual_figure(res, log.t_s, REPORT.parent / "figures" / f"sysid_{path.stem}.png")
         records.append(
             {
@@ -100,6 +101,7 @@ def main() -> None:
                 "rounds": len(res.ranking),
                 "cap_hit": res.cap_hit,
                 "rejected": rejection_summary(res.rejected),
+                "proposed_effects": [proposal_record(p) for p in proposals],
                 "heldout_rmse_nm": {"nominal": res.heldout_rmse_nominal, "identified": res.heldout_rmse_final},
                 "unexplained": res.unexplained,
                 "replay_rmse": replay,
@@ -109,6 +111,19 @@ def main() -> None:
     text = yaml.safe_dump({"commit": commit(), "nominal": "paper actuator table", "logs": records}, sort_keys=False)
     write_text(OUT, text)
     write_text(REPORT, sysid_markdown(reports))
+
+
+def proposal_record(p: Proposal) -> dict:
+    """A proposed new effect for identified.yaml (reported, not part of the identified model)."""
+    f = p.fit
+    return {
+        "joint": p.joint,
+        "formula": p.formula,
+        "terms": f.params,
+        "ci95": {k: list(v) for k, v in f.ci95.items()},
+        "heldout_rmse_nm": [f.heldout_rmse_before, f.heldout_rmse_after],
+        "drop_ci95": list(f.drop_ci95),
+    }
 
 
 def replay_errors(log: JointLog, joints: list[str], params: ActuatorParams, res) -> dict[str, dict[str, float]]:

@@ -8,7 +8,7 @@ import pytest
 from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams
 from omx_lib.sysid.benchlog import BenchConfig, generate_bench_log
-from omx_lib.sysid.identify import _judge, _linear_candidate, identify, implausible
+from omx_lib.sysid.identify import REJECTION_TESTS, identify, implausible, judge, linear_candidate, propose
 from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 
 P = ActuatorParams.g1_nominal()
@@ -138,7 +138,7 @@ def test_29_joints_with_four_effects_all_found_by_the_loop_without_a_cap(four_ef
         for name, value in f.params.items():
             lo, hi = f.ci95[name]
             assert lo <= value <= hi, (f.effect, f.joint, name)
-    assert all(f.why_rejected for f in res.rejected)
+    assert all(f.why_rejected and f.rejected_by in REJECTION_TESTS for f in res.rejected)
 
 
 def test_the_effect_cap_is_a_safety_limit_reported_when_hit(four_effects_log):
@@ -162,9 +162,9 @@ def test_a_degenerate_fit_is_rejected_even_when_it_explains_the_held_out_residua
     r = (x + 0.05 * rng.standard_normal(n))[:, None]
 
     def judged(second: np.ndarray):
-        c = _linear_candidate("friction", 0, ("Fc_nm", "Fv_nm_s_rad"), np.stack([x, second], -1), 0, r.shape)
+        c = linear_candidate("friction", 0, ("Fc_nm", "Fv_nm_s_rad"), np.stack([x, second], -1), 0, r.shape)
         theta, pred = c.fit(r, train)
-        return _judge(c, theta, pred, r, train, ~train, rng, P, [KNEE], min_relative_drop=0.01, max_relative_ci_width=1.0)
+        return judge(c, theta, pred, r, train, ~train, rng, P, [KNEE], min_relative_drop=0.01, max_relative_ci_width=1.0)
 
     fit = judged(x + 1e-4 * rng.standard_normal(n))
     assert fit.heldout_rmse_after < 0.2 * fit.heldout_rmse_before and fit.drop_ci95[0] > 0
@@ -190,3 +190,30 @@ def test_physically_implausible_values_are_named(effect, values, why):
     assert why in implausible(effect, knee, values, P)
     assert implausible("torque_gain", knee, {"g": 0.2}, P) == ""
     assert implausible("friction", knee, {"Fc_nm": 1.0, "Fv_nm_s_rad": -0.01}, P) == ""  # less than nominal, still >= 0
+
+
+def test_cogging_is_proposed_as_sin_n_q_and_no_library_effect_soaks_it_up():
+    """Cogging is no library effect: the loop must accept nothing for it (a torque gain would take
+    part of it on the knee), and the sparse regression names sin(n q) with the right n and amplitude."""
+    cogging = {KNEE: (2.0, 8.0), "left_hip_pitch_joint": (1.0, 12.0)}
+    effects = Effects(cogging_nm={j: a for j, (a, _) in cogging.items()}, cogging_periods={j: n for j, (_, n) in cogging.items()})
+    res = identify(generate_bench_log(BENCH, effects), LEG, P)
+    assert res.accepted == []
+    assert any(f.rejected_by == "out-of-library" and f.joint == KNEE for f in res.rejected)
+    proposals = {p.joint: p for p in propose(res, P)}
+    assert set(proposals) == set(cogging)
+    for joint, (amplitude, n) in cogging.items():
+        p = proposals[joint]
+        assert p.groups == [f"sin/cos({n:.0f} q)"]
+        a, b = p.fit.params[f"sin({n:.0f} q)"], p.fit.params[f"cos({n:.0f} q)"]
+        assert np.hypot(a, b) == pytest.approx(amplitude, rel=0.10)
+        assert p.formula.startswith(f"{np.hypot(a, b):.3g} sin({n:.0f} q")
+        assert p.fit.heldout_rmse_after < 0.3 * p.fit.heldout_rmse_before
+
+
+def test_a_spring_is_proposed_in_q_and_a_null_log_proposes_nothing():
+    res = identify(generate_bench_log(BENCH, Effects(spring_nm_rad={KNEE: 20.0})), LEG, P)
+    (p,) = propose(res, P)
+    assert p.joint == KNEE and p.groups == ["q - q0"] and p.fit.params["q - q0"] == pytest.approx(-20.0, rel=0.10)
+    assert propose(identify(generate_bench_log(BENCH, Effects()), LEG, P), P) == []
+    assert propose(identify(generate_bench_log(ALL, Effects()), list(g1.JOINT_NAMES), P), P) == []

@@ -1,8 +1,8 @@
-commit: 1010ffad38e0dfce99b3fb5aa58a1cd515e77451
+commit: 64cd22226a6469e477a48b4c870e7856d7a67407
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
-  sha256: d7c0482fe55691bb12f59a09feb0a15ccca7f4f37073e0adbca5a59170ff527a
+  sha256: 996a0fcfa91ace8f979b46bf8ade9e4178d74c0c41ab974ae07d2d43846c2895
   synthetic: true
   control_rate_hz: 500.0
   gains: the log's
@@ -17,76 +17,76 @@ logs:
       d_samples:
       - 3.0
       - 3.0
-    heldout_rmse_before: 4.698392403148531
-    heldout_rmse_after: 0.9200357650008474
+    heldout_rmse_before: 4.825514951987747
+    heldout_rmse_after: 0.9467588073154921
     drop_ci95:
-    - 3.6546187419778167
-    - 3.8910161696228522
-    bic_before: 76221.0252632356
-    bic_after: -28057.745409298357
+    - 3.7558451884367594
+    - 3.995208148528288
+    bic_before: 79397.20517725273
+    bic_after: -22524.831299715494
     accepted: true
-    diagnostic: 0.8954856597589169
+    diagnostic: 0.8922450337099675
     why_rejected: ''
     rejected_by: ''
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.4974311047477797
-      Fv_nm_s_rad: 0.0014496640958955949
+      Fc_nm: 1.4974380169356725
+      Fv_nm_s_rad: 0.0014565632990732901
     ci95:
       Fc_nm:
-      - 1.4918191012760418
-      - 1.503685522359239
+      - 1.4926291998852237
+      - 1.5033999738115171
       Fv_nm_s_rad:
-      - -0.0009491351011384306
-      - 0.003482091138457853
-    heldout_rmse_before: 1.49867210232838
-    heldout_rmse_after: 0.23758249808843895
+      - -0.0008172650481971949
+      - 0.0034277303959614454
+    heldout_rmse_before: 1.4985485116858492
+    heldout_rmse_after: 0.23779945245337966
     drop_ci95:
-    - 1.2409991348625478
-    - 1.2800735162753143
-    bic_before: 5611.281845186807
-    bic_after: -18233.391370895508
+    - 1.2408813888001844
+    - 1.2792275176255883
+    bic_before: 5609.9104893099375
+    bic_after: -18338.915242341067
     accepted: true
-    diagnostic: 0.5469754820280273
+    diagnostic: 0.49284770504241004
     why_rejected: ''
     rejected_by: ''
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.14939203290162326
+      g: 0.14938555102846415
     ci95:
       g:
-      - 0.14887150319568748
-      - 0.14986011890284232
-    heldout_rmse_before: 1.662186206053841
-    heldout_rmse_after: 0.18685549526174325
+      - 0.14883713374635363
+      - 0.14986622042340872
+    heldout_rmse_before: 1.660983181477734
+    heldout_rmse_after: 0.1868891126088572
     drop_ci95:
-    - 1.4222140487106363
-    - 1.5325449450413995
-    bic_before: -1847.9075613191337
-    bic_after: -22502.33514228151
+    - 1.4210844974842947
+    - 1.5311461390826648
+    bic_before: -1876.5563121373377
+    bic_after: -22502.368567233032
     accepted: true
-    diagnostic: 0.18471010619009975
+    diagnostic: 0.16566309189550643
     why_rejected: ''
     rejected_by: ''
   - effect: armature
     joint: left_ankle_pitch_joint
     params:
-      dI_kg_m2: 0.0035634446062019123
+      dI_kg_m2: 0.003563611574294169
     ci95:
       dI_kg_m2:
-      - 0.0035342198142617504
-      - 0.003582384911914972
-    heldout_rmse_before: 0.5239828009292318
-    heldout_rmse_after: 0.042599847182902884
+      - 0.0035344736728860184
+      - 0.0035825282940644444
+    heldout_rmse_before: 0.5239743010314679
+    heldout_rmse_after: 0.04260060743789242
     drop_ci95:
-    - 0.46271531692642126
-    - 0.4980835078600356
-    bic_before: -23039.50023912336
-    bic_after: -51359.13502266082
+    - 0.46271380610586993
+    - 0.49807075401490225
+    bic_before: -23039.712654692998
+    bic_after: -51365.56167458798
     accepted: true
-    diagnostic: 0.009276100095244488
+    diagnostic: 0.008355447282428763
     why_rejected: ''
     rejected_by: ''
   rounds: 3
@@ -95,274 +95,343 @@ logs:
     by_test:
       practical drop: 40
     notable: []
+  proposed_effects:
+  - joint: left_hip_roll_joint
+    formula: 1 sin(10 q + 0.00)
+    terms:
+      sin(10 q): 1.0002860788809842
+      cos(10 q): 0.0021830565807919077
+    ci95:
+      sin(10 q):
+      - 0.9958707812503228
+      - 1.0039550574485079
+      cos(10 q):
+      - -0.0015814389723643814
+      - 0.007450423713450801
+    heldout_rmse_nm:
+    - 0.579770607423067
+    - 0.18083168755770596
+    drop_ci95:
+    - 0.3844864678254986
+    - 0.4123942083262112
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 6.578139701719218
-        left_hip_roll_joint: 6.811031642072123
-        left_hip_yaw_joint: 2.7533145517659516
-        left_knee_joint: 5.248627152350982
-        left_ankle_pitch_joint: 1.9613848055449652
-        left_ankle_roll_joint: 1.9522844870448264
+        left_hip_pitch_joint: 6.577695728325409
+        left_hip_roll_joint: 7.325047247345885
+        left_hip_yaw_joint: 2.753138840202028
+        left_knee_joint: 5.249089094039502
+        left_ankle_pitch_joint: 1.9613862262160433
+        left_ankle_roll_joint: 1.952286690494146
       dynamics:
-        left_hip_pitch_joint: 1.0771494034208107
-        left_hip_roll_joint: 0.8959270307392034
-        left_hip_yaw_joint: 0.3852856080234341
-        left_knee_joint: 0.3293808225116086
-        left_ankle_pitch_joint: 0.5239828009292318
-        left_ankle_roll_joint: 0.035427132570292806
+        left_hip_pitch_joint: 1.0779798359875947
+        left_hip_roll_joint: 0.8960300694097485
+        left_hip_yaw_joint: 0.38537723704943455
+        left_knee_joint: 0.3295946226708851
+        left_ankle_pitch_joint: 0.5239743010314679
+        left_ankle_roll_joint: 0.03542879642123526
     identified:
       actuator:
-        left_hip_pitch_joint: 0.23758249808843895
-        left_hip_roll_joint: 0.18017182933529333
-        left_hip_yaw_joint: 0.1137816949386855
-        left_knee_joint: 0.18685549526174325
-        left_ankle_pitch_joint: 0.11042813906048603
-        left_ankle_roll_joint: 0.1109561323480159
+        left_hip_pitch_joint: 0.23779945245337966
+        left_hip_roll_joint: 0.579770607423067
+        left_hip_yaw_joint: 0.11384793676128765
+        left_knee_joint: 0.1868891126088572
+        left_ankle_pitch_joint: 0.11042483294259207
+        left_ankle_roll_joint: 0.11095814833546551
       dynamics:
-        left_hip_pitch_joint: 1.0771494034208107
-        left_hip_roll_joint: 0.8959270307392034
-        left_hip_yaw_joint: 0.3852856080234341
-        left_knee_joint: 0.3293808225116086
-        left_ankle_pitch_joint: 0.042599847182902884
-        left_ankle_roll_joint: 0.035427132570292806
+        left_hip_pitch_joint: 1.0779798359875947
+        left_hip_roll_joint: 0.8960300694097485
+        left_hip_yaw_joint: 0.38537723704943455
+        left_knee_joint: 0.3295946226708851
+        left_ankle_pitch_joint: 0.04260060743789242
+        left_ankle_roll_joint: 0.03542879642123526
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.014458525176437
-        lag1_autocorr: 0.03158207618096928
-        corr_q: 0.017760661783923038
-        corr_qdot: 0.0009058027211203993
-        corr_tau: 0.002044509699591082
+        rmse_over_noise_floor: 1.0162288690611083
+        lag1_autocorr: 0.03376227017111399
+        corr_q: 0.01856887860356671
+        corr_qdot: 0.0009787777306528686
+        corr_tau: 0.002030983392220471
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.0055631532141738
-        lag1_autocorr: 0.0032118278078065135
-        corr_q: 0.0022682762078667165
-        corr_qdot: 0.006143190645578987
-        corr_tau: 0.015362875464243954
+        rmse_over_noise_floor: 3.5286367814298276
+        lag1_autocorr: 0.9161084731520752
+        corr_q: 0.13103317153216162
+        corr_qdot: 0.015718609774169234
+        corr_tau: 0.09187976680161879
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0100704784793444
-        lag1_autocorr: 0.015583784494686432
-        corr_q: 0.0063307992918379425
-        corr_qdot: 0.017272796462470805
-        corr_tau: 0.0032524015643368136
+        rmse_over_noise_floor: 1.0101132178480763
+        lag1_autocorr: 0.015941030683552813
+        corr_q: 0.0043221882168258535
+        corr_qdot: 0.01708278399922396
+        corr_tau: 0.004514251846977841
       left_knee_joint:
-        rmse_over_noise_floor: 0.9901158907540913
-        lag1_autocorr: -0.013331571664730708
-        corr_q: 0.00895396974286173
-        corr_qdot: 0.0028903802681379044
-        corr_tau: 0.007572761286047616
+        rmse_over_noise_floor: 0.9901767559462369
+        lag1_autocorr: -0.013236751804200633
+        corr_q: 0.009180754948440801
+        corr_qdot: 0.002851125877102485
+        corr_tau: 0.007678781701568815
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 1.002444756429032
-        lag1_autocorr: 0.0023341950308977746
-        corr_q: 0.0032872301737538784
-        corr_qdot: 0.007347630277253158
-        corr_tau: 8.062474358688402e-05
+        rmse_over_noise_floor: 1.0025306029595247
+        lag1_autocorr: 0.0024963760292148174
+        corr_q: 0.0032610683626227276
+        corr_qdot: 0.007395759456553636
+        corr_tau: 0.00017732298471202974
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 1.0076169189999278
-        lag1_autocorr: 0.007726730152517128
-        corr_q: 0.004442299944125573
-        corr_qdot: 0.0008659709685715583
-        corr_tau: 0.005950546874099744
+        rmse_over_noise_floor: 1.0076632558364091
+        lag1_autocorr: 0.0077787766970322456
+        corr_q: 0.004398083554741545
+        corr_qdot: 0.0009821893702401392
+        corr_tau: 0.0055927383955731175
     dynamics:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.0074446708646287
-        lag1_autocorr: 0.21665806051982875
-        corr_qacc: 0.035324870963147105
+        rmse_over_noise_floor: 1.0083810302102507
+        lag1_autocorr: 0.2169276622287981
+        corr_qacc: 0.035559684918148156
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.0811666388411414
-        lag1_autocorr: 0.2568616421349815
-        corr_qacc: 0.018589200448108408
+        rmse_over_noise_floor: 1.0829338943340312
+        lag1_autocorr: 0.25752302098018187
+        corr_qacc: 0.018928713209054607
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.6108652472600202
-        lag1_autocorr: 0.28760328932694423
-        corr_qacc: 0.005670591476957939
+        rmse_over_noise_floor: 1.6051934203063827
+        lag1_autocorr: 0.2876939520368395
+        corr_qacc: 0.00530628154753098
       left_knee_joint:
-        rmse_over_noise_floor: 1.5610824588263397
-        lag1_autocorr: 0.2364823851543935
-        corr_qacc: 0.01657208082024867
+        rmse_over_noise_floor: 1.56849032919833
+        lag1_autocorr: 0.23708221379157074
+        corr_qacc: 0.016806418771393574
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.8365262199093885
-        lag1_autocorr: 0.6921826375420332
-        corr_qacc: 0.12164044812674854
+        rmse_over_noise_floor: 0.8530285789642075
+        lag1_autocorr: 0.6919193288061577
+        corr_qacc: 0.12148994845614211
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.7645185825911045
-        lag1_autocorr: 0.8531164146007447
-        corr_qacc: 0.05973471439782877
+        rmse_over_noise_floor: 0.7655586696970194
+        lag1_autocorr: 0.8527999084719291
+        corr_qacc: 0.05974526615707893
   replay_rmse:
     position_mrad:
-      nominal: 23.687099779994362
-      identified: 0.2031443641235344
-      injected: 0.20169430150422948
+      nominal: 24.19424870877879
+      identified: 1.818485191985183
+      injected: 0.2017097678686604
     velocity_rad_s:
-      nominal: 0.6087391719899806
-      identified: 0.020013157068759495
-      injected: 0.020001432617559683
+      nominal: 0.6204260561059763
+      identified: 0.04469238730797971
+      injected: 0.020001455163602386
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: d4a2a7f5e3884ce20d1f3b1bfbc7022f2a8f18d293f5551941e2a7ed23b7f4ee
+  sha256: 4ca1bb2e78fc5c1ec47220c9f0ea579e5ba6aa17e0379de7cddb03c122fffb72
   synthetic: true
   control_rate_hz: 50.0
   gains: the log's
   truncated: false
   dropped_samples: 0
   accepted_effects:
+  - effect: encoder_bias
+    joint: left_hip_roll_joint
+    params:
+      b_rad: 0.004980257154357235
+    ci95:
+      b_rad:
+      - 0.0040016330084408115
+      - 0.006194494710064438
+    heldout_rmse_before: 0.764266089516576
+    heldout_rmse_after: 0.5863828840522248
+    drop_ci95:
+    - 0.04768734993338
+    - 0.28900304895198187
+    bic_before: -183.14596005407708
+    bic_after: -354.73440729590914
+    accepted: true
+    diagnostic: 0.037920841576045694
+    why_rejected: ''
+    rejected_by: ''
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.15200821002291137
+      g: 0.1518741386114324
     ci95:
       g:
-      - 0.1496464586224327
-      - 0.1537989732398699
-    heldout_rmse_before: 0.9220034715423548
-    heldout_rmse_after: 0.22845371474340373
+      - 0.1486569208048155
+      - 0.153313790503111
+    heldout_rmse_before: 1.0911323518338598
+    heldout_rmse_after: 0.22281243896060235
     drop_ci95:
-    - 0.5097687169488697
-    - 0.8825276544482572
-    bic_before: 345.3077022127928
-    bic_after: -753.5667716070519
+    - 0.6690362871993
+    - 1.0774066435320158
+    bic_before: 340.0073150926993
+    bic_after: -755.5052007234431
     accepted: true
-    diagnostic: 0.6715506191556122
+    diagnostic: 0.6487261476096828
     why_rejected: ''
     rejected_by: ''
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.488804366014418
-      Fv_nm_s_rad: -0.0024219994082001987
+      Fc_nm: 1.4851740088192356
+      Fv_nm_s_rad: -0.0014300452933269172
     ci95:
       Fc_nm:
-      - 1.4436360201664922
-      - 1.5556329544295504
+      - 1.425269271302098
+      - 1.547620423826259
       Fv_nm_s_rad:
-      - -0.03774229007562592
-      - 0.021244119120975305
-    heldout_rmse_before: 1.1656823698148244
-    heldout_rmse_after: 0.7096183409555182
+      - -0.03896588287870671
+      - 0.031678183204281146
+    heldout_rmse_before: 1.1436377277950107
+    heldout_rmse_after: 0.7242996428176914
     drop_ci95:
-    - 0.2046783568441014
-    - 0.6992087555415578
-    bic_before: 129.63838223243454
-    bic_after: -267.06884755516154
+    - 0.14868530623917345
+    - 0.6599592390854171
+    bic_before: 127.01815755891386
+    bic_after: -250.6775362998711
     accepted: true
-    diagnostic: 0.22723183961294424
+    diagnostic: 0.21782708021657327
     why_rejected: ''
     rejected_by: ''
-  rounds: 2
+  rounds: 3
   cap_hit: false
   rejected:
     by_test:
       practical drop: 68
     notable: []
+  proposed_effects:
+  - joint: left_hip_roll_joint
+    formula: 0.643 sin(15 q - 0.86) + 0.103 sin(30 q - 0.05) - 0.286 (q - q0)
+    terms:
+      sin(15 q): 0.42135973404978344
+      cos(15 q): -0.4854145386958558
+      sin(30 q): 0.10312350147873833
+      cos(30 q): -0.0056229954951164726
+      q - q0: -0.2864675841664979
+    ci95:
+      sin(15 q):
+      - 0.39879635241250244
+      - 0.4441826835877912
+      cos(15 q):
+      - -0.5091796703415996
+      - -0.46431907565460956
+      sin(30 q):
+      - 0.07737788651718625
+      - 0.12648203154694757
+      cos(30 q):
+      - -0.04993743858468638
+      - 0.036076173945028614
+      q - q0:
+      - -0.37064219012806665
+      - -0.13466584511786006
+    heldout_rmse_nm:
+    - 0.5863828840522248
+    - 0.23098373363203986
+    drop_ci95:
+    - 0.26788662162347515
+    - 0.4160935766090879
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.1656823698148244
-        left_hip_roll_joint: 0.22103512671791947
-        left_hip_yaw_joint: 0.12475779897164922
-        left_knee_joint: 0.9220034715423548
-        left_ankle_pitch_joint: 0.12419479727704592
-        left_ankle_roll_joint: 0.1282984599437229
-        right_hip_pitch_joint: 0.22396137309205708
-        right_hip_roll_joint: 0.1949509171968482
-        right_hip_yaw_joint: 0.1408520201581008
-        right_knee_joint: 0.2404656593564687
-        right_ankle_pitch_joint: 0.12087804505994713
-        right_ankle_roll_joint: 0.11890643375889187
+        left_hip_pitch_joint: 1.1436377277950107
+        left_hip_roll_joint: 0.764266089516576
+        left_hip_yaw_joint: 0.12419786989304667
+        left_knee_joint: 1.0911323518338598
+        left_ankle_pitch_joint: 0.12309399496848596
+        left_ankle_roll_joint: 0.12852552003427664
+        right_hip_pitch_joint: 0.2241380521665571
+        right_hip_roll_joint: 0.20000701588147654
+        right_hip_yaw_joint: 0.14031096825865486
+        right_knee_joint: 0.23694914575352172
+        right_ankle_pitch_joint: 0.121221734882168
+        right_ankle_roll_joint: 0.11901803405214828
     identified:
       actuator:
-        left_hip_pitch_joint: 0.7096183409555182
-        left_hip_roll_joint: 0.22103512671791947
-        left_hip_yaw_joint: 0.12475779897164922
-        left_knee_joint: 0.22845371474340373
-        left_ankle_pitch_joint: 0.12419479727704592
-        left_ankle_roll_joint: 0.1282984599437229
-        right_hip_pitch_joint: 0.22396137309205708
-        right_hip_roll_joint: 0.1949509171968482
-        right_hip_yaw_joint: 0.1408520201581008
-        right_knee_joint: 0.2404656593564687
-        right_ankle_pitch_joint: 0.12087804505994713
-        right_ankle_roll_joint: 0.11890643375889187
+        left_hip_pitch_joint: 0.7242996428176914
+        left_hip_roll_joint: 0.5863828840522248
+        left_hip_yaw_joint: 0.12419786989304667
+        left_knee_joint: 0.22281243896060235
+        left_ankle_pitch_joint: 0.12309399496848596
+        left_ankle_roll_joint: 0.12852552003427664
+        right_hip_pitch_joint: 0.2241380521665571
+        right_hip_roll_joint: 0.20000701588147654
+        right_hip_yaw_joint: 0.14031096825865486
+        right_knee_joint: 0.23694914575352172
+        right_ankle_pitch_joint: 0.121221734882168
+        right_ankle_roll_joint: 0.11901803405214828
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.33349585713762
-        lag1_autocorr: 0.3649545009814918
-        corr_q: 0.008871057236307314
-        corr_qdot: 0.04587090566571092
-        corr_tau: 0.030465792154314084
+        rmse_over_noise_floor: 1.2730614120404598
+        lag1_autocorr: 0.3393796854824551
+        corr_q: 0.001931434163814048
+        corr_qdot: 0.044438348606869016
+        corr_tau: 0.0017071074989551403
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.0349370066813113
-        lag1_autocorr: 0.04834002638570042
-        corr_q: 0.004383985187075014
-        corr_qdot: 0.054177634508963096
-        corr_tau: 0.02119811515183132
+        rmse_over_noise_floor: 2.5211447609995568
+        lag1_autocorr: 0.8157517347393068
+        corr_q: 0.3671909255174787
+        corr_qdot: 0.029399141495773575
+        corr_tau: 0.16399249680449324
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0082766504028664
-        lag1_autocorr: -0.01787495209757742
-        corr_q: 0.005962569045386242
-        corr_qdot: 0.017057772270684043
-        corr_tau: 0.0242934816697187
+        rmse_over_noise_floor: 1.0074135551295889
+        lag1_autocorr: -0.0193443714221917
+        corr_q: 0.003522248438131349
+        corr_qdot: 0.018411464150953207
+        corr_tau: 0.017979010330453567
       left_knee_joint:
-        rmse_over_noise_floor: 0.9499448444568888
-        lag1_autocorr: -0.05627639015669904
-        corr_q: 0.021382606230837386
-        corr_qdot: 0.1460186848383702
-        corr_tau: 0.015063178077071844
+        rmse_over_noise_floor: 0.9516654490547675
+        lag1_autocorr: -0.05645622398650248
+        corr_q: 0.029022161687834225
+        corr_qdot: 0.16037028067022904
+        corr_tau: 0.02506423167025651
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9867873899803068
-        lag1_autocorr: -0.03812755246354221
-        corr_q: 0.012997843112136415
-        corr_qdot: 0.0434212517670981
-        corr_tau: 0.04104065645079759
+        rmse_over_noise_floor: 0.989214197449261
+        lag1_autocorr: -0.03595581976229275
+        corr_q: 0.018449869158857747
+        corr_qdot: 0.016994385447588287
+        corr_tau: 0.033217193122532414
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9666012673417048
-        lag1_autocorr: -0.07345278231223677
-        corr_q: 0.11839180263269473
-        corr_qdot: 0.005537130547029742
-        corr_tau: 0.04314917096707682
+        rmse_over_noise_floor: 0.9654571666919315
+        lag1_autocorr: -0.07408267339781659
+        corr_q: 0.10710971207090603
+        corr_qdot: 0.044589152485224035
+        corr_tau: 0.00974525049832275
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.9814137384350893
-        lag1_autocorr: -0.04268679191419448
-        corr_q: 0.05914198593159207
-        corr_qdot: 0.07324170318022262
-        corr_tau: 0.01862217118548306
+        rmse_over_noise_floor: 0.9813260125762088
+        lag1_autocorr: -0.04291397475368667
+        corr_q: 0.048408161730438826
+        corr_qdot: 0.060763179226936664
+        corr_tau: 0.002405216997026902
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.9563480788931539
-        lag1_autocorr: -0.05228096171527393
-        corr_q: 0.07424529409204839
-        corr_qdot: 0.03608068749206375
-        corr_tau: 0.03259527630228267
+        rmse_over_noise_floor: 0.9525318754418179
+        lag1_autocorr: -0.057131728667274
+        corr_q: 0.0733865488365421
+        corr_qdot: 0.01787171331788536
+        corr_tau: 0.004974188989220333
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.959040165501004
-        lag1_autocorr: -0.08775813245268073
-        corr_q: 0.03775620693913161
-        corr_qdot: 0.07398891787451276
-        corr_tau: 0.06998141810021043
+        rmse_over_noise_floor: 0.9585761969447757
+        lag1_autocorr: -0.08829705391365968
+        corr_q: 0.030999431845185027
+        corr_qdot: 0.05872616584005938
+        corr_tau: 0.05174948986919266
       right_knee_joint:
-        rmse_over_noise_floor: 1.0214990675262505
-        lag1_autocorr: -0.0005557235128877692
-        corr_q: 0.05720376507765572
-        corr_qdot: 0.020283541603698982
-        corr_tau: 0.026065238247062122
+        rmse_over_noise_floor: 1.0146700029903268
+        lag1_autocorr: -0.008647438291747057
+        corr_q: 0.04583524340567657
+        corr_qdot: 0.027253058747000385
+        corr_tau: 0.031432749008188446
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9826199201088716
-        lag1_autocorr: -0.028109863868043854
-        corr_q: 0.020666878675344277
-        corr_qdot: 0.027513727850821294
-        corr_tau: 0.013237993895476212
+        rmse_over_noise_floor: 0.9823977818719603
+        lag1_autocorr: -0.027230655732933626
+        corr_q: 0.009778000519413743
+        corr_qdot: 0.018752101954089613
+        corr_tau: 0.02074764830791733
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9508727720340951
-        lag1_autocorr: -0.07078697848917877
-        corr_q: 0.06893010204860327
-        corr_qdot: 0.014932688998383419
-        corr_tau: 0.11291192189400241
+        rmse_over_noise_floor: 0.9499976786609068
+        lag1_autocorr: -0.07045616469594033
+        corr_q: 0.07111653869702639
+        corr_qdot: 0.016825085907888084
+        corr_tau: 0.12758318189536377
   replay_rmse:
     position_mrad:
-      nominal: 7.574045199741685
-      identified: 7.012428493907075
-      injected: 7.010473492858002
+      nominal: 7.624717187050847
+      identified: 6.967936438957362
+      injected: 6.83920051389165
     velocity_rad_s:
-      nominal: 0.2517482145977677
-      identified: 0.2809395638728485
-      injected: 0.28116256058730155
+      nominal: 0.28042117793251736
+      identified: 0.23069246875435254
+      injected: 0.2335778442199315

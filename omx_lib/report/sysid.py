@@ -6,18 +6,18 @@ from pathlib import Path
 
 import numpy as np
 
-from omx_lib.sysid.identify import Identification, rejection_summary
+from omx_lib.sysid.identify import Identification, Proposal, rejection_summary
 
 
 def _overall(per_joint: dict[str, float]) -> float:
     return float(np.sqrt(np.mean(np.square(list(per_joint.values())))))
 
 
-def sysid_markdown(logs: list[tuple[str, bool, Identification, dict, dict]]) -> str:
-    """`logs`: per log its name, whether it is synthetic, the identification, the replay errors and
-    its facts (control_rate_hz, gains, truncated, dropped_samples)."""
+def sysid_markdown(logs: list[tuple[str, bool, Identification, list[Proposal], dict, dict]]) -> str:
+    """`logs`: per log its name, whether it is synthetic, the identification, the proposed new effects,
+    the replay errors and its facts (control_rate_hz, gains, truncated, dropped_samples)."""
     lines = ["# System identification: residual -> missing effect -> fitted effect", ""]
-    for name, synthetic, res, replay, facts in logs:
+    for name, synthetic, res, proposals, replay, facts in logs:
         lines += [f"## `{name}`" + (" (**synthetic** log)" if synthetic else ""), ""]
         cut = "; **the file ends mid-record**: the samples before the cut" if facts["truncated"] else ""
         lines += [
@@ -85,6 +85,22 @@ def sysid_markdown(logs: list[tuple[str, bool, Identification, dict, dict]]) -> 
                 f"({100 * (1 - after / before):.0f} % lower)."
             )
         lines += ["", "Unexplained structure (residual > 2 noise floors): " + (", ".join(structured) or "none") + "."]
+        lines += [
+            "",
+            "Proposed new effects (beyond the library: sparse regression of what remains on sin/cos(n q), q, qdot,",
+            "sign(qdot), |qdot| qdot, q qdot and the PD error with its lags; the same held-out test as a library effect):",
+            "",
+        ]
+        if proposals:
+            lines += ["| joint | proposed torque (N m) | held-out RMSE (N m) | drop 95 % CI |", "|---|---|---|---|"]
+            for p in proposals:
+                f = p.fit
+                lines.append(
+                    f"| {p.joint} | {p.formula} | {f.heldout_rmse_before:.3f} → {f.heldout_rmse_after:.3f} "
+                    f"| [{f.drop_ci95[0]:.3f}, {f.drop_ci95[1]:.3f}] |"
+                )
+        else:
+            lines.append("None passed.")
         pos, vel = replay["position_mrad"], replay["velocity_rad_s"]
         kind = "open loop" if "dynamics" in res.unexplained else "0.2 s windows from the measured state (floating base)"
         lines += [

@@ -9,7 +9,7 @@ predicts a shape of r from the log's own signals; its diagnostic is how much of 
 explains on the training part (the first `train_share` of the log). The best-ranked candidates of
 each group of residual columns are fitted (linear least squares; delay, backlash and ceiling by
 1-D search), scored on the held-out rest of the columns they act on, and accepted only if they
-pass `_judge` (practical drop, BIC, drop interval above zero, physical bounds, a non-degenerate
+pass `judge` (practical drop, BIC, drop interval above zero, physical bounds, a non-degenerate
 fit). Accepted effects are folded into the model and the loop repeats until none passes.
 What remains is reported in multiples of the torque noise floor, with its lag-1 autocorrelation
 and its correlation with q, qdot and tau (structure a white residual would not have).
@@ -43,6 +43,7 @@ from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, stop_cap_nm
 from omx_lib.sysid.mcap_log import JointLog
 from omx_lib.sysid.plant import Effects
 from omx_lib.sysid.replay import dynamics_noise_floor, dynamics_residual, noise_floor
+from omx_lib.sysid.sparse import feature_bank, formula, forward_select, selection_rows, sparse_features
 
 EFFECT_NAMES = ("torque_gain", "friction", "delay", "encoder_bias", "backlash", "torque_ceiling", "armature")
 MAX_DELAY_SAMPLES = 20
@@ -54,7 +55,8 @@ MAX_ENCODER_BIAS_RAD = 0.2  # a calibration error larger than this is a wrong jo
 # encoder bias the dynamics residual of every joint (gravity at the corrected q). Each is accepted
 # alone in its round, so no other fit of that round is judged on a residual it has changed.
 ALONE_IN_ROUND = ("delay", "encoder_bias")
-REJECTION_TESTS = ("practical drop", "BIC", "drop interval", "implausible", "degenerate")
+REJECTION_TESTS = ("practical drop", "BIC", "drop interval", "implausible", "degenerate", "out-of-library")
+KEEP_BESIDE_SPARSE = 0.5
 
 
 @dataclass
@@ -109,7 +111,7 @@ class Candidate:
     features: np.ndarray | None = None  # (T, k) of a linear effect: its torque is features @ parameters
 
 
-def _linear_candidate(effect: str, i: int, names: tuple[str, ...], features: np.ndarray, column: int,
+def linear_candidate(effect: str, i: int, names: tuple[str, ...], features: np.ndarray, column: int,
                       shape: tuple[int, int], rows: np.ndarray | None = None) -> Candidate:  # fmt: skip
     return Candidate(effect, i, names, _linear(features, column, shape, rows), [column], features)
 
@@ -142,14 +144,14 @@ def candidates(s: Signals, params: ActuatorParams) -> list[Candidate]:
         # Near rest the stop cap bounds friction (see omx_lib.sim.actuator): fit where it does not.
         free = g1.ARMATURE[jj] * np.abs(s.qdot[:, i]) / s.dt_s > FRICTION_FIT_MIN_CAP_NM
         out += [
-            _linear_candidate("torque_gain", i, ("g",), clipped[:, i : i + 1], i, shape),
-            _linear_candidate("friction", i, ("Fc_nm", "Fv_nm_s_rad"), friction, i, shape, rows=free),
-            _linear_candidate("encoder_bias", i, ("b_rad",), np.full((shape[0], 1), kp), i, shape),
+            linear_candidate("torque_gain", i, ("g",), clipped[:, i : i + 1], i, shape),
+            linear_candidate("friction", i, ("Fc_nm", "Fv_nm_s_rad"), friction, i, shape, rows=free),
+            linear_candidate("encoder_bias", i, ("b_rad",), np.full((shape[0], 1), kp), i, shape),
             Candidate("backlash", i, ("b_rad",), _backlash_fit(err[:, i], kp, i), [i]),
             Candidate("torque_ceiling", i, ("s",), _ceiling_fit(tau_c, limit, i), [i]),
         ]
         if s.dynamics_valid.any():  # a floating-base log has no dynamics residual to fit it on
-            out.append(_linear_candidate("armature", i, ("dI_kg_m2",), qacc[:, i : i + 1], nj + i, shape, s.dynamics_valid))
+            out.append(linear_candidate("armature", i, ("dI_kg_m2",), qacc[:, i : i + 1], nj + i, shape, s.dynamics_valid))
     out.append(Candidate("delay", None, ("d_samples",), _delay_fit(s, params, tau), columns=list(range(nj))))
     return out
 
@@ -230,6 +232,7 @@ class Identification:
     residual_final: np.ndarray | None = None  # (T, 2J) after the accepted effects
     train_rows: int = 0
     cap_hit: bool = False  # the loop stopped at max_effects while candidates still passed
+    signals_final: Signals | None = None  # the signals the final model saw (the accepted delay applied)
 
 
 RESIDUALS = ("actuator", "dynamics")
@@ -358,7 +361,7 @@ def identify(
     reported in `cap_hit`). Each round refits the accepted effects jointly, ranks the rest, and
     tries, for every group of residual columns (a joint's actuator column, its dynamics column, or
     all actuator columns for the delay), its best `top_k` candidates: the first that passes
-    (`_judge`) is accepted, so effects on different joints are found in the same round. A delay
+    (`judge`) is accepted, so effects on different joints are found in the same round. A delay
     is accepted alone in its round (it changes every column). The accepted additive effects are
     finally refitted jointly and their intervals bootstrapped over that whole refit; one that is
     then implausible is dropped and the rest refitted again."""
@@ -375,7 +378,7 @@ def identify(
     delay, additive = 0, []
     bias = np.zeros(len(log.joint_names))  # accepted encoder biases, model joint order
     chosen: dict[tuple, Fit] = {}
-    judge = dict(min_relative_drop=min_relative_drop, max_relative_ci_width=max_relative_ci_width)
+    thresholds = dict(min_relative_drop=min_relative_drop, max_relative_ci_width=max_relative_ci_width)
 
     def current():
         s = _delayed(s0, delay)
@@ -401,9 +404,11 @@ def identify(
         for item in scored:  # best first within each group, groups in the order of their best
             groups.setdefault(tuple(item[2].columns), []).append(item)
         passed: list[tuple[tuple, Candidate, Fit]] = []
-        for items in groups.values():
+        s_now = _delayed(s0, delay)
+        for columns, items in groups.items():
+            bank = joint_bank(s_now, columns[0]) if len(columns) == 1 and columns[0] < len(names) else None
             for explained, key, c, theta, pred in items[:top_k]:
-                fit = _judge(c, theta, pred, r, train, held, rng, params, names, **judge)
+                fit = judge(c, theta, pred, r, train, held, rng, params, names, **thresholds, bank=bank)
                 fit.diagnostic = explained
                 if fit.accepted:
                     passed.append((key, c, fit))
@@ -438,7 +443,9 @@ def identify(
         dropped = []
         for key in additive:
             theta, pred = fits[key]
-            again = _judge(pool[key], theta, pred, r + pred, train, held, rng, params, names, **judge)
+            i = pool[key].columns[0]
+            bank = joint_bank(_delayed(s0, delay), i) if i < len(names) else None
+            again = judge(pool[key], theta, pred, r + pred, train, held, rng, params, names, **thresholds, bank=bank)
             fit = chosen[key]
             fit.params, fit.ci95 = again.params, intervals[key]
             if not again.accepted:
@@ -455,12 +462,12 @@ def identify(
                 bias[s0.joints[key[1]]] = 0.0
                 s0 = replace(s0, **_dynamics(log, [log.joint_names.index(j) for j in joints], bias))
     out.heldout_rmse_final = _per_joint(r, held, names, channels)
-    out.residual_final = r
+    out.residual_final, out.signals_final = r, _delayed(s0, delay)
     out.unexplained = characterise_residual(log, s0, params, r, names, channels)
     return out
 
 
-def _judge(
+def judge(
     c: Candidate,
     theta: np.ndarray,
     pred: np.ndarray,
@@ -472,12 +479,16 @@ def _judge(
     names: list[str],
     min_relative_drop: float,
     max_relative_ci_width: float,
+    bank: dict | None = None,
 ) -> Fit:
     """Accept a candidate fit only if, on the residual columns it acts on: the held-out RMSE drops by
     at least `min_relative_drop` of itself (on thousands of samples a 0.1 % gain is "significant"
     but not an effect), the BIC improves, the 95 % block-bootstrap interval of the held-out drop
     lies above zero, the values are physically plausible, and no parameter's 95 % interval is wide
     against the effect (`_degenerate`: e.g. two friction terms trading off against each other).
+    With the joint's sparse-regression `bank` (omx_lib.sysid.sparse), a library effect must also keep
+    KEEP_BESIDE_SPARSE of its size when fitted beside the out-of-library terms that what it leaves
+    still calls for (else it was soaking up part of an effect the library lacks).
     The cheap tests run first; `rejected_by` names the first that failed, `why_rejected` says how."""
     after = r - pred
     cols = c.columns
@@ -509,8 +520,66 @@ def _judge(
         return _rejected(fit, "implausible", why)
     if why := _degenerate(c, fit, pred, held, max_relative_ci_width):
         return _rejected(fit, "degenerate", why)
+    if bank is not None and (why := _beside_sparse(bank, cols[0], r, pred, train, min_relative_drop)):
+        return _rejected(fit, "out-of-library", why)
     fit.accepted = True
     return fit
+
+
+def _beside_sparse(bank: dict, i: int, r: np.ndarray, pred: np.ndarray, train: np.ndarray, min_relative_drop: float) -> str:
+    """Why a library effect predicting `pred` on column i is a stand-in for an out-of-library effect
+    ('' if it is not): the terms that column i still calls for once it is fitted, fitted together
+    with it, leave it less than KEEP_BESIDE_SPARSE of its size."""
+    fit_rows, valid_rows = selection_rows(train)
+    chosen = forward_select(bank, r[:, i] - pred[:, i], fit_rows, valid_rows, min_relative_drop)
+    if not chosen:
+        return ""
+    _, x = sparse_features(bank, chosen)
+    both = np.concatenate([pred[:, i : i + 1], x], axis=1)
+    keep = float(np.linalg.lstsq(both[train], r[train, i], rcond=None)[0][0])
+    if keep >= KEEP_BESIDE_SPARSE:
+        return ""
+    return f"fitted beside {', '.join(chosen)} (out of the library) it keeps {100 * keep:.0f} % of its size"
+
+
+def joint_bank(s: Signals, i: int) -> dict:
+    """The sparse-regression feature bank of studied joint i."""
+    return feature_bank(s.q[:, i], s.qdot[:, i], s.command[:, i], float(g1.DEFAULT_JOINT_POS[s.joints[i]]))
+
+
+@dataclass
+class Proposal:
+    """A proposed new effect: sparse terms beyond the library that pass the acceptance test."""
+
+    joint: str
+    formula: str  # e.g. "2.01 sin(8 q -0.03)": torque in N m, q in rad
+    groups: list[str]  # the selected term groups, in selection order
+    fit: Fit  # coefficients (params), intervals, held-out RMSE before/after, drop interval
+
+
+def propose(
+    res: Identification, params: ActuatorParams, min_relative_drop: float = 0.01, max_relative_ci_width: float = 1.0,
+    seed: int = 0,
+) -> list[Proposal]:  # fmt: skip
+    """Proposed new effects on the actuator residual that the identification `res` leaves, per joint,
+    on the same training / held-out rows (omx_lib.sysid.sparse)."""
+    s, r = res.signals_final, res.residual_final
+    train = np.arange(r.shape[0]) < res.train_rows
+    fit_rows, valid_rows = selection_rows(train)
+    rng = np.random.default_rng(seed)
+    out = []
+    for i, joint in enumerate(res.joints):
+        bank = joint_bank(s, i)
+        chosen = forward_select(bank, r[:, i], fit_rows, valid_rows, min_relative_drop)
+        if not chosen:
+            continue
+        terms, features = sparse_features(bank, chosen)
+        c = linear_candidate("proposed", i, terms, features, i, r.shape)
+        theta, pred = c.fit(r, train)
+        fit = judge(c, theta, pred, r, train, ~train, rng, params, res.joints, min_relative_drop, max_relative_ci_width)
+        if fit.accepted:
+            out.append(Proposal(joint, formula(fit.params), chosen, fit))
+    return out
 
 
 def _rejected(fit: Fit, test: str, why: str) -> Fit:

@@ -52,6 +52,9 @@ class Effects:
     backlash_rad: dict[str, float] = field(default_factory=dict)
     torque_ceiling_scale: dict[str, float] = field(default_factory=dict)
     spring_nm_rad: dict[str, float] = field(default_factory=dict)
+    # Out-of-library: a cogging torque A sin(n q), A = cogging_nm, n = cogging_periods (per rad of joint angle).
+    cogging_nm: dict[str, float] = field(default_factory=dict)
+    cogging_periods: dict[str, float] = field(default_factory=dict)
 
     def vector(self, name: str) -> np.ndarray:
         values = getattr(self, name)
@@ -95,4 +98,5 @@ def true_torque(
     extra = effects.vector("coulomb_nm") * np.tanh(qdot / 0.01) + effects.vector("viscous_nm_s_rad") * qdot
     extra = np.clip(extra, -cap, cap)
     spring = effects.vector("spring_nm_rad") * (q - g1.DEFAULT_JOINT_POS)
-    return tau - friction - extra - spring
+    cogging = effects.vector("cogging_nm") * np.sin(effects.vector("cogging_periods") * q)
+    return tau - friction - extra - spring + cogging
