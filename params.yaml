@@ -215,5 +215,7 @@ sysid:
   max_effects: 100  # a safety cap only: the loop runs until no candidate passes
   min_relative_drop: 0.01  # an accepted effect lowers the held-out RMSE of its columns by at least this share
   max_relative_ci_width: 1.0  # a parameter's 95 % interval (in torque) may span at most this x the effect's torque
+  max_fit_samples: 30000  # a longer log is fitted and scored on evenly spread windows of fit_window_s, this many samples in all
+  fit_window_s: 10.0
   seed: 0
   gains_if_missing: refuse  # a log without kp/kd: refuse, or nominal (the G1's built-in gains)

@@ -41,6 +41,9 @@ class SysidStageConfig:
     max_effects: int = 100  # a safety cap: the loop runs until no candidate passes (sysid.md says if it was hit)
     min_relative_drop: float = 0.01  # an accepted effect lowers its columns' held-out RMSE by at least this share
     max_relative_ci_width: float = 1.0  # a parameter's 95 % interval, in torque, against the effect's torque
+    # A longer log is fitted and scored on windows of fit_window_s spread evenly over it, this many samples in all.
+    max_fit_samples: int = 30000
+    fit_window_s: float = 10.0
     seed: int = 0
     # A log whose /joint_commands channel carries no kp/kd: "refuse" it, or model it with the G1's
     # built-in gains ("nominal", stated in the outputs).
@@ -77,15 +80,24 @@ def main() -> None:
             joints = list(JOINT_GROUPS["left_leg"] + JOINT_GROUPS["right_leg"])
         if not joints:
             raise InputError(PARAMS_FILE, f"sysid.joints: name the joints to study in {path.name}")
+        window = max(1, round(cfg.fit_window_s * log.control_rate_hz))
+        whole, (log, segments) = log, log.excerpt(cfg.max_fit_samples, window)
         res = identify(
             log, joints, params, train_share=cfg.train_share, top_k=cfg.top_k, max_effects=cfg.max_effects, seed=cfg.seed,
             min_relative_drop=cfg.min_relative_drop, max_relative_ci_width=cfg.max_relative_ci_width,
+            segment_starts=segments,
         )  # fmt: skip
         proposals = propose(res, params, cfg.min_relative_drop, cfg.max_relative_ci_width, seed=cfg.seed)
         synthetic = log.metadata.get("synthetic") == "true"
-        replay = replay_errors(log, joints, params, res)
+        replay = replay_errors(log, joints, params, res, segments)
         facts = {"control_rate_hz": log.control_rate_hz, "gains": gains, "truncated": log.truncated}
         facts["dropped_samples"] = log.dropped_samples
+        facts["excerpt"] = (
+            f"{segments.size} windows of {cfg.fit_window_s:g} s spread over the log "
+            f"({100 * log.num_samples / whole.num_samples:.1f} % of its {whole.num_samples} samples)"
+            if log is not whole
+            else ""
+        )
         reports.append((path.name, synthetic, res, proposals, replay, facts))
         residual_figure(res, log.t_s, REPORT.parent / "figures" / f"sysid_{path.stem}.png")
         records.append(
@@ -126,17 +138,20 @@ def proposal_record(p: Proposal) -> dict:
     }
 
 
-def replay_errors(log: JointLog, joints: list[str], params: ActuatorParams, res) -> dict[str, dict[str, float]]:
+def replay_errors(
+    log: JointLog, joints: list[str], params: ActuatorParams, res, segments: np.ndarray
+) -> dict[str, dict[str, float]]:
     """RMS position (mrad) and velocity (rad/s) replay error over `joints`: nominal vs identified model
-    (and, for a synthetic log, the plant it was generated with)."""
-    replay = replay_fixed_base if log.base_mode == "fixed" else replay_windows
+    (and, for a synthetic log, the plant it was generated with); a fixed-base replay restarts from the
+    measured state at each of `segments`."""
     cols = [log.joint_names.index(j) for j in joints]
     out: dict[str, dict[str, float]] = {"position_mrad": {}, "velocity_rad_s": {}}
     models = {"nominal": None, "identified": effects_from_fits(res.accepted)}
     if "injected_effects" in log.metadata:  # a synthetic log: the true plant's replay is the floor
         models["injected"] = Effects(**json.loads(log.metadata["injected_effects"]))
     for model, effects in models.items():
-        r = replay(log, params, effects)
+        fixed = log.base_mode == "fixed"
+        r = replay_fixed_base(log, params, effects, segments) if fixed else replay_windows(log, params, effects)
         out["position_mrad"][model] = float(1000 * np.sqrt(np.mean(r.position_rad[:, cols] ** 2)))
         out["velocity_rad_s"][model] = float(np.sqrt(np.mean(r.velocity_rad_s[:, cols] ** 2)))
     return out

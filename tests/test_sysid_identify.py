@@ -8,8 +8,9 @@ import pytest
 from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams
 from omx_lib.sysid.benchlog import BenchConfig, generate_bench_log
-from omx_lib.sysid.identify import REJECTION_TESTS, identify, implausible, judge, linear_candidate, propose
+from omx_lib.sysid.identify import REJECTION_TESTS, SEAM_ROWS, identify, implausible, judge, linear_candidate, propose
 from omx_lib.sysid.plant import JOINT_GROUPS, Effects
+from omx_lib.sysid.replay import replay_fixed_base
 
 P = ActuatorParams.g1_nominal()
 BENCH = BenchConfig(duration_s=6.0, f1_hz=6.0, amplitude_rad=0.5)
@@ -217,3 +218,23 @@ def test_a_spring_is_proposed_in_q_and_a_null_log_proposes_nothing():
     assert p.joint == KNEE and p.groups == ["q - q0"] and p.fit.params["q - q0"] == pytest.approx(-20.0, rel=0.10)
     assert propose(identify(generate_bench_log(BENCH, Effects()), LEG, P), P) == []
     assert propose(identify(generate_bench_log(ALL, Effects()), list(g1.JOINT_NAMES), P), P) == []
+
+
+def test_a_long_log_is_fitted_on_spread_windows_whose_seams_are_left_out():
+    truth = Effects(torque_gain={KNEE: 0.2}, delay_samples=4)
+    log = generate_bench_log(BenchConfig(duration_s=24.0, f1_hz=6.0, amplitude_rad=0.5), truth)
+    part, starts = log.excerpt(6000, 1000)
+    assert starts.tolist() == [0, 1000, 2000, 3000, 4000, 5000] and part.num_samples == 6000
+    assert part.t_s[-1] == log.t_s[-1] and part.t_s[1000] - part.t_s[999] > 1.0  # spread to the end, with gaps
+    assert log.excerpt(12000, 1000)[0] is log
+    res = identify(part, LEG, P, segment_starts=starts)
+    found = {(f.effect, f.joint): f.params for f in res.accepted}
+    assert set(found) == {("delay", None), ("torque_gain", KNEE)} and found[("delay", None)]["d_samples"] == 4.0
+    assert found[("torque_gain", KNEE)]["g"] == pytest.approx(0.2, rel=0.10)
+    for start in starts[1:]:
+        assert not (res.train | res.held)[start : start + SEAM_ROWS].any()
+    # The replay restarts from the measured state at each window: the true plant stays at its floor.
+    legs = [g1.JOINT_NAMES.index(j) for j in LEG]
+    after_seams = np.concatenate([np.arange(s, s + 200) for s in starts[1:]])
+    err = lambda r: float(np.sqrt(np.mean(r.position_rad[after_seams][:, legs] ** 2)))  # noqa: E731
+    assert err(replay_fixed_base(part, P, truth, starts)) < 0.2 * err(replay_fixed_base(part, P, truth))

@@ -1,4 +1,4 @@
-commit: 64cd22226a6469e477a48b4c870e7856d7a67407
+commit: c9a2d79df5bba041432ecf7f183e4b12afe1d19c
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
@@ -8,6 +8,7 @@ logs:
   gains: the log's
   truncated: false
   dropped_samples: 0
+  excerpt: ''
   accepted_effects:
   - effect: delay
     joint: null
@@ -224,6 +225,7 @@ logs:
   gains: the log's
   truncated: false
   dropped_samples: 0
+  excerpt: ''
   accepted_effects:
   - effect: encoder_bias
     joint: left_hip_roll_joint

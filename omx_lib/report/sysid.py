@@ -20,6 +20,7 @@ def sysid_markdown(logs: list[tuple[str, bool, Identification, list[Proposal], d
     for name, synthetic, res, proposals, replay, facts in logs:
         lines += [f"## `{name}`" + (" (**synthetic** log)" if synthetic else ""), ""]
         cut = "; **the file ends mid-record**: the samples before the cut" if facts["truncated"] else ""
+        cut += f"; fitted and scored on {facts['excerpt']}" if facts.get("excerpt") else ""
         lines += [
             f"Sampled at {facts['control_rate_hz']:g} Hz (the timestamps agree with the metadata); PD gains: "
             f"{facts['gains']}; {facts['dropped_samples']} isolated NaN samples dropped{cut}.",
@@ -132,7 +133,7 @@ def residual_figure(res: Identification, t_s: np.ndarray, path: Path) -> None:
             ax = axes[i, c]
             ax.plot(t_s, res.residual_nominal[:, c * n + i], lw=0.6, label="nominal model")
             ax.plot(t_s, res.residual_final[:, c * n + i], lw=0.6, label="identified")
-            ax.axvline(t_s[res.train_rows], color="k", lw=0.8, ls="--")
+            ax.axvline(t_s[np.flatnonzero(res.held)[0]], color="k", lw=0.8, ls="--")
             ax.set_ylabel(j.removesuffix("_joint"), fontsize=7)
         axes[0, c].set_title(title, fontsize=9)
         axes[-1, c].set_xlabel("time (s); dashed: start of the held-out part")

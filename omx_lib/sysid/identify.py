@@ -42,7 +42,7 @@ from omx_lib.robot.model import SIM_DT_S
 from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, stop_cap_nm, torque_limit_nm
 from omx_lib.sysid.mcap_log import JointLog
 from omx_lib.sysid.plant import Effects
-from omx_lib.sysid.replay import dynamics_noise_floor, dynamics_residual, noise_floor
+from omx_lib.sysid.replay import SMOOTHING_SAMPLES, dynamics_noise_floor, dynamics_residual, noise_floor
 from omx_lib.sysid.sparse import feature_bank, formula, forward_select, selection_rows, sparse_features
 
 EFFECT_NAMES = ("torque_gain", "friction", "delay", "encoder_bias", "backlash", "torque_ceiling", "armature")
@@ -50,6 +50,7 @@ MAX_DELAY_SAMPLES = 20
 FRICTION_FIT_MIN_CAP_NM = 5.0
 BACKLASH_GRID_RAD = np.arange(0.0, 0.2, 0.0005)
 CEILING_GRID = np.arange(0.0, 0.95, 0.01)
+SEAM_ROWS = MAX_DELAY_SAMPLES + SMOOTHING_SAMPLES  # after a segment start: the delay search and the smoothing reach back
 MAX_ENCODER_BIAS_RAD = 0.2  # a calibration error larger than this is a wrong joint zero, not a bias
 # Effects that change residual columns beyond their own group: the delay every actuator column, an
 # encoder bias the dynamics residual of every joint (gravity at the corrected q). Each is accepted
@@ -230,7 +231,8 @@ class Identification:
     joints: list[str] = field(default_factory=list)
     residual_nominal: np.ndarray | None = None  # (T, 2J) residuals of the nominal model
     residual_final: np.ndarray | None = None  # (T, 2J) after the accepted effects
-    train_rows: int = 0
+    train: np.ndarray | None = None  # (T,) rows fitted
+    held: np.ndarray | None = None  # (T,) rows scored (the held-out part)
     cap_hit: bool = False  # the loop stopped at max_effects while candidates still passed
     signals_final: Signals | None = None  # the signals the final model saw (the accepted delay applied)
 
@@ -356,6 +358,7 @@ def identify(
     seed: int = 0,
     min_relative_drop: float = 0.01,
     max_relative_ci_width: float = 1.0,
+    segment_starts: np.ndarray | None = None,
 ) -> Identification:
     """Residual -> effect loop until no candidate passes (`max_effects` only as a safety cap,
     reported in `cap_hit`). Each round refits the accepted effects jointly, ranks the rest, and
@@ -364,17 +367,29 @@ def identify(
     (`judge`) is accepted, so effects on different joints are found in the same round. A delay
     is accepted alone in its round (it changes every column). The accepted additive effects are
     finally refitted jointly and their intervals bootstrapped over that whole refit; one that is
-    then implausible is dropped and the rest refitted again."""
-    s0 = signals(log, joints)
-    n = s0.q.shape[0]
-    train = np.arange(n) < int(train_share * n)
-    held = ~train
+    then implausible is dropped and the rest refitted again. `segment_starts`: rows where the log
+    does not continue the previous sample (`JointLog.excerpt` windows); the SEAM_ROWS after each
+    are neither fitted nor scored (delays, lags and the smoothed acceleration reach across it)."""
+    n = log.num_samples
+    usable = np.ones(n, dtype=bool)
+    for start in np.asarray(segment_starts if segment_starts is not None else [], int).tolist():
+        if start > 0:
+            usable[start : start + SEAM_ROWS] = False
+            usable[max(start - SMOOTHING_SAMPLES // 2, 0) : start] = False  # the smoothing's reach backwards
+
+    def dynamics_of(bias_rad: np.ndarray | None = None) -> dict[str, np.ndarray]:
+        d = _dynamics(log, [log.joint_names.index(j) for j in joints], bias_rad)
+        return d | {"dynamics_valid": d["dynamics_valid"] & usable, "dynamics": d["dynamics"] * usable[:, None]}
+
+    s0 = replace(signals(log, joints), **dynamics_of())
+    train = (np.arange(n) < int(train_share * n)) & usable
+    held = (np.arange(n) >= int(train_share * n)) & usable
     rng = np.random.default_rng(seed)
     names = [g1.JOINT_NAMES[j] for j in s0.joints]
     r0 = s0.residual(params)
     channels = RESIDUALS if s0.dynamics_valid.any() else RESIDUALS[:1]
     out = Identification(heldout_rmse_nominal=_per_joint(r0, held, names, channels), joints=names)
-    out.residual_nominal, out.train_rows = r0, int(train.sum())
+    out.residual_nominal, out.train, out.held = r0, train, held
     delay, additive = 0, []
     bias = np.zeros(len(log.joint_names))  # accepted encoder biases, model joint order
     chosen: dict[tuple, Fit] = {}
@@ -395,7 +410,9 @@ def identify(
                 continue
             theta, pred = c.fit(r, train)
             explained = 1.0 - np.sum((r[train] - pred[train]) ** 2) / max(np.sum(r[train] ** 2), 1e-12)
-            scored.append((float(explained), key, c, theta, pred))
+            # Only the columns it acts on are kept: a full (T, 2J) prediction per candidate would be
+            # ~175 residual-sized arrays on a 29-joint log.
+            scored.append((float(explained), key, c, theta, pred[:, c.columns]))
         scored.sort(key=lambda x: -x[0])
         out.ranking.append(
             [(c.effect, None if c.joint is None else names[c.joint], round(e, 4)) for e, _, c, _, _ in scored[:10]]
@@ -407,7 +424,9 @@ def identify(
         s_now = _delayed(s0, delay)
         for columns, items in groups.items():
             bank = joint_bank(s_now, columns[0]) if len(columns) == 1 and columns[0] < len(names) else None
-            for explained, key, c, theta, pred in items[:top_k]:
+            for explained, key, c, theta, block in items[:top_k]:
+                pred = np.zeros_like(r)
+                pred[:, c.columns] = block
                 fit = judge(c, theta, pred, r, train, held, rng, params, names, **thresholds, bank=bank)
                 fit.diagnostic = explained
                 if fit.accepted:
@@ -431,7 +450,7 @@ def identify(
                 additive.append(key)
             if c.effect == "encoder_bias":
                 bias[s0.joints[c.joint]] = fit.params["b_rad"]
-                s0 = replace(s0, **_dynamics(log, [log.joint_names.index(j) for j in joints], bias))
+                s0 = replace(s0, **dynamics_of(bias))
         if out.cap_hit:
             break
     # The final model: each additive effect judged again against the residual of all the others
@@ -460,10 +479,10 @@ def identify(
             out.rejected.append(chosen.pop(key))
             if key[0] == "encoder_bias":
                 bias[s0.joints[key[1]]] = 0.0
-                s0 = replace(s0, **_dynamics(log, [log.joint_names.index(j) for j in joints], bias))
+                s0 = replace(s0, **dynamics_of(bias))
     out.heldout_rmse_final = _per_joint(r, held, names, channels)
     out.residual_final, out.signals_final = r, _delayed(s0, delay)
-    out.unexplained = characterise_residual(log, s0, params, r, names, channels)
+    out.unexplained = characterise_residual(log, s0, params, r, names, channels, usable)
     return out
 
 
@@ -563,8 +582,7 @@ def propose(
 ) -> list[Proposal]:  # fmt: skip
     """Proposed new effects on the actuator residual that the identification `res` leaves, per joint,
     on the same training / held-out rows (omx_lib.sysid.sparse)."""
-    s, r = res.signals_final, res.residual_final
-    train = np.arange(r.shape[0]) < res.train_rows
+    s, r, train = res.signals_final, res.residual_final, res.train
     fit_rows, valid_rows = selection_rows(train)
     rng = np.random.default_rng(seed)
     out = []
@@ -576,7 +594,7 @@ def propose(
         terms, features = sparse_features(bank, chosen)
         c = linear_candidate("proposed", i, terms, features, i, r.shape)
         theta, pred = c.fit(r, train)
-        fit = judge(c, theta, pred, r, train, ~train, rng, params, res.joints, min_relative_drop, max_relative_ci_width)
+        fit = judge(c, theta, pred, r, train, res.held, rng, params, res.joints, min_relative_drop, max_relative_ci_width)
         if fit.accepted:
             out.append(Proposal(joint, formula(fit.params), chosen, fit))
     return out
@@ -658,20 +676,21 @@ def _percentiles(t: np.ndarray, names: tuple[str, ...]) -> dict[str, tuple[float
 
 
 def characterise_residual(
-    log: JointLog, s: Signals, params: ActuatorParams, r: np.ndarray, names: list[str], channels: tuple[str, ...]
-) -> dict[str, dict[str, dict[str, float]]]:
+    log: JointLog, s: Signals, params: ActuatorParams, r: np.ndarray, names: list[str], channels: tuple[str, ...],
+    usable: np.ndarray,
+) -> dict[str, dict[str, dict[str, float]]]:  # fmt: skip
     """What the accepted effects leave unexplained, per residual channel and joint: RMSE over the
     channel's noise floor, lag-1 autocorrelation, and |correlation| with the inputs (q, qdot, the
     nominal torque; qacc for the dynamics channel). Structure above the floor is an effect the
-    library lacks."""
-    n, nj = s.q.shape[0], len(names)
+    library lacks. `usable`: the rows away from segment seams."""
+    nj = len(names)
     # The actuator residual's white part, from its own second differences (the effort itself is not
     # smooth enough at on-ground control rates for that estimate).
-    floors = {"actuator": noise_floor(r[:, :nj])}
+    floors = {"actuator": noise_floor(r[usable, :nj])}
     if "dynamics" in channels:
         floors["dynamics"] = dynamics_noise_floor(log)[s.joints]
     inputs = {"actuator": {"q": s.q, "qdot": s.qdot, "tau": nominal_torque(s, params)[0]}, "dynamics": {"qacc": s.qacc}}
-    valid = {"actuator": np.ones(n, dtype=bool), "dynamics": s.dynamics_valid}
+    valid = {"actuator": usable, "dynamics": s.dynamics_valid}
     unexplained: dict[str, dict[str, dict[str, float]]] = {}
     for k, ch in enumerate(channels):
         unexplained[ch] = {}

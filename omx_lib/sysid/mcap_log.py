@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import json
 import struct
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -79,6 +79,20 @@ class JointLog:
     @property
     def num_samples(self) -> int:
         return self.t_s.shape[0]
+
+    def excerpt(self, max_samples: int, window_samples: int) -> tuple[JointLog, np.ndarray]:
+        """(this log, [0]) if it holds at most `max_samples`; else windows of `window_samples` spread
+        evenly from its start to its end, back to back, at most `max_samples` in all, and the row at
+        which each window starts (a segment: its first sample does not follow the previous one)."""
+        n = self.num_samples
+        if n <= max_samples:
+            return self, np.array([0])
+        count = max(1, max_samples // window_samples)
+        starts = np.linspace(0, n - window_samples, count).astype(int)
+        rows = (starts[:, None] + np.arange(window_samples)).ravel()
+        per_sample = ("t_s", "position", "velocity", "effort", "command_position", "imu_angular_velocity", "base_pose")
+        cut = {k: getattr(self, k)[rows] for k in per_sample if getattr(self, k) is not None}
+        return replace(self, **cut), np.arange(count) * window_samples
 
     def gains(self) -> tuple[np.ndarray, np.ndarray]:
         """The PD gains the robot ran, (J,) kp and kd as float64; a log without them has none to give."""

@@ -43,25 +43,32 @@ class Residuals:
         return {k: np.sqrt(np.mean(getattr(self, k) ** 2, axis=0)) for k in ("position_rad", "velocity_rad_s", "torque_nm")}
 
 
-def replay_fixed_base(log: JointLog, params: ActuatorParams, effects: Effects | None = None) -> Residuals:
+def replay_fixed_base(
+    log: JointLog, params: ActuatorParams, effects: Effects | None = None, segment_starts: np.ndarray | None = None
+) -> Residuals:
     """Simulate the log's commands through the model (nominal, or with `effects` added) and
-    return the residuals against the measurements."""
+    return the residuals against the measurements; at each of `segment_starts` (rows where the log
+    does not continue the previous sample, e.g. `JointLog.excerpt` windows) the simulation restarts
+    from the measured state."""
     if log.base_mode != "fixed":
         raise ValueError(f"open-loop replay needs a fixed-base (hoisted) log, this one is '{log.base_mode}'")
     effects = effects or Effects()
     model = fixed_base_model(log.control_rate_hz, effects.vector("armature_kg_m2"))
     data = mujoco.MjData(model)
     bias = effects.vector("encoder_bias_rad")
-    data.qpos[:] = log.position[0] - bias
-    data.qvel[:] = log.velocity[0]
-    mujoco.mj_forward(model, data)
     dt = 1.0 / log.control_rate_hz
     kp, kd = log.gains()
     n = log.num_samples
+    restarts = {0, *np.asarray(segment_starts if segment_starts is not None else []).tolist()}
+    segment = 0
     q, qd, tau = np.zeros((n, model.nq)), np.zeros((n, model.nv)), np.zeros((n, model.nu))
     for k in range(n):
+        if k in restarts:
+            segment = k
+            data.qpos[:], data.qvel[:] = log.position[k] - bias, log.velocity[k]
+            mujoco.mj_forward(model, data)
         q[k], qd[k] = data.qpos, data.qvel
-        active = log.command_position[max(k - effects.delay_samples, 0)].astype(np.float64)
+        active = log.command_position[max(k - effects.delay_samples, segment)].astype(np.float64)
         tau[k] = true_torque(effects, params, active, data.qpos.copy(), data.qvel.copy(), dt, kp, kd)
         data.ctrl[:] = tau[k]
         mujoco.mj_step(model, data)
