@@ -61,68 +61,81 @@ def main() -> None:
     if cfg.gains_if_missing not in ("refuse", "nominal"):
         raise InputError(PARAMS_FILE, f"sysid.gains_if_missing must be 'refuse' or 'nominal', not {cfg.gains_if_missing!r}")
     for path in logs:
-        log = read_log(path)
-        gains = "the log's"
-        if log.kp.size == 0 or log.kd.size == 0:
-            if cfg.gains_if_missing == "refuse":
-                fix = "sysid.gains_if_missing: nominal models it with the G1's built-in gains"
-                raise InputError(path, f"/joint_commands carries no kp/kd, so the PD the robot ran is unknown ({fix})")
-            log = replace(log, kp=g1.KP.astype(np.float32), kd=g1.KD.astype(np.float32))
-            gains = "the G1's built-in (the log has none)"
-        if log.base_mode not in ("fixed", "floating"):
-            raise InputError(path, f"base_mode '{log.base_mode}' is neither 'fixed' (hoisted) nor 'floating'")
-        if log.base_mode == "floating" and (log.base_pose is None or log.imu_angular_velocity is None):
-            raise InputError(path, "a floating-base log needs /base_pose and /imu for the windowed replays")
-        joints = list(cfg.joints)
-        if not joints and "bench" in log.metadata:
-            joints = list(JOINT_GROUPS[json.loads(log.metadata["bench"])["group"]])
-        if not joints and "tracking" in log.metadata:
-            joints = list(JOINT_GROUPS["left_leg"] + JOINT_GROUPS["right_leg"])
-        if not joints:
-            raise InputError(PARAMS_FILE, f"sysid.joints: name the joints to study in {path.name}")
-        window = max(1, round(cfg.fit_window_s * log.control_rate_hz))
-        whole, (log, segments) = log, log.excerpt(cfg.max_fit_samples, window)
-        res = identify(
-            log, joints, params, train_share=cfg.train_share, top_k=cfg.top_k, max_effects=cfg.max_effects, seed=cfg.seed,
-            min_relative_drop=cfg.min_relative_drop, max_relative_ci_width=cfg.max_relative_ci_width,
-            segment_starts=segments,
-        )  # fmt: skip
-        proposals = propose(res, params, cfg.min_relative_drop, cfg.max_relative_ci_width, seed=cfg.seed)
-        synthetic = log.metadata.get("synthetic") == "true"
-        replay = replay_errors(log, joints, params, res, segments)
-        facts = {"control_rate_hz": log.control_rate_hz, "gains": gains, "truncated": log.truncated}
-        facts["dropped_samples"] = log.dropped_samples
-        facts["excerpt"] = (
-            f"{segments.size} windows of {cfg.fit_window_s:g} s spread over the log "
-            f"({100 * log.num_samples / whole.num_samples:.1f} % of its {whole.num_samples} samples)"
-            if log is not whole
-            else ""
-        )
-        reports.append((path.name, synthetic, res, proposals, replay, facts))
-        residual_figure(res, log.t_s, REPORT.parent / "figures" / f"sysid_{path.stem}.png")
-        records.append(
-            {
-                "log": str(path),
-                "sha256": hashlib.sha256(path.read_bytes()).hexdigest(),
-                "synthetic": synthetic,
-                **facts,
-                "accepted_effects": [
-                    asdict(f) | {"ci95": {k: list(v) for k, v in f.ci95.items()}, "drop_ci95": list(f.drop_ci95)}
-                    for f in res.accepted
-                ],
-                "rounds": len(res.ranking),
-                "cap_hit": res.cap_hit,
-                "rejected": rejection_summary(res.rejected),
-                "proposed_effects": [proposal_record(p) for p in proposals],
-                "heldout_rmse_nm": {"nominal": res.heldout_rmse_nominal, "identified": res.heldout_rmse_final},
-                "unexplained": res.unexplained,
-                "replay_rmse": replay,
-            }
-        )
-        print(f"{path.name}: accepted {[(f.effect, f.joint) for f in res.accepted]}")
+        report, record = study_log(path, cfg, params)
+        reports.append(report)
+        records.append(record)
     text = yaml.safe_dump({"commit": commit(), "nominal": "paper actuator table", "logs": records}, sort_keys=False)
     write_text(OUT, text)
     write_text(REPORT, sysid_markdown(reports))
+
+
+def study_log(path: Path, cfg: SysidStageConfig, params: ActuatorParams) -> tuple[tuple, dict]:
+    """Identify one log: its report entry (for sysid.md) and its identified.yaml record; writes its residual figure."""
+    log = read_log(path)
+    gains = "the log's"
+    if log.kp.size == 0 or log.kd.size == 0:
+        if cfg.gains_if_missing == "refuse":
+            fix = "sysid.gains_if_missing: nominal models it with the G1's built-in gains"
+            raise InputError(path, f"/joint_commands carries no kp/kd, so the PD the robot ran is unknown ({fix})")
+        log = replace(log, kp=g1.KP.astype(np.float32), kd=g1.KD.astype(np.float32))
+        gains = "the G1's built-in (the log has none)"
+    if log.base_mode not in ("fixed", "floating"):
+        raise InputError(path, f"base_mode '{log.base_mode}' is neither 'fixed' (hoisted) nor 'floating'")
+    if log.base_mode == "floating" and (log.base_pose is None or log.imu_angular_velocity is None):
+        raise InputError(path, "a floating-base log needs /base_pose and /imu for the windowed replays")
+    joints = list(cfg.joints)
+    if not joints and "bench" in log.metadata:
+        joints = list(JOINT_GROUPS[json.loads(log.metadata["bench"])["group"]])
+    if not joints and "tracking" in log.metadata:
+        joints = list(JOINT_GROUPS["left_leg"] + JOINT_GROUPS["right_leg"])
+    if not joints:
+        raise InputError(PARAMS_FILE, f"sysid.joints: name the joints to study in {path.name}")
+    window = max(1, round(cfg.fit_window_s * log.control_rate_hz))
+    total = log.num_samples
+    log, segments = log.excerpt(cfg.max_fit_samples, window)  # the whole log's arrays are let go here
+    res = identify(
+        log, joints, params, train_share=cfg.train_share, top_k=cfg.top_k, max_effects=cfg.max_effects, seed=cfg.seed,
+        min_relative_drop=cfg.min_relative_drop, max_relative_ci_width=cfg.max_relative_ci_width,
+        segment_starts=segments,
+    )  # fmt: skip
+    proposals = propose(res, params, cfg.min_relative_drop, cfg.max_relative_ci_width, seed=cfg.seed)
+    synthetic = log.metadata.get("synthetic") == "true"
+    replay = replay_errors(log, joints, params, res, segments)
+    facts = {"control_rate_hz": log.control_rate_hz, "gains": gains, "truncated": log.truncated}
+    facts["dropped_samples"] = log.dropped_samples
+    facts["excerpt"] = (
+        f"{segments.size} windows of {cfg.fit_window_s:g} s spread over the log "
+        f"({100 * log.num_samples / total:.1f} % of its {total} samples)"
+        if log.num_samples < total
+        else ""
+    )
+    residual_figure(res, log.t_s, REPORT.parent / "figures" / f"sysid_{path.stem}.png")
+    record = {
+        "log": str(path),
+        "sha256": sha256_of(path),
+        "synthetic": synthetic,
+        **facts,
+        "accepted_effects": [
+            asdict(f) | {"ci95": {k: list(v) for k, v in f.ci95.items()}, "drop_ci95": list(f.drop_ci95)} for f in res.accepted
+        ],
+        "rounds": len(res.ranking),
+        "cap_hit": res.cap_hit,
+        "rejected": rejection_summary(res.rejected),
+        "proposed_effects": [proposal_record(p) for p in proposals],
+        "heldout_rmse_nm": {"nominal": res.heldout_rmse_nominal, "identified": res.heldout_rmse_final},
+        "unexplained": res.unexplained,
+        "replay_rmse": replay,
+    }
+    print(f"{path.name}: accepted {[(f.effect, f.joint) for f in res.accepted]}")
+    return (path.name, synthetic, res, proposals, replay, facts), record
+
+
+def sha256_of(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        while block := f.read(1 << 24):
+            h.update(block)
+    return h.hexdigest()
 
 
 def proposal_record(p: Proposal) -> dict:
