@@ -949,3 +949,7 @@ stages:
         cache: false
     - reports/figures/sysid_tracking_synthetic_${bench_log.tracking.motion}.png:
         cache: false
+    - reports/figures/sysid_bench_synthetic_left_leg_proposed.png:
+        cache: false
+    - reports/figures/sysid_tracking_synthetic_${bench_log.tracking.motion}_proposed.png:
+        cache: false

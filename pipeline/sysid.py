@@ -19,7 +19,7 @@ import yaml
 
 from omx_lib.errors import InputError
 from omx_lib.io import commit, write_text
-from omx_lib.report.sysid import residual_figure, sysid_markdown
+from omx_lib.report.sysid import proposal_figure, residual_figure, sysid_markdown
 from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams
 from omx_lib.sysid.identify import Proposal, effects_from_fits, identify, propose, rejection_summary
@@ -53,13 +53,21 @@ class SysidStageConfig:
 def main() -> None:
     values = section(load_params(), "sysid")
     cfg: SysidStageConfig = typed_config(SysidStageConfig, values | {"joints": tuple(values.get("joints") or ())}, "sysid")
-    logs = sorted(IN_DIR.glob("*.mcap"))
-    if not logs:
-        raise InputError(IN_DIR, "no *.mcap logs to identify from")
     params = ActuatorParams.g1_nominal()
     reports, records = [], []
     if cfg.gains_if_missing not in ("refuse", "nominal"):
         raise InputError(PARAMS_FILE, f"sysid.gains_if_missing must be 'refuse' or 'nominal', not {cfg.gains_if_missing!r}")
+    bounds = {
+        "train_share": 0 < cfg.train_share < 1, "top_k": cfg.top_k >= 1, "max_effects": cfg.max_effects >= 1,
+        "min_relative_drop": 0 <= cfg.min_relative_drop < 1, "max_relative_ci_width": cfg.max_relative_ci_width > 0,
+        "fit_window_s": cfg.fit_window_s > 0, "max_fit_samples": cfg.max_fit_samples >= 1000,
+    }  # fmt: skip
+    for name, ok in bounds.items():
+        if not ok:
+            raise InputError(PARAMS_FILE, f"sysid.{name} = {getattr(cfg, name)!r} is out of range")
+    logs = sorted(IN_DIR.glob("*.mcap"))
+    if not logs:
+        raise InputError(IN_DIR, "no *.mcap logs to identify from")
     for path in logs:
         report, record = study_log(path, cfg, params)
         reports.append(report)
@@ -110,6 +118,7 @@ def study_log(path: Path, cfg: SysidStageConfig, params: ActuatorParams) -> tupl
         else ""
     )
     residual_figure(res, log.t_s, REPORT.parent / "figures" / f"sysid_{path.stem}.png")
+    proposal_figure(res, proposals, REPORT.parent / "figures" / f"sysid_{path.stem}_proposed.png")
     record = {
         "log": str(path),
         "sha256": sha256_of(path),

@@ -166,6 +166,7 @@ def test_unknown_params_key_is_refused(workdir, tmp_path):
             "experiments.scratch.env_steps must be >= 0",
             "models/experiments",
         ),
+        ("sysid", [], "sysid", {"fit_window_s": 0.0}, "sysid.fit_window_s = 0.0 is out of range", "models/actuator"),
     ],
 )
 def test_evaluation_and_experiment_stages_refuse_bad_params_in_one_line(

@@ -100,6 +100,7 @@ def sysid_markdown(logs: list[tuple[str, bool, Identification, list[Proposal], d
                     f"| {p.joint} | {p.formula} | {f.heldout_rmse_before:.3f} → {f.heldout_rmse_after:.3f} "
                     f"| [{f.drop_ci95[0]:.3f}, {f.drop_ci95[1]:.3f}] |"
                 )
+            lines += ["", f"![proposed effects](figures/sysid_{Path(name).stem}_proposed.png)"]
         else:
             lines.append("None passed.")
         pos, vel = replay["position_mrad"], replay["velocity_rad_s"]
@@ -139,6 +140,37 @@ def residual_figure(res: Identification, t_s: np.ndarray, path: Path) -> None:
         axes[-1, c].set_xlabel("time (s); dashed: start of the held-out part")
     axes[0, 0].legend(fontsize=7, loc="upper right")
     fig.suptitle("measured minus model")
+    fig.tight_layout()
+    write_atomic(path, lambda p: fig.savefig(p, format="png", dpi=110))
+    plt.close(fig)
+
+
+def proposal_figure(res: Identification, proposals: list[Proposal], path: Path) -> None:
+    """Per proposed effect: the actuator residual the identified model leaves against the joint angle
+    (held-out rows), and the torque the proposal predicts there (a placeholder panel saying so when
+    none passed, so the stage's outputs are the same files every run)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from omx_lib.io import write_atomic
+
+    fig, axes = plt.subplots(1, max(len(proposals), 1), figsize=(4.5 * max(len(proposals), 1), 3.2), squeeze=False)
+    if not proposals:
+        axes[0, 0].text(0.5, 0.5, "no proposed effect passed", ha="center", va="center")
+        axes[0, 0].set_axis_off()
+    for ax, p in zip(axes[0], proposals, strict=False):
+        i = res.joints.index(p.joint)
+        q = res.signals_final.q[res.held, i]
+        ax.plot(q, res.residual_final[res.held, i], ".", ms=1.5, color="0.6", label="residual left by the identified model")
+        ax.plot(q, p.torque_nm[res.held], ".", ms=1.5, color="C3", label="proposed")
+        ax.set_title(f"{p.joint.removesuffix('_joint')}: {p.formula}", fontsize=7)
+        ax.set_xlabel("q (rad)")
+        ax.set_ylabel("torque (N m)")
+    if proposals:
+        axes[0, 0].legend(fontsize=6, loc="upper right", markerscale=6)
+    fig.suptitle("proposed new effects (held-out rows)", fontsize=9)
     fig.tight_layout()
     write_atomic(path, lambda p: fig.savefig(p, format="png", dpi=110))
     plt.close(fig)

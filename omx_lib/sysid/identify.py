@@ -574,6 +574,7 @@ class Proposal:
     formula: str  # e.g. "2.01 sin(8 q -0.03)": torque in N m, q in rad
     groups: list[str]  # the selected term groups, in selection order
     fit: Fit  # coefficients (params), intervals, held-out RMSE before/after, drop interval
+    torque_nm: np.ndarray  # (T,) the torque it proposes, on every row of the log
 
 
 def propose(
@@ -596,7 +597,7 @@ def propose(
         theta, pred = c.fit(r, train)
         fit = judge(c, theta, pred, r, train, res.held, rng, params, res.joints, min_relative_drop, max_relative_ci_width)
         if fit.accepted:
-            out.append(Proposal(joint, formula(fit.params), chosen, fit))
+            out.append(Proposal(joint, formula(fit.params), chosen, fit, pred[:, i]))
     return out
 
 
