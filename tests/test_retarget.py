@@ -156,3 +156,14 @@ def test_one_bad_target_stretch_cannot_throw_a_joint_faster_than_its_motor():
     assert speed_over_limit(CFG).max() <= 1.02
     # Without the limit the same frames turn the knee ~1.8x faster than its motor can (what the limit fixes).
     assert speed_over_limit(RetargetConfig(progress=False, joint_speed_scale=0.0)).max() > 1.5
+
+
+def test_a_human_standing_still_retargets_to_a_robot_standing_still_from_the_first_frame():
+    """Every clip used to begin with the elbows swinging ~0.4 rad at up to ~10 rad/s: the first frame
+    ended at a compromise with the default pose that the next frames closed. An expert's evaluation
+    starts at the first frame, so that swing was a kick at every start."""
+    human = _crop(bvh.load_human_bvh(fixture_file("cmu_12_01_walk.bvh")), 1.0)
+    still = np.repeat(human.keypoint_pos_w[:1], human.keypoint_pos_w.shape[0], axis=0)
+    motion, _ = retarget_human(bvh.HumanMotion(human.fps, still, human.skeleton, human.source), CFG)
+    assert np.abs(motion.joint_vel).max() < 0.05
+    assert np.abs(motion.joint_pos - motion.joint_pos[-1]).max() < 0.01

@@ -352,8 +352,13 @@ def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetC
         first = t_idx == 0
         prev_err = np.inf
         # The first frame starts from the default pose, far from its target: it gets a fixed
-        # number of iterations, since its error can fall slowly for a while before converging.
+        # number of iterations, since its error can fall slowly for a while before converging; its
+        # posture target follows each iteration (a damping, not a pull back to the default pose, which
+        # left it at a compromise that the next frames then closed: every clip began with its
+        # elbows swinging ~0.4 rad at up to ~10 rad/s).
         for _ in range(cfg.first_frame_iterations if first else cfg.iterations_per_frame):
+            if first:
+                posture.set_target(configuration.q)
             vel = mink.solve_ik(
                 configuration, [*tasks, posture], dt, cfg.solver, cfg.damping, limits=limits if first else tracking_limits
             )
