@@ -1,4 +1,4 @@
-commit: c9a2d79df5bba041432ecf7f183e4b12afe1d19c
+commit: 5677d57203ec8c496dd036168cd2020901d2e80d
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
@@ -219,7 +219,7 @@ logs:
       identified: 0.04469238730797971
       injected: 0.020001455163602386
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: 4ca1bb2e78fc5c1ec47220c9f0ea579e5ba6aa17e0379de7cddb03c122fffb72
+  sha256: 498baed0adea9c9862168af0babe7ba138b5715b49c210f95babc336d2f84ed2
   synthetic: true
   control_rate_hz: 50.0
   gains: the log's
@@ -230,62 +230,62 @@ logs:
   - effect: encoder_bias
     joint: left_hip_roll_joint
     params:
-      b_rad: 0.004980257154357235
+      b_rad: 0.005179678430286274
     ci95:
       b_rad:
-      - 0.0040016330084408115
-      - 0.006194494710064438
-    heldout_rmse_before: 0.764266089516576
-    heldout_rmse_after: 0.5863828840522248
+      - 0.004337688618310784
+      - 0.006199227789230805
+    heldout_rmse_before: 0.799858054532828
+    heldout_rmse_after: 0.48701663363813313
     drop_ci95:
-    - 0.04768734993338
-    - 0.28900304895198187
-    bic_before: -183.14596005407708
-    bic_after: -354.73440729590914
+    - 0.2062623842288527
+    - 0.4011792898904446
+    bic_before: -176.9595128044031
+    bic_after: -363.1821953762322
     accepted: true
-    diagnostic: 0.037920841576045694
+    diagnostic: 0.03577302852225894
     why_rejected: ''
     rejected_by: ''
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.1518741386114324
+      g: 0.15135572353818225
     ci95:
       g:
-      - 0.1486569208048155
-      - 0.153313790503111
-    heldout_rmse_before: 1.0911323518338598
-    heldout_rmse_after: 0.22281243896060235
+      - 0.14928899384581945
+      - 0.15286939629880936
+    heldout_rmse_before: 1.2348694161842964
+    heldout_rmse_after: 0.23353783296259967
     drop_ci95:
-    - 0.6690362871993
-    - 1.0774066435320158
-    bic_before: 340.0073150926993
-    bic_after: -755.5052007234431
+    - 0.69036950228457
+    - 1.3495519745656557
+    bic_before: 373.17979809390954
+    bic_after: -761.5364883565887
     accepted: true
-    diagnostic: 0.6487261476096828
+    diagnostic: 0.6481255108435173
     why_rejected: ''
     rejected_by: ''
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.4851740088192356
-      Fv_nm_s_rad: -0.0014300452933269172
+      Fc_nm: 1.5035774490826932
+      Fv_nm_s_rad: -0.008645764144987468
     ci95:
       Fc_nm:
-      - 1.425269271302098
-      - 1.547620423826259
+      - 1.4213694607030973
+      - 1.5566015695582416
       Fv_nm_s_rad:
-      - -0.03896588287870671
-      - 0.031678183204281146
-    heldout_rmse_before: 1.1436377277950107
-    heldout_rmse_after: 0.7242996428176914
+      - -0.04195155591273975
+      - 0.03567879261831456
+    heldout_rmse_before: 1.138310907893394
+    heldout_rmse_after: 0.7677573084002486
     drop_ci95:
-    - 0.14868530623917345
-    - 0.6599592390854171
-    bic_before: 127.01815755891386
-    bic_after: -250.6775362998711
+    - 0.08813352157666593
+    - 0.6586059371909573
+    bic_before: 171.84486630321672
+    bic_after: -414.81660080907994
     accepted: true
-    diagnostic: 0.21782708021657327
+    diagnostic: 0.26122877103022635
     why_rejected: ''
     rejected_by: ''
   rounds: 3
@@ -295,145 +295,175 @@ logs:
       practical drop: 68
     notable: []
   proposed_effects:
-  - joint: left_hip_roll_joint
-    formula: 0.643 sin(15 q - 0.86) + 0.103 sin(30 q - 0.05) - 0.286 (q - q0)
+  - joint: left_hip_pitch_joint
+    formula: 0.367 sign(qdot) - 0.224 qdot + 0.0583 sin(8 q - 1.74)
     terms:
-      sin(15 q): 0.42135973404978344
-      cos(15 q): -0.4854145386958558
-      sin(30 q): 0.10312350147873833
-      cos(30 q): -0.0056229954951164726
-      q - q0: -0.2864675841664979
+      sign(qdot): 0.36731769386890756
+      qdot: -0.2239986924074251
+      sin(8 q): -0.009654477583547632
+      cos(8 q): -0.057514314977297934
     ci95:
-      sin(15 q):
-      - 0.39879635241250244
-      - 0.4441826835877912
-      cos(15 q):
-      - -0.5091796703415996
-      - -0.46431907565460956
-      sin(30 q):
-      - 0.07737788651718625
-      - 0.12648203154694757
-      cos(30 q):
-      - -0.04993743858468638
-      - 0.036076173945028614
-      q - q0:
-      - -0.37064219012806665
-      - -0.13466584511786006
+      sign(qdot):
+      - 0.27818338465677855
+      - 0.44351770127350754
+      qdot:
+      - -0.28843958253939217
+      - -0.16930774276514185
+      sin(8 q):
+      - -0.05086269960819083
+      - 0.04256911886077292
+      cos(8 q):
+      - -0.10852157157027652
+      - -0.00470877392993825
     heldout_rmse_nm:
-    - 0.5863828840522248
-    - 0.23098373363203986
+    - 0.7677573084002486
+    - 0.573249098839834
     drop_ci95:
-    - 0.26788662162347515
-    - 0.4160935766090879
+    - 0.14084640541379925
+    - 0.2341102275653055
+  - joint: left_hip_roll_joint
+    formula: 0.574 sin(16 q - 0.78) + 0.267 sin(28 q - 0.50) + 0.298 sin(24 q + 2.94)
+    terms:
+      sin(16 q): 0.40709579227960063
+      cos(16 q): -0.404883720131422
+      sin(28 q): 0.2339900571622872
+      cos(28 q): -0.12803130655720926
+      sin(24 q): -0.2917121573340925
+      cos(24 q): 0.05867778600285521
+    ci95:
+      sin(16 q):
+      - 0.3518145220226962
+      - 0.47168963421276167
+      cos(16 q):
+      - -0.48362854244235876
+      - -0.31720883691687535
+      sin(28 q):
+      - 0.13914500686377826
+      - 0.3414712632656762
+      cos(28 q):
+      - -0.25792087082250753
+      - -0.00016011471958862056
+      sin(24 q):
+      - -0.45293076740548033
+      - -0.1189068840876357
+      cos(24 q):
+      - -0.05015467198365023
+      - 0.19311607123944968
+    heldout_rmse_nm:
+    - 0.48701663363813313
+    - 0.2205467101547822
+    drop_ci95:
+    - 0.19748760142903707
+    - 0.3261793371422432
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.1436377277950107
-        left_hip_roll_joint: 0.764266089516576
-        left_hip_yaw_joint: 0.12419786989304667
-        left_knee_joint: 1.0911323518338598
-        left_ankle_pitch_joint: 0.12309399496848596
-        left_ankle_roll_joint: 0.12852552003427664
-        right_hip_pitch_joint: 0.2241380521665571
-        right_hip_roll_joint: 0.20000701588147654
-        right_hip_yaw_joint: 0.14031096825865486
-        right_knee_joint: 0.23694914575352172
-        right_ankle_pitch_joint: 0.121221734882168
-        right_ankle_roll_joint: 0.11901803405214828
+        left_hip_pitch_joint: 1.138310907893394
+        left_hip_roll_joint: 0.799858054532828
+        left_hip_yaw_joint: 0.12645914433412134
+        left_knee_joint: 1.2348694161842964
+        left_ankle_pitch_joint: 0.12505877699490137
+        left_ankle_roll_joint: 0.12980469218954832
+        right_hip_pitch_joint: 0.2208632298733277
+        right_hip_roll_joint: 0.19942322118901606
+        right_hip_yaw_joint: 0.1415218374220522
+        right_knee_joint: 0.24745624580789882
+        right_ankle_pitch_joint: 0.12276544819023985
+        right_ankle_roll_joint: 0.11853462295963224
     identified:
       actuator:
-        left_hip_pitch_joint: 0.7242996428176914
-        left_hip_roll_joint: 0.5863828840522248
-        left_hip_yaw_joint: 0.12419786989304667
-        left_knee_joint: 0.22281243896060235
-        left_ankle_pitch_joint: 0.12309399496848596
-        left_ankle_roll_joint: 0.12852552003427664
-        right_hip_pitch_joint: 0.2241380521665571
-        right_hip_roll_joint: 0.20000701588147654
-        right_hip_yaw_joint: 0.14031096825865486
-        right_knee_joint: 0.23694914575352172
-        right_ankle_pitch_joint: 0.121221734882168
-        right_ankle_roll_joint: 0.11901803405214828
+        left_hip_pitch_joint: 0.7677573084002486
+        left_hip_roll_joint: 0.48701663363813313
+        left_hip_yaw_joint: 0.12645914433412134
+        left_knee_joint: 0.23353783296259967
+        left_ankle_pitch_joint: 0.12505877699490137
+        left_ankle_roll_joint: 0.12980469218954832
+        right_hip_pitch_joint: 0.2208632298733277
+        right_hip_roll_joint: 0.19942322118901606
+        right_hip_yaw_joint: 0.1415218374220522
+        right_knee_joint: 0.24745624580789882
+        right_ankle_pitch_joint: 0.12276544819023985
+        right_ankle_roll_joint: 0.11853462295963224
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.2730614120404598
-        lag1_autocorr: 0.3393796854824551
-        corr_q: 0.001931434163814048
-        corr_qdot: 0.044438348606869016
-        corr_tau: 0.0017071074989551403
+        rmse_over_noise_floor: 1.227720895467541
+        lag1_autocorr: 0.3062979652836677
+        corr_q: 0.08361946727559438
+        corr_qdot: 0.02945779284189514
+        corr_tau: 0.026452338693981902
       left_hip_roll_joint:
-        rmse_over_noise_floor: 2.5211447609995568
-        lag1_autocorr: 0.8157517347393068
-        corr_q: 0.3671909255174787
-        corr_qdot: 0.029399141495773575
-        corr_tau: 0.16399249680449324
+        rmse_over_noise_floor: 2.277057311863896
+        lag1_autocorr: 0.7779261466418717
+        corr_q: 0.37446113337078557
+        corr_qdot: 0.0469716133670659
+        corr_tau: 0.16331737290413242
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0074135551295889
-        lag1_autocorr: -0.0193443714221917
-        corr_q: 0.003522248438131349
-        corr_qdot: 0.018411464150953207
-        corr_tau: 0.017979010330453567
+        rmse_over_noise_floor: 1.0051731267634967
+        lag1_autocorr: -0.02141942462356931
+        corr_q: 0.02926984292980022
+        corr_qdot: 0.04085799941370387
+        corr_tau: 0.012729523230265914
       left_knee_joint:
-        rmse_over_noise_floor: 0.9516654490547675
-        lag1_autocorr: -0.05645622398650248
-        corr_q: 0.029022161687834225
-        corr_qdot: 0.16037028067022904
-        corr_tau: 0.02506423167025651
+        rmse_over_noise_floor: 0.9503470941425473
+        lag1_autocorr: -0.05862785379125585
+        corr_q: 0.04867492400124444
+        corr_qdot: 0.13553184138139243
+        corr_tau: 0.00919617566939353
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.989214197449261
-        lag1_autocorr: -0.03595581976229275
-        corr_q: 0.018449869158857747
-        corr_qdot: 0.016994385447588287
-        corr_tau: 0.033217193122532414
+        rmse_over_noise_floor: 0.985863725038455
+        lag1_autocorr: -0.042152680286010005
+        corr_q: 0.0033177756589449223
+        corr_qdot: 0.005539744534879666
+        corr_tau: 0.03783277394815019
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9654571666919315
-        lag1_autocorr: -0.07408267339781659
-        corr_q: 0.10710971207090603
-        corr_qdot: 0.044589152485224035
-        corr_tau: 0.00974525049832275
+        rmse_over_noise_floor: 0.9704709371397681
+        lag1_autocorr: -0.0684474854626846
+        corr_q: 0.10636409681151676
+        corr_qdot: 0.11243308968145187
+        corr_tau: 0.008900708599459739
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.9813260125762088
-        lag1_autocorr: -0.04291397475368667
-        corr_q: 0.048408161730438826
-        corr_qdot: 0.060763179226936664
-        corr_tau: 0.002405216997026902
+        rmse_over_noise_floor: 0.9617415979680841
+        lag1_autocorr: -0.07189742941952706
+        corr_q: 0.03234497851934222
+        corr_qdot: 0.06237166455881179
+        corr_tau: 0.004165864180215295
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.9525318754418179
-        lag1_autocorr: -0.057131728667274
-        corr_q: 0.0733865488365421
-        corr_qdot: 0.01787171331788536
-        corr_tau: 0.004974188989220333
+        rmse_over_noise_floor: 0.9591568661590081
+        lag1_autocorr: -0.04364357768829786
+        corr_q: 0.06973109618572783
+        corr_qdot: 0.004181283238454393
+        corr_tau: 0.00790668895020662
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.9585761969447757
-        lag1_autocorr: -0.08829705391365968
-        corr_q: 0.030999431845185027
-        corr_qdot: 0.05872616584005938
-        corr_tau: 0.05174948986919266
+        rmse_over_noise_floor: 0.9657447146885917
+        lag1_autocorr: -0.07527924432528917
+        corr_q: 0.022070854655133854
+        corr_qdot: 0.089333203116582
+        corr_tau: 0.04773110676144895
       right_knee_joint:
-        rmse_over_noise_floor: 1.0146700029903268
-        lag1_autocorr: -0.008647438291747057
-        corr_q: 0.04583524340567657
-        corr_qdot: 0.027253058747000385
-        corr_tau: 0.031432749008188446
+        rmse_over_noise_floor: 1.0229108291889821
+        lag1_autocorr: 0.0035723181159714092
+        corr_q: 0.0751296715934347
+        corr_qdot: 0.0558803766848184
+        corr_tau: 0.010845106917541661
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9823977818719603
-        lag1_autocorr: -0.027230655732933626
-        corr_q: 0.009778000519413743
-        corr_qdot: 0.018752101954089613
-        corr_tau: 0.02074764830791733
+        rmse_over_noise_floor: 0.9812648642429628
+        lag1_autocorr: -0.028670004329207275
+        corr_q: 0.005226731025449416
+        corr_qdot: 0.05399165976491473
+        corr_tau: 0.05339624337790616
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9499976786609068
-        lag1_autocorr: -0.07045616469594033
-        corr_q: 0.07111653869702639
-        corr_qdot: 0.016825085907888084
-        corr_tau: 0.12758318189536377
+        rmse_over_noise_floor: 0.9459201690025951
+        lag1_autocorr: -0.07780863992315354
+        corr_q: 0.07363076240077286
+        corr_qdot: 0.12919268671115802
+        corr_tau: 0.15517509740336755
   replay_rmse:
     position_mrad:
-      nominal: 7.624717187050847
-      identified: 6.967936438957362
-      injected: 6.83920051389165
+      nominal: 7.5895782537785115
+      identified: 6.841421987914494
+      injected: 6.544200144821175
     velocity_rad_s:
-      nominal: 0.28042117793251736
-      identified: 0.23069246875435254
-      injected: 0.2335778442199315
+      nominal: 0.2757426084418323
+      identified: 0.25305346406445245
+      injected: 0.2331182124825792
