@@ -53,8 +53,11 @@ def test_metadata_round_trips_and_the_deploy_loop_matches_the_evaluation(squat, 
     assert deployed.mpjpe_mm == pytest.approx(project.mpjpe_mm, rel=0.02)
 
 
-def test_the_deploy_loop_catches_a_wrong_action_convention(squat, tmp_path):
-    """The same weights with the metadata claiming the other PD target convention track worse."""
+def test_the_deploy_loop_follows_the_action_convention_its_metadata_claims(squat, tmp_path):
+    """The same weights with the metadata claiming the other PD target convention: the deploy loop
+    drives them as the project's evaluation does under that convention, not as under the right one.
+    (Whether the wrong convention tracks worse is the policy's business: after two PPO iterations the
+    two conventions may fall alike.)"""
     import json
 
     import onnx
@@ -72,4 +75,14 @@ def test_the_deploy_loop_catches_a_wrong_action_convention(squat, tmp_path):
             prop.value = json.dumps(False)
     onnx.save_model(model, str(path))
     wrong = run_expert(path, squat)
-    assert wrong.mpjpe_mm > right.mpjpe_mm + 5.0 or wrong.steps < right.steps
+
+    def project(action_prior: bool):
+        plain = replace(cfg, num_envs=1, randomize=False, observation_noise=False, action_prior=action_prior)
+        policy = inference_policy(TrainedExpert(runner, plain, [], {}, "trained"))
+        return evaluate_episodes(squat, policy, plain, rollouts=1, seed=0).metrics
+
+    claimed = project(False)
+    assert wrong.mpjpe_mm == pytest.approx(claimed.mpjpe_mm, rel=0.02) and wrong.success == bool(claimed.success_rate)
+    assert right.mpjpe_mm == pytest.approx(project(True).mpjpe_mm, rel=0.02)
+    # The two conventions are told apart here (beyond twice the 2 % matching tolerance), so the matches above mean something.
+    assert abs(wrong.mpjpe_mm - right.mpjpe_mm) > 0.04 * right.mpjpe_mm or wrong.steps != right.steps
