@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -90,3 +91,22 @@ def test_onnx_policy_matches_the_torch_policy(tmp_path):
     session = ort.InferenceSession(str(tmp_path / "p.onnx"))
     got = np.concatenate([session.run(None, {"obs": obs["actor"][i : i + 1].numpy()})[0] for i in range(4)])
     assert got == pytest.approx(expected, abs=1e-4)
+
+
+def test_a_stale_checkpoint_does_not_change_what_the_same_seed_trains(tmp_path):
+    """A checkpoint of another config is set aside; the run then trains exactly what a fresh run of
+    the same seed trains (it used to inherit the stale runner's draws from the global generator)."""
+    from omx_lib.train.expert import ExpertStageConfig, train
+
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    file = tmp_path / "squat.npz"
+    motion.save(file)
+    cfg = ExpertStageConfig(num_envs=4, iterations=1, eval_rollouts=1, log_every=1, checkpoint_every=1, nthread=1)
+    stale, fresh = tmp_path / "stale", tmp_path / "fresh"
+    train(replace(cfg, init_noise_std=0.7), "squat", [motion], [file], stale)  # another config: its checkpoint is stale
+    saved = [train(cfg, "squat", [motion], [file], out).runner.alg.save() for out in (stale, fresh)]
+    tensors = [
+        {(part, k): v for part, d in s.items() if isinstance(d, dict) for k, v in d.items() if torch.is_tensor(v)} for s in saved
+    ]
+    assert tensors[0] and tensors[0].keys() == tensors[1].keys()
+    assert all(torch.equal(tensors[0][k], tensors[1][k]) for k in tensors[0])

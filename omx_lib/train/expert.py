@@ -120,6 +120,9 @@ def train(cfg: ExpertStageConfig, name: str, motions: list[Motion], motion_files
                 timing = json.loads(timing_file.read_text())
             print(f"{name}: resuming at iteration {runner.current_learning_iteration}")
         else:
+            # A stale checkpoint (another config or motion): start over exactly as a fresh run does,
+            # so the same seed gives the same policy whether or not a stale checkpoint was there.
+            torch.manual_seed(cfg.seed)
             runner, vec = make_runner(TrackingEnv(env_cfg, motions), ppo)
     earlier_wall_s = timing["train_wall_s"]  # training time of the runs this one resumes
     start = time.time()
