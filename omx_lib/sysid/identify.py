@@ -43,7 +43,7 @@ from omx_lib.sim.actuator import ActuatorParams, friction_torque_nm, stop_cap_nm
 from omx_lib.sysid.mcap_log import JointLog
 from omx_lib.sysid.plant import Effects
 from omx_lib.sysid.replay import SMOOTHING_SAMPLES, dynamics_noise_floor, dynamics_residual, noise_floor
-from omx_lib.sysid.sparse import feature_bank, formula, forward_select, selection_rows, sparse_features
+from omx_lib.sysid.sparse import feature_bank, formula, forward_select, rmse, selection_rows, sparse_features
 
 EFFECT_NAMES = ("torque_gain", "friction", "delay", "encoder_bias", "backlash", "torque_ceiling", "armature")
 MAX_DELAY_SAMPLES = 20
@@ -270,7 +270,7 @@ def _dynamics(log: JointLog, index: list[int], encoder_bias_rad: np.ndarray | No
 
 def _per_joint(r: np.ndarray, rows: np.ndarray, names: list[str], channels: tuple[str, ...]) -> dict[str, dict[str, float]]:
     nj = len(names)
-    return {ch: {nm: _rmse(r[rows, k * nj + i]) for i, nm in enumerate(names)} for k, ch in enumerate(channels)}
+    return {ch: {nm: rmse(r[rows, k * nj + i]) for i, nm in enumerate(names)} for k, ch in enumerate(channels)}
 
 
 def rejection_summary(rejected: list[Fit]) -> dict:
@@ -311,10 +311,6 @@ _EFFECT_FIELDS: dict[str, Callable[[dict[str, float]], dict[str, float]]] = {
 }
 
 
-def _rmse(x: np.ndarray) -> float:
-    return float(np.sqrt(np.mean(x**2)))
-
-
 def _bic(r: np.ndarray, k: int) -> float:
     n = r.size
     return float(n * np.log(np.mean(r**2)) + k * np.log(n))
@@ -327,7 +323,7 @@ def _drop_ci(before: np.ndarray, after: np.ndarray, rng: np.random.Generator, bl
     for _ in range(draws):
         pick = rng.integers(0, blocks, blocks)
         rows = np.concatenate([np.arange(edges[b], edges[b + 1]) for b in pick])
-        drops.append(_rmse(before[rows]) - _rmse(after[rows]))
+        drops.append(rmse(before[rows]) - rmse(after[rows]))
     return float(np.percentile(drops, 2.5)), float(np.percentile(drops, 97.5))
 
 
@@ -517,8 +513,8 @@ def judge(
         joint=None if c.joint is None else names[c.joint],
         params=dict(zip(c.names, map(float, theta), strict=True)),
         ci95={},
-        heldout_rmse_before=_rmse(before_h),
-        heldout_rmse_after=_rmse(after_h),
+        heldout_rmse_before=rmse(before_h),
+        heldout_rmse_after=rmse(after_h),
         drop_ci95=(0.0, 0.0),
         bic_before=_bic(r[train][:, cols], 0),
         bic_after=_bic(after[train][:, cols], len(c.names)),
@@ -611,11 +607,11 @@ def _degenerate(c: Candidate, fit: Fit, pred: np.ndarray, held: np.ndarray, max_
     is not determined by the log. For a linear effect "wide" is in torque: the interval's width times
     the RMS of the parameter's feature, against the RMS of the torque the whole effect predicts (so a
     term that is truly ~0 beside a well-determined one passes); otherwise against the value."""
-    size = _rmse(pred[held][:, c.columns])
+    size = rmse(pred[held][:, c.columns])
     for k, (name, value) in enumerate(fit.params.items()):
         lo, hi = fit.ci95[name]
         if c.features is not None:
-            spread, against = (hi - lo) * _rmse(c.features[held, k]), size
+            spread, against = (hi - lo) * rmse(c.features[held, k]), size
         else:
             spread, against = hi - lo, abs(value)
         if spread > max_relative_ci_width * against:
@@ -703,7 +699,7 @@ def characterise_residual(
                 f"corr_{name}": abs(float(np.corrcoef(x, v[rows, i])[0, 1])) if np.std(v[rows, i]) > 0 and np.std(x) > 0 else 0.0
                 for name, v in inputs[ch].items()
             }
-            unexplained[ch][nm] = {"rmse_over_noise_floor": _rmse(x) / max(float(floors[ch][i]), 1e-9), "lag1_autocorr": ac1}
+            unexplained[ch][nm] = {"rmse_over_noise_floor": rmse(x) / max(float(floors[ch][i]), 1e-9), "lag1_autocorr": ac1}
             unexplained[ch][nm] |= corr
     return unexplained
 

@@ -45,7 +45,7 @@ def forward_select(
     """Term groups chosen greedily by least squares on `fit_rows`, each kept only while it lowers the
     RMSE on `valid_rows` by `min_relative_drop` of itself; at most MAX_TERM_GROUPS."""
     chosen: list[str] = []
-    current = _rmse(r[valid_rows])
+    current = rmse(r[valid_rows])
     while len(chosen) < MAX_TERM_GROUPS:
         best, best_rmse = None, current
         for name in bank:
@@ -53,7 +53,7 @@ def forward_select(
                 continue
             x = np.concatenate([bank[g][1] for g in [*chosen, name]], axis=1)
             theta, *_ = np.linalg.lstsq(x[fit_rows], r[fit_rows], rcond=None)
-            v = _rmse(r[valid_rows] - x[valid_rows] @ theta)
+            v = rmse(r[valid_rows] - x[valid_rows] @ theta)
             if v < best_rmse:
                 best, best_rmse = name, v
         if best is None or best_rmse > current * (1.0 - min_relative_drop):
@@ -92,5 +92,6 @@ def formula(coefficients: dict[str, float]) -> str:
     return text[2:] if text.startswith("+ ") else "-" + text[2:]
 
 
-def _rmse(x: np.ndarray) -> float:
+def rmse(x: np.ndarray) -> float:
+    """Root mean square (of a residual, N m)."""
     return float(np.sqrt(np.mean(x**2)))
