@@ -167,3 +167,46 @@ def test_a_human_standing_still_retargets_to_a_robot_standing_still_from_the_fir
     motion, _ = retarget_human(bvh.HumanMotion(human.fps, still, human.skeleton, human.source), CFG)
     assert np.abs(motion.joint_vel).max() < 0.05
     assert np.abs(motion.joint_pos - motion.joint_pos[-1]).max() < 0.01
+
+
+def _tilted(human: bvh.HumanMotion, slope: tuple[float, float]) -> bvh.HumanMotion:
+    """The same capture on a floor z = slope . xy (a shear of the heights, as a tilted capture frame)."""
+    pos = human.keypoint_pos_w.copy()
+    pos[..., 2] += pos[..., :2] @ np.asarray(slope)
+    return bvh.HumanMotion(human.fps, pos, human.skeleton, human.source)
+
+
+def test_a_capture_on_a_tilted_floor_is_levelled_so_the_planted_soles_touch_it():
+    """The CMU 12_01 walk's stance toes sink 3 cm over its 4 m (its capture floor is not level): with a
+    level floor assumed, the robot's planted sole was within 1 cm of the floor in 21 % of the planted
+    frames (43 % levelled). The same walk on a floor tilted one more degree: the fit finds the added
+    slope along the walk (across it, over the 20 cm between the feet, a slope is barely seen, and the
+    fit keeps it level) and the planted soles stay on the floor as well as on the original."""
+    from omx_lib.motion.bvh import KEYPOINTS
+    from omx_lib.motion.retarget import floor_slope
+
+    level = bvh.load_human_bvh(fixture_file("cmu_12_01_walk.bvh"))
+    added = np.tan(np.deg2rad(1.0)) * np.array([0.0, 1.0])  # the walk goes along y
+    tilted = _tilted(level, tuple(added))
+
+    def fitted(h: bvh.HumanMotion) -> np.ndarray:
+        return floor_slope(dict(zip(KEYPOINTS, np.moveaxis(h.keypoint_pos_w, 1, 0), strict=True)), 1.0 / h.fps)
+
+    assert np.allclose(fitted(tilted) - fitted(level), added, atol=np.tan(np.deg2rad(0.1)))
+    _, q_level = retarget_human(level, CFG)
+    _, q_tilted = retarget_human(tilted, CFG)
+    assert q_level.planted_sole_on_floor_share >= 0.4
+    assert q_tilted.planted_sole_on_floor_share >= q_level.planted_sole_on_floor_share - 0.05
+    assert q_tilted.keypoint_error_mean_mm <= 1.1 * q_level.keypoint_error_mean_mm
+
+
+def test_a_level_capture_is_left_level():
+    """Stances on a level floor give no slope (the synthetic walk's floor is exactly level)."""
+    from omx_lib.motion.bvh import KEYPOINTS
+    from omx_lib.motion.retarget import floor_slope
+
+    from omx_lib.motion.synthetic import generate
+
+    human = bvh.human_from_clip(generate("walk"), "walk")
+    raw = dict(zip(KEYPOINTS, np.moveaxis(human.keypoint_pos_w, 1, 0), strict=True))
+    assert np.degrees(np.arctan(np.hypot(*floor_slope(raw, 1.0 / human.fps)))) < 0.01

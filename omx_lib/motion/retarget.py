@@ -189,6 +189,60 @@ def human_ground_z(raw: dict[str, np.ndarray]) -> float:
     return float(np.percentile(np.minimum(raw["left_toe"][:, 2], raw["right_toe"][:, 2]), 2.0))
 
 
+# Toe stances that fit the floor plane: slower than this (m/s), for at least this many frames, and within
+# this height (m) of the floor; slopes are pulled towards level with this prior standard deviation
+# (a motion in place, whose stances span a few decimetres, keeps its floor level), and a fit steeper
+# than the steepest plausible capture floor is not trusted (the floor is then taken as level).
+_FLOOR_TOE_SPEED_M_S = 0.2
+_FLOOR_STANCE_FRAMES = 5
+_FLOOR_TOE_BAND_M = 0.05
+_FLOOR_SLOPE_PRIOR = np.tan(np.deg2rad(1.0))
+_FLOOR_HEIGHT_NOISE_M = 0.01
+_FLOOR_MAX_TILT = np.tan(np.deg2rad(3.0))
+_FLOOR_FIT_PASSES = 4
+
+
+def floor_slope(raw: dict[str, np.ndarray], dt_s: float) -> np.ndarray:
+    """(dz/dx, dz/dy) of the capture floor, from the toes' stances (ridge least squares of each
+    stance's low toe height on where it stood; each pass takes the stances near the last pass's
+    plane, so the far end of a tilted floor joins in). Capture floors are planes, but not always
+    level in the capture frame: the CMU 12_01 walk's stance toes sink 3 cm over its 4 m."""
+    slope = np.zeros(2)
+    for _ in range(_FLOOR_FIT_PASSES):
+        # Toe heights above the last pass's plane through the origin, and the floor as their low percentile.
+        above = {side: raw[f"{side}_toe"][:, 2] - raw[f"{side}_toe"][:, :2] @ slope for side in ("left", "right")}
+        floor = np.percentile(np.minimum(above["left"], above["right"]), 2.0)
+        stances = []
+        for side in ("left", "right"):
+            toe = raw[f"{side}_toe"]
+            speed = np.linalg.norm(np.gradient(toe[:, :2], dt_s, axis=0), axis=-1) if len(toe) > 1 else np.zeros(len(toe))
+            for a, b in _segments((speed < _FLOOR_TOE_SPEED_M_S) & (above[side] - floor < _FLOOR_TOE_BAND_M)):
+                if b - a >= _FLOOR_STANCE_FRAMES:
+                    stances.append([*np.median(toe[a:b, :2], axis=0), np.percentile(toe[a:b, 2], 10.0)])
+        if len(stances) < 3:
+            return np.zeros(2)
+        pts = np.array(stances)
+        xy = pts[:, :2] - pts[:, :2].mean(axis=0)
+        ridge = (_FLOOR_HEIGHT_NOISE_M / _FLOOR_SLOPE_PRIOR) ** 2
+        slope = np.linalg.solve(xy.T @ xy + ridge * np.eye(2), xy.T @ (pts[:, 2] - pts[:, 2].mean()))
+        if np.hypot(*slope) > _FLOOR_MAX_TILT:
+            return np.zeros(2)
+    return slope
+
+
+def level_floor(raw: dict[str, np.ndarray], slope: np.ndarray) -> dict[str, np.ndarray]:
+    """The keypoints rotated so that the floor plane of `slope` is level (bone lengths kept)."""
+    normal = _unit(np.array([-slope[0], -slope[1], 1.0]))
+    axis = np.cross(normal, [0.0, 0.0, 1.0])
+    sin = np.linalg.norm(axis)
+    if sin < 1e-9:
+        return raw
+    k = axis / sin
+    skew = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    rot = np.eye(3) + sin * skew + (1.0 - normal[2]) * skew @ skew
+    return {name: pos @ rot.T for name, pos in raw.items()}
+
+
 def _standing_pelvis_height(raw: dict[str, np.ndarray], pelvis_frame: np.ndarray, ground_z: float) -> float:
     """The human's pelvis height above the floor when standing straight: thigh + shank + hip drop
     along the pelvis' up axis + the ankle's height above the floor in stance (its low percentile)."""
@@ -209,6 +263,8 @@ def _scaled_keypoints(
     above the floor, so that the G1's feet reach the floor where the human's do."""
     t_in = np.arange(human.keypoint_pos_w.shape[0]) / human.fps
     raw = dict(zip(KEYPOINTS, np.moveaxis(resample(t_in, human.keypoint_pos_w, times_s), 1, 0), strict=True))
+    slope = floor_slope(raw, float(times_s[1] - times_s[0]) if len(times_s) > 1 else 1.0)
+    raw = level_floor(raw, slope)
     frames = _target_frames(raw)
     scales = bone_scales(human)
     g1p = _g1_rest_points()
@@ -383,6 +439,10 @@ def lowest_points(qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]
 
 # Planted soles at or above the floor in all but this share (%) of their frames.
 PLANTED_SOLE_PERCENTILE = 5.0
+# Planted soles further below the median than this many median absolute deviations (at least the floor
+# spread) are outliers.
+_PLANTED_SOLE_OUTLIER_SPREADS = 5.0
+_PLANTED_SOLE_MIN_SPREAD_M = 0.002
 
 
 def planted_ground_shift_m(per_foot_z: np.ndarray, planted: np.ndarray) -> float:
@@ -390,7 +450,13 @@ def planted_ground_shift_m(per_foot_z: np.ndarray, planted: np.ndarray) -> float
     lowest point over the frames where that foot is planted (`planted`, (T, 2)), so that no single
     frame decides it; minus the lowest point over the motion when no foot is ever planted."""
     heights = per_foot_z[planted]
-    return -float(np.percentile(heights, PLANTED_SOLE_PERCENTILE)) if heights.size else -float(per_foot_z.min())
+    if not heights.size:
+        return -float(per_foot_z.min())
+    # A sunk stretch (far below the rest) is left out, so that it does not move the percentile either.
+    median = np.median(heights)
+    spread = max(float(np.median(np.abs(heights - median))), _PLANTED_SOLE_MIN_SPREAD_M)
+    kept = heights[heights >= median - _PLANTED_SOLE_OUTLIER_SPREADS * spread]
+    return -float(np.percentile(kept, PLANTED_SOLE_PERCENTILE))
 
 
 def ground_root(qpos: np.ndarray, planted: np.ndarray, cfg: RetargetConfig) -> np.ndarray:
