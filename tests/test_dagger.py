@@ -57,7 +57,7 @@ def test_parquet_round_trip_and_one_partition_returns_exactly_its_rows(tmp_path)
         assert getattr(back, name).dtype == column.dtype
     meta = pq.read_schema(partition_path(tmp_path, 4, "walk")).metadata
     assert meta[b"omx.schema_version"] == str(SCHEMA_VERSION).encode()
-    assert pq.read_schema(partition_path(tmp_path, 4, "walk")).field("actor").type.list_size == 160
+    assert pq.read_schema(partition_path(tmp_path, 4, "walk")).field("actor").type.byte_width == 160 * 4
 
 
 def test_schema_version_mismatch_is_refused(tmp_path):

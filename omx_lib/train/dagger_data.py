@@ -5,15 +5,19 @@ Schema (version in the file metadata, key `omx.schema_version`):
 
 | column | type | meaning |
 |---|---|---|
-| actor | fixed_size_list<float32>[160] | the env's actor observation as the policies saw it (noise included) |
-| expert_action | fixed_size_list<float32>[29] | the motion's expert on `actor` (deterministic mean) |
-| student_action | fixed_size_list<float32>[29] | the student's action on the same state |
+| actor | fixed_size_binary[640]: 160 float32 (little-endian) | the actor observation the policies saw (noise included) |
+| expert_action | fixed_size_binary[116]: 29 float32 | the motion's expert on `actor` (deterministic mean) |
+| student_action | fixed_size_binary[116]: 29 float32 | the student's action on the same state |
 | expert_acted | bool | the expert's action was executed (beta mixture) |
 | episode | int64 | episode id, unique within the round |
 | step | int32 | control step within the episode (0 = the reset state) |
 | clip | int32 | 10 s clip of the motion the frame falls in |
 | frame | int32 | frame of the motion |
 | terminated, time_out | bool | how the step that followed ended the episode (both false: it goes on) |
+
+The float blocks are fixed-size binary values rather than fixed-size lists: Parquet stores a
+repetition level per list element (a 218-float row cost 218 encoded values and capped writing at
+~400 k rows/s), and a binary value is one. Version 1 files (lists) are refused with their version.
 
 The student's history is not stored: an episode's rows are contiguous and complete from step 0,
 so the reader rebuilds it from the proprioception of the previous rows (`omx_lib.sim.obs_layout`).
@@ -37,17 +41,16 @@ import torch
 from omx_lib.io import write_atomic
 from omx_lib.sim.obs_layout import ACTOR_DIM, ACTOR_TERMS, COMMAND_COLUMNS, HISTORY_STEPS, PROPRIO_COLUMNS
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 ACTION_DIM = 29
+FLOAT_BLOCKS = {"actor": ACTOR_DIM, "expert_action": ACTION_DIM, "student_action": ACTION_DIM}
+_FLOAT = np.dtype("<f4")
 
 
 def schema() -> pa.Schema:
     # Required (non-null) fields: Parquet then stores no definition levels, ~20 % faster to write.
-    item = pa.field("item", pa.float32(), nullable=False)
-    columns = [
-        ("actor", pa.list_(item, ACTOR_DIM)),
-        ("expert_action", pa.list_(item, ACTION_DIM)),
-        ("student_action", pa.list_(item, ACTION_DIM)),
+    columns = [(name, pa.binary(width * _FLOAT.itemsize)) for name, width in FLOAT_BLOCKS.items()]
+    columns += [
         ("expert_acted", pa.bool_()),
         ("episode", pa.int64()),
         ("step", pa.int32()),
@@ -63,6 +66,14 @@ def schema() -> pa.Schema:
         "omx.history_steps": str(HISTORY_STEPS),
     }
     return pa.schema(fields, metadata=meta)
+
+
+def float_block(column: pa.Array | pa.ChunkedArray, width: int) -> np.ndarray:
+    """(R, width) float32 view of a fixed-size binary column (a copy only when it has several chunks)."""
+    if isinstance(column, pa.ChunkedArray):
+        column = column.combine_chunks()
+    data = np.frombuffer(column.buffers()[1], dtype=_FLOAT)
+    return data[column.offset * width : (column.offset + len(column)) * width].reshape(-1, width)
 
 
 @dataclass
@@ -87,9 +98,9 @@ class Rows:
         cols = []
         for f in schema():
             v = getattr(self, f.name)
-            if pa.types.is_fixed_size_list(f.type):
-                flat = pa.array(np.ascontiguousarray(v, dtype=np.float32).reshape(-1))
-                cols.append(pa.FixedSizeListArray.from_arrays(flat, f.type.list_size))
+            if f.name in FLOAT_BLOCKS:
+                block = pa.py_buffer(np.ascontiguousarray(v, dtype=_FLOAT))
+                cols.append(pa.FixedSizeBinaryArray.from_buffers(f.type, len(v), [None, block]))
             else:
                 cols.append(pa.array(v, type=f.type))
         return pa.Table.from_arrays(cols, schema=schema())
@@ -99,10 +110,8 @@ class Rows:
         out = {}
         for f in schema():
             col = t.column(f.name)
-            if isinstance(col, pa.ChunkedArray):
-                col = col.combine_chunks()
-            if pa.types.is_fixed_size_list(f.type):
-                out[f.name] = col.values.to_numpy(zero_copy_only=False).reshape(-1, f.type.list_size)
+            if f.name in FLOAT_BLOCKS:
+                out[f.name] = float_block(col, FLOAT_BLOCKS[f.name])
             else:
                 out[f.name] = col.to_numpy(zero_copy_only=False)
         return Rows(**out)
@@ -143,20 +152,11 @@ def write_round(root: Path, round_index: int, motion_names: list[str], motion_of
 
 
 def read_partition(path: Path) -> Rows:
-    t = pq.read_table(path)
+    t = pq.read_table(path, memory_map=True)
     version = (t.schema.metadata or {}).get(b"omx.schema_version", b"?").decode()
     if version != str(SCHEMA_VERSION):
         raise ValueError(f"{path}: DAgger schema version {version}, this code reads {SCHEMA_VERSION}")
     return Rows.from_table(t)
-
-
-def history_from_rows(proprio: np.ndarray, step: np.ndarray, carry: int) -> np.ndarray:
-    """(R - carry, HISTORY_STEPS, P) history of rows carry..R-1 from the proprioception of the rows
-    before them (an episode's rows are contiguous; before its step 0 the first row stands in)."""
-    i = np.arange(carry, proprio.shape[0])
-    k = np.arange(HISTORY_STEPS, 0, -1)  # oldest first
-    back = np.minimum(k[None, :], step[carry:, None])
-    return proprio[i[:, None] - back]
 
 
 @dataclass
@@ -167,15 +167,34 @@ class Batch:
     expert_action: torch.Tensor
 
 
+def history_index(step: np.ndarray, carry: int) -> np.ndarray:
+    """(R - carry, HISTORY_STEPS) rows, oldest first, whose proprioception is the history of rows
+    carry..R-1 (an episode's rows are contiguous; before its step 0 the first row stands in)."""
+    i = np.arange(carry, step.shape[0])
+    k = np.arange(HISTORY_STEPS, 0, -1)
+    return i[:, None] - np.minimum(k[None, :], step[carry:, None])
+
+
+def history_from_rows(proprio: np.ndarray, step: np.ndarray, carry: int) -> np.ndarray:
+    """(R - carry, HISTORY_STEPS, P) history of rows carry..R-1 from the proprioception of the rows
+    before them."""
+    return proprio[history_index(step, carry)]
+
+
 def iter_batches(
     files: list[Path], batch_size: int, shuffle_rows: int = 1 << 16, seed: int = 0, read_rows: int = 1 << 15
 ) -> Iterator[Batch]:
     """Stream training batches from the given partition files: record batches are read one at a
     time, histories rebuilt across their boundaries, and rows shuffled within a buffer of about
-    `shuffle_rows` rows (files in random order), so memory stays bounded by the buffer."""
+    `shuffle_rows` rows (files in random order), so memory stays bounded by the buffer.
+
+    A buffered row keeps the index of its history's rows in its record batch's proprioception (15
+    ints, not 15 x P floats); a history is gathered once, into the batch that takes the row."""
     rng = random.Random(seed)
     order = list(files)
     rng.shuffle(order)
+    # Per buffered chunk: proprio, command, expert action, the proprioception its histories index
+    # into, and the (rows, HISTORY_STEPS) indices.
     buffer: list[tuple[np.ndarray, ...]] = []
     buffered = 0
     nprng = np.random.default_rng(seed)
@@ -184,32 +203,46 @@ def iter_batches(
         nonlocal buffer, buffered
         if not buffer:
             return
-        p, c, h, a = (np.concatenate(x) for x in zip(*buffer, strict=True))
-        perm = nprng.permutation(p.shape[0])
+        offsets = np.cumsum([0] + [chunk[3].shape[0] for chunk in buffer[:-1]])
+        p, c, a, pool = (torch.from_numpy(np.concatenate([chunk[k] for chunk in buffer])) for k in range(4))
+        hidx = torch.from_numpy(np.concatenate([chunk[4] + off for chunk, off in zip(buffer, offsets, strict=True)]))
+        perm = torch.from_numpy(nprng.permutation(p.shape[0]))
+
+        def take(j: torch.Tensor) -> Batch:
+            # torch's index_select copies rows on all cores, ~2.5x numpy's fancy indexing here.
+            history = pool.index_select(0, hidx.index_select(0, j).reshape(-1)).reshape(j.numel(), HISTORY_STEPS, -1)
+            return Batch(p.index_select(0, j), c.index_select(0, j), history, a.index_select(0, j))
+
         n_full = (p.shape[0] // batch_size) * batch_size
         for s in range(0, n_full, batch_size):
-            j = perm[s : s + batch_size]
-            yield Batch(*(torch.from_numpy(x[j]) for x in (p, c, h, a)))
+            yield take(perm[s : s + batch_size])
         rest = perm[n_full:]
-        buffer = [(p[rest], c[rest], h[rest], a[rest])] if rest.size else []
-        buffered = rest.size
-        if final and rest.size:
-            yield Batch(*(torch.from_numpy(x[rest]) for x in (p, c, h, a)))
-            buffer, buffered = [], 0
+        buffer, buffered = [], rest.numel()
+        if not rest.numel():
+            return
+        if final:
+            yield take(rest)
+            buffered = 0
+        else:
+            kept = hidx.index_select(0, rest).numpy()  # the rest's histories keep only the pool rows they use
+            used, local = np.unique(kept, return_inverse=True)
+            r = rest.numpy()
+            buffer = [(p.numpy()[r], c.numpy()[r], a.numpy()[r], pool.numpy()[used], local.reshape(kept.shape))]
 
     for path in order:
-        pf = pq.ParquetFile(path)
+        pf = pq.ParquetFile(path, memory_map=True)
         prev_p = np.zeros((0, len(PROPRIO_COLUMNS)), np.float32)
         prev_step = np.zeros(0, np.int32)
         for rb in pf.iter_batches(batch_size=read_rows, columns=["actor", "expert_action", "step"]):
-            actor = rb.column("actor").values.to_numpy(zero_copy_only=False).reshape(-1, ACTOR_DIM)
-            expert = rb.column("expert_action").values.to_numpy(zero_copy_only=False).reshape(-1, ACTION_DIM)
+            actor = float_block(rb.column("actor"), ACTOR_DIM)
+            expert = float_block(rb.column("expert_action"), ACTION_DIM)
             step = rb.column("step").to_numpy(zero_copy_only=False)
-            p = actor[:, PROPRIO_COLUMNS]
+            # np.take along the columns: ~3.5x faster than fancy indexing here.
+            p = np.take(actor, PROPRIO_COLUMNS, axis=1)
             all_p = np.concatenate([prev_p, p])
             all_step = np.concatenate([prev_step, step])
-            history = history_from_rows(all_p, all_step, prev_p.shape[0])
-            buffer.append((p, actor[:, COMMAND_COLUMNS], history, expert))
+            command = np.take(actor, COMMAND_COLUMNS, axis=1)
+            buffer.append((p, command, expert, all_p, history_index(all_step, prev_p.shape[0])))
             buffered += p.shape[0]
             prev_p, prev_step = all_p[-HISTORY_STEPS:], all_step[-HISTORY_STEPS:]
             if buffered >= shuffle_rows:

@@ -20,6 +20,7 @@ from omx_lib.sim.config import EnvConfig, distillation
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import student_inputs
 from omx_lib.train.dagger import DaggerConfig, DistillResult, ExpertPanel, distill
+from omx_lib.train.dagger_data import SCHEMA_VERSION as DAGGER_SCHEMA_VERSION
 
 
 @dataclass(frozen=True)
@@ -91,8 +92,9 @@ def distill_student(
     student, student_cfg = build_student(kind, flow_cfg, mlp_depth)
     student = student.to(cfg.device)
     keyed = {"student": kind, "student_cfg": student_cfg, "dagger": asdict(cfg.dagger), "env": asdict(env_cfg)}
-    # What a checkpoint must match to be resumed: everything but the number of rounds.
-    resumable = keyed | {"dagger": asdict(cfg.dagger) | {"rounds": None}}
+    # What a checkpoint must match to be resumed: everything but the number of rounds, and rounds
+    # on disk this code can read.
+    resumable = keyed | {"dagger": asdict(cfg.dagger) | {"rounds": None}, "dagger_schema": DAGGER_SCHEMA_VERSION}
     fingerprint = digest(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
     env = TrackingEnv(env_cfg, library)
     out.mkdir(parents=True, exist_ok=True)
