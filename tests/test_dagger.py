@@ -154,3 +154,14 @@ def test_beta_schedule():
     cfg = DaggerConfig(beta_start=0.8, beta_decay=0.5)
     assert [cfg.beta(r) for r in range(3)] == [0.8, 0.4, 0.2]
     assert DaggerConfig().beta(0) == 0.0
+
+
+def test_a_file_whose_episode_lacks_its_start_is_refused_not_given_wrapped_histories(tmp_path):
+    """A history reaches back to the episode's step 0 in the same file; before the binary schema a
+    file cut mid-episode silently gave that episode histories from the end of the file."""
+    rows = _random_rows(300, 3)
+    write_round(tmp_path, 0, ["walk"], np.zeros(298, int), rows.take(np.arange(2, 300)))
+    first = rows.step[2]
+    assert first > 0  # the cut falls inside an episode
+    with pytest.raises(ValueError, match="motion=walk.*do not start at step 0"):
+        list(iter_batches(round_files(tmp_path, [0]), batch_size=64))

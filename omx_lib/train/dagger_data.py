@@ -242,7 +242,10 @@ def iter_batches(
             all_p = np.concatenate([prev_p, p])
             all_step = np.concatenate([prev_step, step])
             command = np.take(actor, COMMAND_COLUMNS, axis=1)
-            buffer.append((p, command, expert, all_p, history_index(all_step, prev_p.shape[0])))
+            hidx = history_index(all_step, prev_p.shape[0])
+            if hidx.size and hidx.min() < 0:
+                raise ValueError(f"{path}: an episode's rows do not start at step 0 (its history is not in the file)")
+            buffer.append((p, command, expert, all_p, hidx))
             buffered += p.shape[0]
             prev_p, prev_step = all_p[-HISTORY_STEPS:], all_step[-HISTORY_STEPS:]
             if buffered >= shuffle_rows:
