@@ -163,5 +163,5 @@ def test_a_file_whose_episode_lacks_its_start_is_refused_not_given_wrapped_histo
     write_round(tmp_path, 0, ["walk"], np.zeros(298, int), rows.take(np.arange(2, 300)))
     first = rows.step[2]
     assert first > 0  # the cut falls inside an episode
-    with pytest.raises(ValueError, match="motion=walk.*do not start at step 0"):
+    with pytest.raises(ValueError, match=r"motion=walk.*do not start at step 0"):
         list(iter_batches(round_files(tmp_path, [0]), batch_size=64))

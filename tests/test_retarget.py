@@ -204,7 +204,6 @@ def test_a_level_capture_is_left_level():
     """Stances on a level floor give no slope (the synthetic walk's floor is exactly level)."""
     from omx_lib.motion.bvh import KEYPOINTS
     from omx_lib.motion.retarget import floor_slope
-
     from omx_lib.motion.synthetic import generate
 
     human = bvh.human_from_clip(generate("walk"), "walk")
