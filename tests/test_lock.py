@@ -32,6 +32,26 @@ def test_a_different_missing_or_extra_package_is_reported():
     assert check_lock.differences(locked, dict(locked)) == []
 
 
+def test_an_extra_not_asked_for_may_be_absent_but_must_match_where_installed():
+    locked, optional = {"numpy": "2.4.6"}, {"ray": "2.61.0", "msgpack": "1.2.4"}
+    assert check_lock.differences(locked, {"numpy": "2.4.6"}, optional) == []
+    assert check_lock.differences(locked, {"numpy": "2.4.6", "ray": "2.61.0"}, optional) == []
+    assert check_lock.differences(locked, {"numpy": "2.4.6", "ray": "2.60.0"}, optional) == [
+        "ray: locked 2.61.0 (an extra), installed 2.60.0"
+    ]
+
+
+def test_the_ray_extra_pins_what_pyproject_asks_for():
+    import tomllib
+
+    extra = check_lock.pins((REPO / "requirements-ray.lock").read_text().splitlines())
+    wanted = tomllib.loads((REPO / "pyproject.toml").read_text())["project"]["optional-dependencies"]["ray"]
+    for requirement in wanted:
+        name, version = requirement.split("==")
+        assert extra[name.lower()] == version
+    assert not set(extra) & set(check_lock.pins((REPO / "requirements.lock").read_text().splitlines()))
+
+
 def test_reproduction_check_lists_changed_missing_and_extra_outputs_but_not_timing():
     import check_reproduction
 

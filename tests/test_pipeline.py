@@ -401,3 +401,38 @@ def test_a_log_without_gains_is_refused_unless_params_supply_them(workdir, tmp_p
         assert proc.returncode == 0, proc.stderr
         assert yaml.safe_load(identified.read_text())["logs"][0]["gains"] == "the G1's built-in (the log has none)"
         assert "PD gains: the G1's built-in (the log has none)" in (workdir / "reports" / "sysid.md").read_text()
+
+
+def test_the_expert_fanout_on_ray_leaves_the_lock_a_serial_repro_leaves(workdir, tmp_path):
+    """tools/fanout.py on a local Ray instance (CPU workers): the experts of a two-motion library,
+    their retargeting first; the same dvc.lock entries as `dvc repro` of the same stages, and clean."""
+    pytest.importorskip("ray")
+    params = yaml.safe_load((workdir / "params.yaml").read_text())
+    params["motions"] = {k: params["motions"][k] for k in ("walk", "squat")}
+    params["expert_motions"] = ["walk", "squat"]
+    params["expert"] |= {"num_envs": 8, "iterations": 2, "eval_rollouts": 2, "log_every": 1, "source": "train"}
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    _run(["git", "add", "-A"], workdir, tmp_path)
+    _run(["git", "commit", "-qm", "init"], workdir, tmp_path)
+    fanned = tmp_path / "fanned"
+    shutil.copytree(workdir, fanned, symlinks=True)  # the same commit, which the ONNX files record
+
+    experts = ["train_expert@walk", "train_expert@squat"]
+    _run(["dvc", "repro", *experts], workdir, tmp_path)
+    out = _run([sys.executable, str(REPO / "tools" / "fanout.py"), "train_expert@*"], fanned, tmp_path).stdout
+    assert "2 of 2 stages out of date" in out and "bringing retarget@walk up to date first" in out
+
+    def lock(root: Path) -> dict:
+        """dvc.lock's stages, the wall-clock records (timing.json) left out."""
+        stages = yaml.safe_load((root / "dvc.lock").read_text())["stages"]
+        for entry in stages.values():
+            entry["outs"] = [o for o in entry["outs"] if not o["path"].endswith("timing.json")]
+        return stages
+
+    serial, fanout = lock(workdir), lock(fanned)
+    assert set(fanout) == set(serial) == {"synth_library", "retarget@walk", "retarget@squat", *experts}
+    for stage in serial:
+        assert fanout[stage] == serial[stage], stage
+    assert "up to date" in _run(["dvc", "status", *experts], fanned, tmp_path).stdout
+    again = _run([sys.executable, str(REPO / "tools" / "fanout.py"), "train_expert@*"], fanned, tmp_path).stdout
+    assert "nothing to run" in again

@@ -4,19 +4,26 @@
 # fresh clone gets the versions the committed results were made with; other versions are refused
 # unless OMX_ALLOW_UNLOCKED=1. The G1 model ships inside the mjlab wheel (locked, installed without
 # its dependencies like every locked package); nothing is downloaded at run time.
+# `bash tools/setup.sh ray` also installs the Ray extra (requirements-ray.lock; tools/fanout.py and its tests).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+extras=()
+for extra in "$@"; do
+  [ -f "requirements-$extra.lock" ] || { echo "error: tools/setup.sh: no extra '$extra' (no requirements-$extra.lock)" >&2; exit 1; }
+  extras+=("requirements-$extra.lock")
+done
 py=python3.11
 command -v "$py" >/dev/null 2>&1 || py=python3
 [ -x .venv/bin/python ] || "$py" -m venv .venv
 pip=(.venv/bin/python -m pip install -q --disable-pip-version-check)
-want=$(cat pyproject.toml requirements.lock tools/setup.sh | sha256sum | cut -c1-16)
+want=$(cat pyproject.toml requirements.lock "${extras[@]}" tools/setup.sh | sha256sum | cut -c1-16)
 if [ "$(cat .venv/.setup-stamp 2>/dev/null)" != "$want" ]; then
   "${pip[@]}" --no-deps -r requirements.lock
+  for lock in "${extras[@]}"; do "${pip[@]}" --no-deps -r "$lock"; done
   "${pip[@]}" --no-deps -e .
   echo "$want" > .venv/.setup-stamp
 fi
-if ! .venv/bin/python tools/check_lock.py; then
+if ! .venv/bin/python tools/check_lock.py "${extras[@]}"; then
   if [ "${OMX_ALLOW_UNLOCKED:-0}" != 1 ]; then
     echo "error: .venv differs from requirements.lock (above); rerun after 'rm -r .venv', or set OMX_ALLOW_UNLOCKED=1" >&2
     exit 1
