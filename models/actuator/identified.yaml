@@ -1,4 +1,4 @@
-commit: 5677d57203ec8c496dd036168cd2020901d2e80d
+commit: 08355616d4555e88875425fcf23ed052a166e134
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
@@ -219,7 +219,7 @@ logs:
       identified: 0.04469238730797971
       injected: 0.020001455163602386
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: 498baed0adea9c9862168af0babe7ba138b5715b49c210f95babc336d2f84ed2
+  sha256: f7f122079a3e89e36aa0a4fd4ea9253c430f0ce34800c8df4ce4c3f420673426
   synthetic: true
   control_rate_hz: 50.0
   gains: the log's
@@ -227,243 +227,245 @@ logs:
   dropped_samples: 0
   excerpt: ''
   accepted_effects:
-  - effect: encoder_bias
-    joint: left_hip_roll_joint
-    params:
-      b_rad: 0.005179678430286274
-    ci95:
-      b_rad:
-      - 0.004337688618310784
-      - 0.006199227789230805
-    heldout_rmse_before: 0.799858054532828
-    heldout_rmse_after: 0.48701663363813313
-    drop_ci95:
-    - 0.2062623842288527
-    - 0.4011792898904446
-    bic_before: -176.9595128044031
-    bic_after: -363.1821953762322
-    accepted: true
-    diagnostic: 0.03577302852225894
-    why_rejected: ''
-    rejected_by: ''
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.15135572353818225
+      g: 0.15187081780073217
     ci95:
       g:
-      - 0.14928899384581945
-      - 0.15286939629880936
-    heldout_rmse_before: 1.2348694161842964
-    heldout_rmse_after: 0.23353783296259967
+      - 0.15021419058726818
+      - 0.15313398882901677
+    heldout_rmse_before: 1.267042545887985
+    heldout_rmse_after: 0.2313780400970464
     drop_ci95:
-    - 0.69036950228457
-    - 1.3495519745656557
-    bic_before: 373.17979809390954
-    bic_after: -761.5364883565887
+    - 0.7583814169867371
+    - 1.262771917183096
+    bic_before: 351.5537618891346
+    bic_after: -760.1431435308223
     accepted: true
-    diagnostic: 0.6481255108435173
+    diagnostic: 0.6030812600415976
     why_rejected: ''
     rejected_by: ''
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.5035774490826932
-      Fv_nm_s_rad: -0.008645764144987468
+      Fc_nm: 1.5111281897333542
+      Fv_nm_s_rad: -0.012376381996854792
     ci95:
       Fc_nm:
-      - 1.4213694607030973
-      - 1.5566015695582416
+      - 1.4384044245476475
+      - 1.5817000270905623
       Fv_nm_s_rad:
-      - -0.04195155591273975
-      - 0.03567879261831456
-    heldout_rmse_before: 1.138310907893394
-    heldout_rmse_after: 0.7677573084002486
+      - -0.05481245279397672
+      - 0.027031814587067344
+    heldout_rmse_before: 1.155075819065714
+    heldout_rmse_after: 0.7735256633163247
     drop_ci95:
-    - 0.08813352157666593
-    - 0.6586059371909573
-    bic_before: 171.84486630321672
-    bic_after: -414.81660080907994
+    - 0.13838180827232552
+    - 0.6465977142704361
+    bic_before: 172.87548836250508
+    bic_after: -432.709126014788
     accepted: true
-    diagnostic: 0.26122877103022635
+    diagnostic: 0.2689429680248452
     why_rejected: ''
     rejected_by: ''
-  rounds: 3
+  rounds: 2
   cap_hit: false
   rejected:
     by_test:
-      practical drop: 68
-    notable: []
+      practical drop: 64
+      BIC: 2
+      out-of-library: 2
+    notable:
+    - effect: encoder_bias
+      joint: left_hip_roll_joint
+      params:
+        b_rad: 0.00547088847017297
+      test: out-of-library
+      why: fitted beside sin/cos(16 q), sin/cos(1 q) (out of the library) it keeps
+        -6594 % of its size
+    - effect: torque_gain
+      joint: left_hip_roll_joint
+      params:
+        g: 0.006353409010691211
+      test: BIC
+      why: the BIC does not improve
+    - effect: encoder_bias
+      joint: left_hip_roll_joint
+      params:
+        b_rad: 0.00547088847017297
+      test: out-of-library
+      why: fitted beside sin/cos(16 q), sin/cos(1 q) (out of the library) it keeps
+        -6594 % of its size
+    - effect: torque_gain
+      joint: left_hip_roll_joint
+      params:
+        g: 0.006353409010691211
+      test: BIC
+      why: the BIC does not improve
   proposed_effects:
   - joint: left_hip_pitch_joint
-    formula: 0.367 sign(qdot) - 0.224 qdot + 0.0583 sin(8 q - 1.74)
+    formula: 0.362 sign(qdot) - 0.225 qdot + 0.0822 sin(28 q - 1.60) + 0.0883 sin(11
+      q + 0.05)
     terms:
-      sign(qdot): 0.36731769386890756
-      qdot: -0.2239986924074251
-      sin(8 q): -0.009654477583547632
-      cos(8 q): -0.057514314977297934
+      sign(qdot): 0.3616193553398305
+      qdot: -0.22535175944023533
+      sin(28 q): -0.0022029669047714143
+      cos(28 q): -0.082187857589123
+      sin(11 q): 0.08819725285543227
+      cos(11 q): 0.004186192897986114
     ci95:
       sign(qdot):
-      - 0.27818338465677855
-      - 0.44351770127350754
+      - 0.2648208205397736
+      - 0.4330856631946296
       qdot:
-      - -0.28843958253939217
-      - -0.16930774276514185
-      sin(8 q):
-      - -0.05086269960819083
-      - 0.04256911886077292
-      cos(8 q):
-      - -0.10852157157027652
-      - -0.00470877392993825
-    heldout_rmse_nm:
-    - 0.7677573084002486
-    - 0.573249098839834
-    drop_ci95:
-    - 0.14084640541379925
-    - 0.2341102275653055
-  - joint: left_hip_roll_joint
-    formula: 0.574 sin(16 q - 0.78) + 0.267 sin(28 q - 0.50) + 0.298 sin(24 q + 2.94)
-    terms:
-      sin(16 q): 0.40709579227960063
-      cos(16 q): -0.404883720131422
-      sin(28 q): 0.2339900571622872
-      cos(28 q): -0.12803130655720926
-      sin(24 q): -0.2917121573340925
-      cos(24 q): 0.05867778600285521
-    ci95:
-      sin(16 q):
-      - 0.3518145220226962
-      - 0.47168963421276167
-      cos(16 q):
-      - -0.48362854244235876
-      - -0.31720883691687535
+      - -0.2827458688490163
+      - -0.16020746619731613
       sin(28 q):
-      - 0.13914500686377826
-      - 0.3414712632656762
+      - -0.04348988702667376
+      - 0.0458427770905865
       cos(28 q):
-      - -0.25792087082250753
-      - -0.00016011471958862056
-      sin(24 q):
-      - -0.45293076740548033
-      - -0.1189068840876357
-      cos(24 q):
-      - -0.05015467198365023
-      - 0.19311607123944968
+      - -0.13184555004954335
+      - -0.030595148113033228
+      sin(11 q):
+      - 0.03677411850966663
+      - 0.13714620894973079
+      cos(11 q):
+      - -0.043652480257647654
+      - 0.060838972153014675
     heldout_rmse_nm:
-    - 0.48701663363813313
-    - 0.2205467101547822
+    - 0.7735256633163247
+    - 0.6015610052237971
     drop_ci95:
-    - 0.19748760142903707
-    - 0.3261793371422432
+    - 0.12255292023786905
+    - 0.2062923951798293
+  - joint: left_hip_roll_joint
+    formula: 1.03 sin(10 q - 0.01)
+    terms:
+      sin(10 q): 1.033892670176922
+      cos(10 q): -0.007700531122046793
+    ci95:
+      sin(10 q):
+      - 0.9994878868413445
+      - 1.0639888313026151
+      cos(10 q):
+      - -0.026990371041815564
+      - 0.012272214456411029
+    heldout_rmse_nm:
+    - 0.8224475559570322
+    - 0.22383775788643875
+    drop_ci95:
+    - 0.5212683166450242
+    - 0.6755600277833366
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.138310907893394
-        left_hip_roll_joint: 0.799858054532828
-        left_hip_yaw_joint: 0.12645914433412134
-        left_knee_joint: 1.2348694161842964
-        left_ankle_pitch_joint: 0.12505877699490137
-        left_ankle_roll_joint: 0.12980469218954832
-        right_hip_pitch_joint: 0.2208632298733277
-        right_hip_roll_joint: 0.19942322118901606
-        right_hip_yaw_joint: 0.1415218374220522
-        right_knee_joint: 0.24745624580789882
-        right_ankle_pitch_joint: 0.12276544819023985
-        right_ankle_roll_joint: 0.11853462295963224
+        left_hip_pitch_joint: 1.155075819065714
+        left_hip_roll_joint: 0.8224475559570322
+        left_hip_yaw_joint: 0.12458763426904809
+        left_knee_joint: 1.267042545887985
+        left_ankle_pitch_joint: 0.12661018553150064
+        left_ankle_roll_joint: 0.12985411372681663
+        right_hip_pitch_joint: 0.2206944317360516
+        right_hip_roll_joint: 0.20741974437916263
+        right_hip_yaw_joint: 0.140366223751676
+        right_knee_joint: 0.24754211259209305
+        right_ankle_pitch_joint: 0.12238041381485505
+        right_ankle_roll_joint: 0.11838290196248248
     identified:
       actuator:
-        left_hip_pitch_joint: 0.7677573084002486
-        left_hip_roll_joint: 0.48701663363813313
-        left_hip_yaw_joint: 0.12645914433412134
-        left_knee_joint: 0.23353783296259967
-        left_ankle_pitch_joint: 0.12505877699490137
-        left_ankle_roll_joint: 0.12980469218954832
-        right_hip_pitch_joint: 0.2208632298733277
-        right_hip_roll_joint: 0.19942322118901606
-        right_hip_yaw_joint: 0.1415218374220522
-        right_knee_joint: 0.24745624580789882
-        right_ankle_pitch_joint: 0.12276544819023985
-        right_ankle_roll_joint: 0.11853462295963224
+        left_hip_pitch_joint: 0.7735256633163247
+        left_hip_roll_joint: 0.8224475559570322
+        left_hip_yaw_joint: 0.12458763426904809
+        left_knee_joint: 0.2313780400970464
+        left_ankle_pitch_joint: 0.12661018553150064
+        left_ankle_roll_joint: 0.12985411372681663
+        right_hip_pitch_joint: 0.2206944317360516
+        right_hip_roll_joint: 0.20741974437916263
+        right_hip_yaw_joint: 0.140366223751676
+        right_knee_joint: 0.24754211259209305
+        right_ankle_pitch_joint: 0.12238041381485505
+        right_ankle_roll_joint: 0.11838290196248248
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.227720895467541
-        lag1_autocorr: 0.3062979652836677
-        corr_q: 0.08361946727559438
-        corr_qdot: 0.02945779284189514
-        corr_tau: 0.026452338693981902
+        rmse_over_noise_floor: 1.1447924416029558
+        lag1_autocorr: 0.2387431862759033
+        corr_q: 0.1129735912179967
+        corr_qdot: 0.031187054080490915
+        corr_tau: 0.02518814735862579
       left_hip_roll_joint:
-        rmse_over_noise_floor: 2.277057311863896
-        lag1_autocorr: 0.7779261466418717
-        corr_q: 0.37446113337078557
-        corr_qdot: 0.0469716133670659
-        corr_tau: 0.16331737290413242
+        rmse_over_noise_floor: 3.490252628552334
+        lag1_autocorr: 0.7488818104867397
+        corr_q: 0.31730706052795987
+        corr_qdot: 0.048621340070673966
+        corr_tau: 0.19341243240536118
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0051731267634967
-        lag1_autocorr: -0.02141942462356931
-        corr_q: 0.02926984292980022
-        corr_qdot: 0.04085799941370387
-        corr_tau: 0.012729523230265914
+        rmse_over_noise_floor: 1.0052406671346918
+        lag1_autocorr: -0.019539639404672206
+        corr_q: 0.03433242984473298
+        corr_qdot: 0.025360424627412288
+        corr_tau: 0.013398662341794093
       left_knee_joint:
-        rmse_over_noise_floor: 0.9503470941425473
-        lag1_autocorr: -0.05862785379125585
-        corr_q: 0.04867492400124444
-        corr_qdot: 0.13553184138139243
-        corr_tau: 0.00919617566939353
+        rmse_over_noise_floor: 0.9546247610719838
+        lag1_autocorr: -0.05026780970108156
+        corr_q: 0.05293728399392402
+        corr_qdot: 0.12060520455636072
+        corr_tau: 0.007808789588740859
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.985863725038455
-        lag1_autocorr: -0.042152680286010005
-        corr_q: 0.0033177756589449223
-        corr_qdot: 0.005539744534879666
-        corr_tau: 0.03783277394815019
+        rmse_over_noise_floor: 0.9848600840417996
+        lag1_autocorr: -0.0413482920964158
+        corr_q: 0.017574855245565808
+        corr_qdot: 0.001042515981635733
+        corr_tau: 0.04304546484761209
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9704709371397681
-        lag1_autocorr: -0.0684474854626846
-        corr_q: 0.10636409681151676
-        corr_qdot: 0.11243308968145187
-        corr_tau: 0.008900708599459739
+        rmse_over_noise_floor: 0.9709339860336099
+        lag1_autocorr: -0.06865321192687059
+        corr_q: 0.10712742677503395
+        corr_qdot: 0.09365986960766982
+        corr_tau: 0.02946945110891476
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.9617415979680841
-        lag1_autocorr: -0.07189742941952706
-        corr_q: 0.03234497851934222
-        corr_qdot: 0.06237166455881179
-        corr_tau: 0.004165864180215295
+        rmse_over_noise_floor: 0.9580459268651595
+        lag1_autocorr: -0.0781107048340307
+        corr_q: 0.03335048499666169
+        corr_qdot: 0.07226250263143935
+        corr_tau: 0.0027374049186902403
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.9591568661590081
-        lag1_autocorr: -0.04364357768829786
-        corr_q: 0.06973109618572783
-        corr_qdot: 0.004181283238454393
-        corr_tau: 0.00790668895020662
+        rmse_over_noise_floor: 0.9648361529751205
+        lag1_autocorr: -0.037258374534277924
+        corr_q: 0.07299615083805469
+        corr_qdot: 0.00944885739181571
+        corr_tau: 0.005107426618169813
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.9657447146885917
-        lag1_autocorr: -0.07527924432528917
-        corr_q: 0.022070854655133854
-        corr_qdot: 0.089333203116582
-        corr_tau: 0.04773110676144895
+        rmse_over_noise_floor: 0.9646165765676102
+        lag1_autocorr: -0.0754595863973083
+        corr_q: 0.02214826440002919
+        corr_qdot: 0.08588415297177927
+        corr_tau: 0.04520896462508439
       right_knee_joint:
-        rmse_over_noise_floor: 1.0229108291889821
-        lag1_autocorr: 0.0035723181159714092
-        corr_q: 0.0751296715934347
-        corr_qdot: 0.0558803766848184
-        corr_tau: 0.010845106917541661
+        rmse_over_noise_floor: 1.0226821906228147
+        lag1_autocorr: 0.002094881970315871
+        corr_q: 0.07039095269866592
+        corr_qdot: 0.04513834359536561
+        corr_tau: 0.007795503611421098
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9812648642429628
-        lag1_autocorr: -0.028670004329207275
-        corr_q: 0.005226731025449416
-        corr_qdot: 0.05399165976491473
-        corr_tau: 0.05339624337790616
+        rmse_over_noise_floor: 0.9819053630308673
+        lag1_autocorr: -0.028092591973370554
+        corr_q: 0.007445485809631652
+        corr_qdot: 0.04070480773941073
+        corr_tau: 0.03366296126224564
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9459201690025951
-        lag1_autocorr: -0.07780863992315354
-        corr_q: 0.07363076240077286
-        corr_qdot: 0.12919268671115802
-        corr_tau: 0.15517509740336755
+        rmse_over_noise_floor: 0.9442369595916262
+        lag1_autocorr: -0.07899825301411365
+        corr_q: 0.052966372536381916
+        corr_qdot: 0.049985001977800536
+        corr_tau: 0.09875743409574753
   replay_rmse:
     position_mrad:
-      nominal: 7.5895782537785115
-      identified: 6.841421987914494
-      injected: 6.544200144821175
+      nominal: 7.901387975548063
+      identified: 7.0427564017607
+      injected: 6.963096744557054
     velocity_rad_s:
-      nominal: 0.2757426084418323
-      identified: 0.25305346406445245
-      injected: 0.2331182124825792
+      nominal: 0.2917668085502156
+      identified: 0.27263536108815684
+      injected: 0.2735499233931438
