@@ -209,3 +209,21 @@ def test_a_level_capture_is_left_level():
     human = bvh.human_from_clip(generate("walk"), "walk")
     raw = dict(zip(KEYPOINTS, np.moveaxis(human.keypoint_pos_w, 1, 0), strict=True))
     assert np.degrees(np.arctan(np.hypot(*floor_slope(raw, 1.0 / human.fps)))) < 0.01
+
+
+def test_a_limb_stuck_on_its_joint_limits_is_solved_afresh_and_blended_into_at_motor_speeds():
+    """Frame by frame, the IK wound the LAFAN1 dancer's right arm onto its shoulder-roll and elbow
+    limits from ~35 s and left it there for ~30 s, the wrist up to 20 cm off, where a solve from the
+    default pose reaches the targets within a millimetre. Such a frame is now solved afresh, and the
+    joints blend into the fresh solution without exceeding any motor's no-load speed."""
+    human = bvh.load_human_bvh(fixture_file("lafan1_dance1_subject2__bvhtools_test2.bvh"))
+    clip = bvh.HumanMotion(
+        human.fps, human.keypoint_pos_w[int(33 * human.fps) : int(50 * human.fps)], human.skeleton, human.source
+    )
+    _, stuck = retarget_human(clip, RetargetConfig(progress=False, reseed_error_m=0.0))
+    motion, freed = retarget_human(clip, CFG)
+    assert stuck.keypoint_error_mean_mm > 30.0  # the failure, reproduced
+    assert freed.keypoint_error_mean_mm < 0.5 * stuck.keypoint_error_mean_mm
+    assert "ik_reseeded" in freed.flagged_frames and "ik_reseeded" not in stuck.flagged_frames
+    speed = np.abs(np.diff(motion.joint_pos, axis=0)) / motion.dt_s
+    assert (speed <= g1.JOINT_SPEED_LIMIT_RAD_S * (1 + 1e-3)).all()

@@ -81,6 +81,9 @@ class RetargetConfig:
     # IK joint speeds at most this multiple of each motor's no-load speed (0: unlimited), so that one
     # bad target frame cannot throw a joint across its range.
     joint_speed_scale: float = 1.0
+    # A frame whose worst position target is further than this (m) is solved afresh from the default
+    # pose, and the fresh solution taken where its worst error is under half (0: never).
+    reseed_error_m: float = 0.05
 
 
 @dataclass
@@ -105,7 +108,8 @@ class RetargetQuality:
     knee_contact_frames: int = 0
     # flag -> [start, stop) frame ranges: joint_on_limit, penetration; for human input also
     # target_turn (a foot/pelvis/torso target turning more than max_target_turn_deg in one frame)
-    # and airborne_while_planted (the human's foot planted, the robot's sole above the contact band).
+    # and airborne_while_planted (the human's foot planted, the robot's sole above the contact band),
+    # ik_reseeded (the frames blending into a fresh IK solve that replaced a stuck one).
     flagged_frames: dict[str, list[list[int]]] = field(default_factory=dict)
 
     def as_dict(self) -> dict:
@@ -371,7 +375,41 @@ def _sole_frame(foot: np.ndarray, pitch_rad: float) -> np.ndarray:
     return foot @ about_y
 
 
-def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetConfig, source: str) -> np.ndarray:
+# A frame that restarts the IK from the default pose (the first frame, and a stuck frame's fresh
+# solve) gets `first_frame_iterations`; a fresh solve is tried at most every this many frames, and the
+# joints blend into a fresh solution that is taken over this many frames before it.
+_RESEED_EVERY = 10
+_RESEED_BLEND = 10
+
+
+def _settle(
+    configuration: mink.Configuration, tasks: list, posture: mink.PostureTask, dt: float, cfg: RetargetConfig, limits: list
+) -> None:
+    """Iterate one frame from far away (the default pose) to its targets, a fixed number of times,
+    since the error can fall slowly for a while before converging; the posture target follows each
+    iteration (a damping, not a pull back to the default pose, which left it at a compromise that
+    the next frames then closed: every clip began with its elbows swinging ~0.4 rad at ~10 rad/s)."""
+    for _ in range(cfg.first_frame_iterations):
+        posture.set_target(configuration.q)
+        vel = mink.solve_ik(configuration, [*tasks, posture], dt, cfg.solver, cfg.damping, limits=limits)
+        configuration.integrate_inplace(vel, dt)
+
+
+def _worst_position_error_m(configuration: mink.Configuration, kp: dict[str, np.ndarray], t_idx: int) -> float:
+    return max(
+        float(
+            np.linalg.norm(configuration.get_transform_frame_to_world(t.robot_body, "body").translation() - kp[t.keypoint][t_idx])
+        )
+        for t in IK_TARGETS
+        if t.keypoint
+    )
+
+
+def _ik(
+    kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetConfig, source: str
+) -> tuple[np.ndarray, list[int]]:
+    """Joint trajectories (T, nq) tracking the targets frame by frame, and the frames where a fresh
+    solve replaced a stuck one (`cfg.reseed_error_m`)."""
     model = kinematic_model()
     configuration = mink.Configuration(model)
     tasks = [
@@ -391,42 +429,57 @@ def _ik(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetC
     else:
         tracking_limits = limits
     n = next(iter(kp.values())).shape[0]
-    q0 = model.qpos0.copy()
-    q0[:3] = kp["pelvis"][0]
-    q0[3:7] = quat.from_matrix(frames["pelvis"][0])
-    q0[7:] = g1.DEFAULT_JOINT_POS
-    configuration.update(q0)
+
+    def default_pose(t_idx: int) -> np.ndarray:
+        q = model.qpos0.copy()
+        q[:3] = kp["pelvis"][t_idx]
+        q[3:7] = quat.from_matrix(frames["pelvis"][t_idx])
+        q[7:] = g1.DEFAULT_JOINT_POS
+        return q
+
+    configuration.update(default_pose(0))
     qpos = np.empty((n, model.nq))
     dt = 1.0 / cfg.fps
     identity = np.eye(3)
+    reseeded: list[int] = []
+    last_try = 0
     for t_idx in tqdm(range(n), desc=f"retarget {source}", disable=not cfg.progress, leave=False, mininterval=1.0):
         for task, spec in zip(tasks, IK_TARGETS, strict=True):
             pos = kp[spec.keypoint][t_idx] if spec.keypoint else np.zeros(3)
             rot = frames[spec.frame][t_idx] if spec.frame else identity
             task.set_target(mink.SE3.from_rotation_and_translation(mink.SO3.from_matrix(rot), pos))
+        if t_idx == 0:
+            _settle(configuration, tasks, posture, dt, cfg, limits)
+            qpos[0] = configuration.q
+            continue
         posture.set_target(configuration.q)
-        first = t_idx == 0
         prev_err = np.inf
-        # The first frame starts from the default pose, far from its target: it gets a fixed
-        # number of iterations, since its error can fall slowly for a while before converging; its
-        # posture target follows each iteration (a damping, not a pull back to the default pose, which
-        # left it at a compromise that the next frames then closed: every clip began with its
-        # elbows swinging ~0.4 rad at up to ~10 rad/s).
-        for _ in range(cfg.first_frame_iterations if first else cfg.iterations_per_frame):
-            if first:
-                posture.set_target(configuration.q)
-            vel = mink.solve_ik(
-                configuration, [*tasks, posture], dt, cfg.solver, cfg.damping, limits=limits if first else tracking_limits
-            )
+        for _ in range(cfg.iterations_per_frame):
+            vel = mink.solve_ik(configuration, [*tasks, posture], dt, cfg.solver, cfg.damping, limits=tracking_limits)
             configuration.integrate_inplace(vel, dt)
-            if first:
-                continue
             err = sum(float(np.linalg.norm(task.compute_error(configuration))) for task in tasks)
             if prev_err - err < cfg.convergence_tol:
                 break
             prev_err = err
+        if cfg.reseed_error_m > 0 and t_idx - last_try >= _RESEED_EVERY:
+            # Frame by frame the IK can wind a limb onto its joint limits and stay there (an arm of the
+            # LAFAN1 dance for 30 s, 20 cm off), where a solve from the default pose reaches the targets.
+            worst = _worst_position_error_m(configuration, kp, t_idx)
+            if worst > cfg.reseed_error_m:
+                last_try = t_idx
+                tracked = configuration.q.copy()
+                configuration.update(default_pose(t_idx))
+                _settle(configuration, tasks, posture, dt, cfg, limits)
+                if _worst_position_error_m(configuration, kp, t_idx) < 0.5 * worst:
+                    reseeded.append(t_idx)
+                else:
+                    configuration.update(tracked)
         qpos[t_idx] = configuration.q
-    return qpos
+    for t_idx in reseeded:
+        a = max(0, t_idx - _RESEED_BLEND)
+        w = np.linspace(0.0, 1.0, t_idx - a + 1)[:, None]
+        qpos[a : t_idx + 1, 7:] = (1.0 - w) * qpos[a, 7:] + w * qpos[t_idx, 7:]
+    return qpos, reseeded
 
 
 def lowest_points(qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -541,10 +594,13 @@ def retarget_human(human: HumanMotion, cfg: RetargetConfig | None = None) -> tup
     planted = _pin_feet(kp, 1.0 / cfg.fps, cfg)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        qpos = _ik(kp, frames, cfg, human.source)
+        qpos, reseeded = _ik(kp, frames, cfg, human.source)
     grounded = ground_root(qpos, planted, cfg)
     motion = motion_from_root_and_joints(grounded[:, :3], grounded[:, 3:7], grounded[:, 7:], cfg.fps, human.source, cfg.fps)
     human_flags = {"target_turn": _target_turns_deg(frames) > cfg.max_target_turn_deg}
+    human_flags["ik_reseeded"] = np.zeros(qpos.shape[0], bool)
+    for t_idx in reseeded:
+        human_flags["ik_reseeded"][max(0, t_idx - _RESEED_BLEND) : t_idx + 1] = True
     _, _, per_foot = lowest_points(grounded)
     human_flags["airborne_while_planted"] = (planted & (per_foot > cfg.contact_height_m)).any(axis=1)
     q = quality(motion, cfg, _keypoint_error_mm(motion, kp, grounded[:, 2] - qpos[:, 2]), human_flags)
