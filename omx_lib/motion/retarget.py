@@ -376,12 +376,9 @@ def _sole_frame(foot: np.ndarray, pitch_rad: float) -> np.ndarray:
 
 
 # A frame that restarts the IK from the default pose (the first frame, and a stuck frame's fresh
-# solve) gets `first_frame_iterations`; a fresh solve is tried at most every this many frames (twice
-# as far apart after each that did no better, up to the maximum: targets a fresh solve cannot reach
-# either would otherwise cost a fresh solve every few frames), and the joints blend into a fresh
-# solution that is taken over this many frames before it.
+# solve) gets `first_frame_iterations`; a fresh solve is tried at most every this many frames, and the
+# joints blend into a fresh solution that is taken over this many frames before it.
 _RESEED_EVERY = 10
-_RESEED_EVERY_MAX = 320
 _RESEED_BLEND = 10
 
 
@@ -445,7 +442,7 @@ def _ik(
     dt = 1.0 / cfg.fps
     identity = np.eye(3)
     reseeded: list[int] = []
-    last_try, interval = 0, _RESEED_EVERY
+    last_try = 0
     for t_idx in tqdm(range(n), desc=f"retarget {source}", disable=not cfg.progress, leave=False, mininterval=1.0):
         for task, spec in zip(tasks, IK_TARGETS, strict=True):
             pos = kp[spec.keypoint][t_idx] if spec.keypoint else np.zeros(3)
@@ -464,7 +461,7 @@ def _ik(
             if prev_err - err < cfg.convergence_tol:
                 break
             prev_err = err
-        if cfg.reseed_error_m > 0 and t_idx - last_try >= interval:
+        if cfg.reseed_error_m > 0 and t_idx - last_try >= _RESEED_EVERY:
             # Frame by frame the IK can wind a limb onto its joint limits and stay there (an arm of the
             # LAFAN1 dance for 30 s, 20 cm off), where a solve from the default pose reaches the targets.
             worst = _worst_position_error_m(configuration, kp, t_idx)
@@ -475,12 +472,8 @@ def _ik(
                 _settle(configuration, tasks, posture, dt, cfg, limits)
                 if _worst_position_error_m(configuration, kp, t_idx) < 0.5 * worst:
                     reseeded.append(t_idx)
-                    interval = _RESEED_EVERY
                 else:
                     configuration.update(tracked)
-                    interval = min(2 * interval, _RESEED_EVERY_MAX)
-            else:
-                interval = _RESEED_EVERY
         qpos[t_idx] = configuration.q
     for t_idx in reseeded:
         a = max(0, t_idx - _RESEED_BLEND)
