@@ -139,3 +139,16 @@ def test_a_stage_whose_worker_is_killed_is_retried_and_resumes_from_its_checkpoi
     assert starts[0] == 0 and len(starts) == 2 and 8 <= starts[1] < 40  # resumed, not restarted
     assert (root / "out" / "a.txt").read_text() == expected_checksum("a", 40)
     assert json.loads(_dvc(root, "status", "--json")) == {}
+
+
+@pytest.mark.parametrize(("breakage", "said"), [("exit", "failed (exit 3)"), ("no_output", "ran but could not be committed")])
+def test_a_failing_stage_is_named_and_not_committed_while_the_others_are(tmp_path, breakage, said):
+    root = make_project(tmp_path / "project", steps=3, delay_s=0.0)
+    broken = {"exit": "import sys; sys.exit(3)", "no_output": "import sys; sys.exit(0)"}[breakage]
+    (root / "step.py").write_text(f"import sys\nif sys.argv[1] == 'b':\n    {broken}\n" + STEP_PY)
+    proc = subprocess.run(
+        [sys.executable, str(FANOUT), "work@*"], cwd=root, env=_env(), capture_output=True, text=True, timeout=300
+    )
+    assert proc.returncode == 1 and f"work@b {said}" in proc.stderr and "1 stages failed: work@b" in proc.stderr
+    committed = _lock(root)
+    assert {"work@a", "work@c"} <= set(committed) and "work@b" not in committed

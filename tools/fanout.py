@@ -30,6 +30,7 @@ from pathlib import Path
 
 import networkx as nx
 import ray
+from dvc.exceptions import DvcException
 from dvc.repo import Repo
 
 _PR_SET_PDEATHSIG = 1
@@ -114,7 +115,12 @@ def main() -> None:
             print(f"fanout: {stage.addressing} failed (exit {rc}); not committed", file=sys.stderr, flush=True)
             failed.append(stage.addressing)
             continue
-        repo.commit(stage.addressing, force=True)
+        try:
+            repo.commit(stage.addressing, force=True)
+        except DvcException as err:  # e.g. the command exited 0 without writing an output
+            print(f"fanout: {stage.addressing} ran but could not be committed: {err}", file=sys.stderr, flush=True)
+            failed.append(stage.addressing)
+            continue
         print(f"fanout: {stage.addressing} done and committed ({time.time() - t0:.0f} s)", flush=True)
     ray.shutdown()
     if failed:
