@@ -19,7 +19,7 @@ from omx_lib.train.dagger import DaggerConfig, ExpertPanel, collect_round
 from omx_lib.train.dagger_data import (
     SCHEMA_VERSION,
     Rows,
-    history_from_rows,
+    history_index,
     iter_batches,
     partition_path,
     read_partition,
@@ -74,7 +74,7 @@ def test_streamed_batches_hold_every_row_once_with_its_history(tmp_path):
     rows = _random_rows(5000, 2)
     write_round(tmp_path, 0, ["walk"], np.zeros(5000, int), rows)
     p = rows.actor[:, PROPRIO_COLUMNS]
-    expected_history = history_from_rows(p, rows.step, 0)
+    expected_history = p[history_index(rows.step, 0)]
     # Small record batches force histories to be rebuilt across batch boundaries.
     batches = list(iter_batches(round_files(tmp_path, [0]), batch_size=256, shuffle_rows=1000, read_rows=700))
     proprio_seen = torch.cat([b.proprio for b in batches]).numpy()
@@ -86,10 +86,10 @@ def test_streamed_batches_hold_every_row_once_with_its_history(tmp_path):
     assert np.array_equal(history_seen[order], expected_history[ref_order])
 
 
-def test_history_from_rows_uses_the_episode_only():
+def test_history_index_uses_the_episode_only():
     p = np.arange(6, dtype=np.float32)[:, None]  # row i has proprio i
     step = np.array([0, 1, 2, 0, 1, 2], np.int32)  # two episodes of three rows
-    h = history_from_rows(p, step, 0)[..., 0]
+    h = p[history_index(step, 0)][..., 0]
     assert h.shape == (6, HISTORY_STEPS)
     assert np.all(h[0] == 0) and np.all(h[3] == 3)  # at step 0: the first row stands in
     assert list(h[2, -2:]) == [0, 1] and np.all(h[2, :-2] == 0)
@@ -144,7 +144,7 @@ def test_collected_round_stores_expert_labels_and_the_env_history(squat, tmp_pat
     assert not np.allclose(stored.student_action, stored.expert_action)
     # The history the env gave the student equals the one rebuilt from the stored rows.
     env_history = torch.stack(student.histories).transpose(0, 1).reshape(4 * steps, HISTORY_STEPS, -1).numpy()
-    rebuilt = history_from_rows(proprio(torch.from_numpy(stored.actor)).numpy(), stored.step, 0)
+    rebuilt = proprio(torch.from_numpy(stored.actor)).numpy()[history_index(stored.step, 0)]
     assert np.allclose(env_history, rebuilt, atol=1e-6)
     assert (stored.step == 0).sum() > 4  # episodes ended and restarted inside the round
     assert np.all(np.diff(stored.step)[np.diff(stored.episode) == 0] == 1)

@@ -15,6 +15,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from tests.test_pipeline import _env, _run
+
 pytest.importorskip("ray")
 
 FANOUT = Path(__file__).resolve().parent.parent / "tools" / "fanout.py"
@@ -49,19 +51,11 @@ def expected_checksum(item: str, steps: int, source: int = 7) -> str:
     return f"{acc}\n"
 
 
-def _env() -> dict:
-    return os.environ | {"PATH": f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}"}
+def _dvc(cwd: Path, tmp: Path, *args: str) -> str:
+    return _run([sys.executable, "-m", "dvc", *args], cwd, tmp).stdout
 
 
-def _run(cmd: list[str], cwd: Path, **kw) -> subprocess.CompletedProcess:
-    return subprocess.run(cmd, cwd=cwd, env=_env(), capture_output=True, text=True, check=True, **kw)
-
-
-def _dvc(cwd: Path, *args: str) -> str:
-    return _run([sys.executable, "-m", "dvc", *args], cwd).stdout
-
-
-def make_project(root: Path, steps: int, delay_s: float) -> Path:
+def make_project(root: Path, tmp: Path, steps: int, delay_s: float) -> Path:
     root.mkdir()
     (root / "step.py").write_text(STEP_PY)
     (root / "params.yaml").write_text(yaml.safe_dump({"items": ITEMS, "steps": steps, "delay": delay_s}))
@@ -76,10 +70,10 @@ def make_project(root: Path, steps: int, delay_s: float) -> Path:
     }
     source = {"cmd": "python -c \"open('src.txt', 'w').write('7')\"", "outs": ["src.txt"]}
     (root / "dvc.yaml").write_text(yaml.safe_dump({"stages": {"source": source, "work": work}}, sort_keys=False))
-    _run(["git", "init", "-q"], root)
-    _dvc(root, "init", "-q")
-    _run(["git", "add", "-A"], root)
-    _run(["git", "-c", "user.email=t@t", "-c", "user.name=t", "commit", "-qm", "project"], root)
+    _run(["git", "init", "-q"], root, tmp)
+    _dvc(root, tmp, "init", "-q")
+    _run(["git", "add", "-A"], root, tmp)
+    _run(["git", "commit", "-qm", "project"], root, tmp)
     return root
 
 
@@ -87,23 +81,23 @@ def _lock(root: Path) -> dict:
     return yaml.safe_load((root / "dvc.lock").read_text())["stages"]
 
 
-def _fanout(root: Path, *args: str, **kw) -> subprocess.CompletedProcess:
-    return _run([sys.executable, str(FANOUT), "work@*", *args], root, timeout=300, **kw)
+def _fanout(root: Path, tmp: Path) -> subprocess.CompletedProcess:
+    return _run([sys.executable, str(FANOUT), "work@*"], root, tmp)
 
 
 def test_the_fanout_leaves_what_a_serial_repro_leaves_and_a_second_call_runs_nothing(tmp_path):
-    serial = make_project(tmp_path / "serial", steps=5, delay_s=0.0)
+    serial = make_project(tmp_path / "serial", tmp_path, steps=5, delay_s=0.0)
     fanned = tmp_path / "fanned"
     shutil.copytree(serial, fanned)
-    _dvc(serial, "repro", "-q")
-    first = _fanout(fanned)
+    _dvc(serial, tmp_path, "repro", "-q")
+    first = _fanout(fanned, tmp_path)
     assert "bringing source up to date first" in first.stdout
     for item in ITEMS:
         assert f"work@{item} done and committed" in first.stdout
         assert (fanned / "out" / f"{item}.txt").read_text() == expected_checksum(item, 5)
     assert _lock(fanned) == _lock(serial)  # the same deps, params and output hashes, stage by stage
-    assert json.loads(_dvc(fanned, "status", "--json")) == {}
-    second = _fanout(fanned)
+    assert json.loads(_dvc(fanned, tmp_path, "status", "--json")) == {}
+    second = _fanout(fanned, tmp_path)
     assert "up to date; nothing to run" in second.stdout
 
 
@@ -118,9 +112,9 @@ def _ray_worker_of(pid: int) -> int:
 
 
 def test_a_stage_whose_worker_is_killed_is_retried_and_resumes_from_its_checkpoint(tmp_path):
-    root = make_project(tmp_path / "project", steps=40, delay_s=0.1)
+    root = make_project(tmp_path / "project", tmp_path, steps=40, delay_s=0.1)
     fanout = subprocess.Popen(
-        [sys.executable, str(FANOUT), "work@*"], cwd=root, env=_env(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+        [sys.executable, str(FANOUT), "work@*"], cwd=root, env=_env(tmp_path), stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
         text=True,
     )  # fmt: skip
     try:
@@ -138,17 +132,15 @@ def test_a_stage_whose_worker_is_killed_is_retried_and_resumes_from_its_checkpoi
     starts = [int(line.split()[1]) for line in (root / "logs" / "a.log").read_text().splitlines()]
     assert starts[0] == 0 and len(starts) == 2 and 8 <= starts[1] < 40  # resumed, not restarted
     assert (root / "out" / "a.txt").read_text() == expected_checksum("a", 40)
-    assert json.loads(_dvc(root, "status", "--json")) == {}
+    assert json.loads(_dvc(root, tmp_path, "status", "--json")) == {}
 
 
 @pytest.mark.parametrize(("breakage", "said"), [("exit", "failed (exit 3)"), ("no_output", "ran but could not be committed")])
 def test_a_failing_stage_is_named_and_not_committed_while_the_others_are(tmp_path, breakage, said):
-    root = make_project(tmp_path / "project", steps=3, delay_s=0.0)
+    root = make_project(tmp_path / "project", tmp_path, steps=3, delay_s=0.0)
     broken = {"exit": "import sys; sys.exit(3)", "no_output": "import sys; sys.exit(0)"}[breakage]
     (root / "step.py").write_text(f"import sys\nif sys.argv[1] == 'b':\n    {broken}\n" + STEP_PY)
-    proc = subprocess.run(
-        [sys.executable, str(FANOUT), "work@*"], cwd=root, env=_env(), capture_output=True, text=True, timeout=300
-    )
+    proc = _run([sys.executable, str(FANOUT), "work@*"], root, tmp_path, check=False)
     assert proc.returncode == 1 and f"work@b {said}" in proc.stderr and "1 stages failed: work@b" in proc.stderr
     committed = _lock(root)
     assert {"work@a", "work@c"} <= set(committed) and "work@b" not in committed

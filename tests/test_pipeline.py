@@ -422,11 +422,14 @@ def test_the_expert_fanout_on_ray_leaves_the_lock_a_serial_repro_leaves(workdir,
     out = _run([sys.executable, str(REPO / "tools" / "fanout.py"), "train_expert@*"], fanned, tmp_path).stdout
     assert "2 of 2 stages out of date" in out and "bringing retarget@walk up to date first" in out
 
+    sys.path.insert(0, str(REPO / "tools"))
+    from check_reproduction import NOT_COMPARED
+
     def lock(root: Path) -> dict:
-        """dvc.lock's stages, the wall-clock records (timing.json) left out."""
+        """dvc.lock's stages, the wall-clock records left out (as the fresh-clone check does)."""
         stages = yaml.safe_load((root / "dvc.lock").read_text())["stages"]
         for entry in stages.values():
-            entry["outs"] = [o for o in entry["outs"] if not o["path"].endswith("timing.json")]
+            entry["outs"] = [o for o in entry["outs"] if not o["path"].endswith(NOT_COMPARED)]
         return stages
 
     serial, fanout = lock(workdir), lock(fanned)

@@ -188,6 +188,11 @@ def bone_scales(human: HumanMotion) -> dict[str, float]:
     return {child: _dist(g1p, *bodies) / _dist(kp, parent, child) for child, (parent, bodies) in _BONES.items()}
 
 
+def planar_speed_m_s(xy: np.ndarray, dt_s: float) -> np.ndarray:
+    """(T,) horizontal speed (m/s) of a (T, 2) trajectory (0 for a single frame)."""
+    return np.linalg.norm(np.gradient(xy, dt_s, axis=0), axis=-1) if len(xy) > 1 else np.zeros(len(xy))
+
+
 def human_ground_z(raw: dict[str, np.ndarray]) -> float:
     """Floor height (m) of a mocap clip: a low percentile of the lower toe, robust to outlier frames."""
     return float(np.percentile(np.minimum(raw["left_toe"][:, 2], raw["right_toe"][:, 2]), 2.0))
@@ -219,7 +224,7 @@ def floor_slope(raw: dict[str, np.ndarray], dt_s: float) -> np.ndarray:
         stances = []
         for side in ("left", "right"):
             toe = raw[f"{side}_toe"]
-            speed = np.linalg.norm(np.gradient(toe[:, :2], dt_s, axis=0), axis=-1) if len(toe) > 1 else np.zeros(len(toe))
+            speed = planar_speed_m_s(toe[:, :2], dt_s)
             for a, b in _segments((speed < _FLOOR_TOE_SPEED_M_S) & (above[side] - floor < _FLOOR_TOE_BAND_M)):
                 if b - a >= _FLOOR_STANCE_FRAMES:
                     stances.append([*np.median(toe[a:b, :2], axis=0), np.percentile(toe[a:b, 2], 10.0)])
@@ -291,7 +296,7 @@ def _sole_z_at_rest() -> float:
 
 
 def _contact_mask(foot_z: np.ndarray, foot_xy: np.ndarray, ground_z: float, dt_s: float, cfg: RetargetConfig) -> np.ndarray:
-    speed = np.linalg.norm(np.gradient(foot_xy, dt_s, axis=0), axis=-1)
+    speed = planar_speed_m_s(foot_xy, dt_s)
     return (foot_z - ground_z < cfg.contact_height_m) & (speed < cfg.contact_speed_m_s)
 
 
@@ -407,9 +412,9 @@ def _worst_position_error_m(configuration: mink.Configuration, kp: dict[str, np.
 
 def _ik(
     kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], cfg: RetargetConfig, source: str
-) -> tuple[np.ndarray, list[int]]:
-    """Joint trajectories (T, nq) tracking the targets frame by frame, and the frames where a fresh
-    solve replaced a stuck one (`cfg.reseed_error_m`)."""
+) -> tuple[np.ndarray, np.ndarray]:
+    """Joint trajectories (T, nq) tracking the targets frame by frame, and the (T,) mask of the
+    frames blending into a fresh solve that replaced a stuck one (`cfg.reseed_error_m`)."""
     model = kinematic_model()
     configuration = mink.Configuration(model)
     tasks = [
@@ -475,11 +480,13 @@ def _ik(
                 else:
                     configuration.update(tracked)
         qpos[t_idx] = configuration.q
+    blended = np.zeros(n, bool)
     for t_idx in reseeded:
         a = max(0, t_idx - _RESEED_BLEND)
         w = np.linspace(0.0, 1.0, t_idx - a + 1)[:, None]
         qpos[a : t_idx + 1, 7:] = (1.0 - w) * qpos[a, 7:] + w * qpos[t_idx, 7:]
-    return qpos, reseeded
+        blended[a : t_idx + 1] = True
+    return qpos, blended
 
 
 def lowest_points(qpos: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -550,7 +557,7 @@ def quality(
     skate, contact_frames = [], 0
     for k, b in enumerate(feet):
         xy = motion.body_pos_w[:, b, :2].astype(np.float64)
-        speed = np.linalg.norm(np.gradient(xy, motion.dt_s, axis=0), axis=-1)
+        speed = planar_speed_m_s(xy, motion.dt_s)
         in_contact = per_foot[:, k] < cfg.contact_height_m
         skate.append(speed[in_contact])
         contact_frames += int(in_contact.sum())
@@ -597,10 +604,7 @@ def retarget_human(human: HumanMotion, cfg: RetargetConfig | None = None) -> tup
         qpos, reseeded = _ik(kp, frames, cfg, human.source)
     grounded = ground_root(qpos, planted, cfg)
     motion = motion_from_root_and_joints(grounded[:, :3], grounded[:, 3:7], grounded[:, 7:], cfg.fps, human.source, cfg.fps)
-    human_flags = {"target_turn": _target_turns_deg(frames) > cfg.max_target_turn_deg}
-    human_flags["ik_reseeded"] = np.zeros(qpos.shape[0], bool)
-    for t_idx in reseeded:
-        human_flags["ik_reseeded"][max(0, t_idx - _RESEED_BLEND) : t_idx + 1] = True
+    human_flags = {"target_turn": _target_turns_deg(frames) > cfg.max_target_turn_deg, "ik_reseeded": reseeded}
     _, _, per_foot = lowest_points(grounded)
     human_flags["airborne_while_planted"] = (planted & (per_foot > cfg.contact_height_m)).any(axis=1)
     q = quality(motion, cfg, _keypoint_error_mm(motion, kp, grounded[:, 2] - qpos[:, 2]), human_flags)
@@ -630,9 +634,7 @@ def condition_g1_input(motion: Motion, cfg: RetargetConfig, path: str) -> tuple[
     if cfg.g1_input_heights == "ground":
         _, _, per_foot = lowest_points(qpos.astype(np.float64))
         feet = [motion.body_index(b) for b in g1.FOOT_BODIES]
-        speed = np.stack(
-            [np.linalg.norm(np.gradient(motion.body_pos_w[:, b, :2], motion.dt_s, axis=0), axis=-1) for b in feet], axis=1
-        )
+        speed = np.stack([planar_speed_m_s(motion.body_pos_w[:, b, :2], motion.dt_s) for b in feet], axis=1)
         shift = planted_ground_shift_m(per_foot, speed < cfg.contact_speed_m_s)
         qpos[:, 2] += shift
     out = motion_from_root_and_joints(qpos[:, :3], qpos[:, 3:7], qpos[:, 7:], motion.fps, motion.source, motion.fps)

@@ -175,12 +175,6 @@ def history_index(step: np.ndarray, carry: int) -> np.ndarray:
     return i[:, None] - np.minimum(k[None, :], step[carry:, None])
 
 
-def history_from_rows(proprio: np.ndarray, step: np.ndarray, carry: int) -> np.ndarray:
-    """(R - carry, HISTORY_STEPS, P) history of rows carry..R-1 from the proprioception of the rows
-    before them."""
-    return proprio[history_index(step, carry)]
-
-
 def iter_batches(
     files: list[Path], batch_size: int, shuffle_rows: int = 1 << 16, seed: int = 0, read_rows: int = 1 << 15
 ) -> Iterator[Batch]:
