@@ -80,6 +80,14 @@ def write_torch(path: str | Path, obj: Any) -> None:
     write_atomic(path, save)
 
 
+def read_torch(path: str | Path, device: Any) -> Any:
+    """torch.load onto `device`: a checkpoint written on a GPU records CUDA storages, which a CPU
+    machine cannot restore as they are (a GPU-trained expert shipped for the CPU run)."""
+    import torch
+
+    return torch.load(path, map_location=device, weights_only=False)
+
+
 def digest(keyed: dict, files: Sequence[Path] = ()) -> str:
     """16 hex digits of a config (JSON, keys sorted) and the bytes of `files`: what a checkpoint must
     match to be resumed, and an env config's identity in a fingerprint."""

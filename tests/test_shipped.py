@@ -8,6 +8,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+import torch
 import yaml
 
 from omx_lib.motion.bvh import human_from_clip
@@ -23,6 +25,18 @@ def _run(args: list[str], cwd: Path, tmp: Path) -> subprocess.CompletedProcess:
     proc = subprocess.run([sys.executable, *args], cwd=cwd, env=_env(tmp), capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr[-2000:]
     return proc
+
+
+def _as_if_written_on_a_gpu(checkpoint: Path) -> None:
+    """Rewrite a checkpoint with every storage tagged cuda:0, as torch.save records a GPU run's:
+    loading it without a map_location fails on a machine without CUDA."""
+    state = torch.load(checkpoint, weights_only=False)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(torch.serialization, "location_tag", lambda storage: "cuda:0")
+        torch.save(state, checkpoint)
+    if not torch.cuda.is_available():
+        with pytest.raises(RuntimeError, match="CUDA"):
+            torch.load(checkpoint, weights_only=False)
 
 
 def test_fingerprint_ignores_placement_and_refactors_but_not_behaviour():
@@ -46,6 +60,7 @@ def test_a_shipped_expert_is_used_as_it_is_and_a_changed_motion_is_reported(work
     run = tmp_path / "run"
     (run / "models" / "experts").mkdir(parents=True)
     (workdir / "models" / "experts" / "squat").rename(run / "models" / "experts" / "squat")
+    _as_if_written_on_a_gpu(run / "models" / "experts" / "squat" / "checkpoint.pt")
     ship = [str(REPO / "tools" / "ship_expert.py"), str(run), "--machine", "test CPU", "--commit", "abc", "--date", "2026-12-15"]
     _run(ship, workdir, tmp_path)
     shipped = workdir / "models" / "shipped_experts" / "squat"

@@ -11,6 +11,7 @@ from tensordict import TensorDict
 from torch import nn
 
 from omx_lib.errors import InputError
+from omx_lib.io import read_torch
 from omx_lib.policy.flow import PAPER_FLOW, FlowPolicy, FlowPolicyConfig, parameter_count
 from omx_lib.policy.mlp import MlpPolicy, MlpPolicyConfig, matched_hidden
 from omx_lib.sim.obs_layout import ACTOR_DIM
@@ -29,7 +30,7 @@ def load_actor(checkpoint: Path, obs_dim: int, ppo: PpoConfig, device: str = "cp
         obs, {"actor": ["actor"]}, "actor", 29, list(ppo.hidden_dims), ppo.activation, obs_normalization=True,
         distribution_cfg={"class_name": "GaussianDistribution", "init_std": 1.0},
     )  # fmt: skip
-    state = torch.load(checkpoint, map_location="cpu", weights_only=False)
+    state = read_torch(checkpoint, "cpu")
     model.load_state_dict(state["actor_state_dict"])
     return model.as_jit().eval().to(device)
 
@@ -69,7 +70,7 @@ def load_student(folder: Path, device: str = "cpu") -> FlowPolicy | MlpPolicy:
     config = json.loads((folder / "config.json").read_text())
     values = {k: tuple(v) if isinstance(v, list) else v for k, v in config["student_cfg"].items()}
     policy = FlowPolicy(FlowPolicyConfig(**values)) if config["student"] == "flow" else MlpPolicy(MlpPolicyConfig(**values))
-    policy.load_state_dict(torch.load(folder / "checkpoint.pt", map_location=device, weights_only=False)["student"])
+    policy.load_state_dict(read_torch(folder / "checkpoint.pt", device)["student"])
     return policy.to(device).eval()
 
 

@@ -186,7 +186,7 @@ def distill(
     probability beta), write it to `data_dir` as Parquet, train on the last `keep_rounds` rounds,
     checkpoint. A checkpoint whose `fingerprint` matches resumes after its last round; rounds of
     another configuration, or one interrupted before its checkpoint, are deleted first."""
-    from omx_lib.io import write_torch
+    from omx_lib.io import read_torch, write_torch
     from omx_lib.train.dagger_data import write_round
 
     optimizer = torch.optim.Adam(student.parameters(), lr=cfg.learning_rate)
@@ -194,7 +194,7 @@ def distill(
     timing: dict = {"round": [], "collect_s": [], "train_s": []}  # the rounds this call ran
     start_round = 0
     if checkpoint.exists():
-        state = torch.load(checkpoint, weights_only=False)
+        state = read_torch(checkpoint, next(student.parameters()).device)
         if state["fingerprint"] == fingerprint:
             student.load_state_dict(state["student"])
             optimizer.load_state_dict(state["optimizer"])

@@ -138,7 +138,9 @@ def save_checkpoint(runner: OnPolicyRunner, path: Path, extra: dict) -> None:
 
 
 def load_checkpoint(runner: OnPolicyRunner, path: Path) -> dict:
-    state = torch.load(path, weights_only=False)
+    from omx_lib.io import read_torch
+
+    state = read_torch(path, runner.device)
     runner.alg.load(state, load_cfg=None, strict=True)
     runner.current_learning_iteration = state["iter"]
     return state["extra"]
