@@ -1,4 +1,4 @@
-commit: 08355616d4555e88875425fcf23ed052a166e134
+commit: 9eec4d427e80fcbf4ccd1d3368ad19a79159e2d0
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
@@ -219,7 +219,7 @@ logs:
       identified: 0.04469238730797971
       injected: 0.020001455163602386
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: f7f122079a3e89e36aa0a4fd4ea9253c430f0ce34800c8df4ce4c3f420673426
+  sha256: c8a42bc22ba3dd9ad74043652f61de50a04cd4e97d5c514e3adfc13e6302db90
   synthetic: true
   control_rate_hz: 50.0
   gains: the log's
@@ -230,43 +230,20 @@ logs:
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.15187081780073217
+      g: 0.1507465703299505
     ci95:
       g:
-      - 0.15021419058726818
-      - 0.15313398882901677
-    heldout_rmse_before: 1.267042545887985
-    heldout_rmse_after: 0.2313780400970464
+      - 0.14940012306605555
+      - 0.15200867726351766
+    heldout_rmse_before: 1.3815571449148294
+    heldout_rmse_after: 0.21913037634312843
     drop_ci95:
-    - 0.7583814169867371
-    - 1.262771917183096
-    bic_before: 351.5537618891346
-    bic_after: -760.1431435308223
+    - 0.813208359600126
+    - 1.572106298227496
+    bic_before: 285.0618005429896
+    bic_after: -774.6283964708498
     accepted: true
-    diagnostic: 0.6030812600415976
-    why_rejected: ''
-    rejected_by: ''
-  - effect: friction
-    joint: left_hip_pitch_joint
-    params:
-      Fc_nm: 1.5111281897333542
-      Fv_nm_s_rad: -0.012376381996854792
-    ci95:
-      Fc_nm:
-      - 1.4384044245476475
-      - 1.5817000270905623
-      Fv_nm_s_rad:
-      - -0.05481245279397672
-      - 0.027031814587067344
-    heldout_rmse_before: 1.155075819065714
-    heldout_rmse_after: 0.7735256633163247
-    drop_ci95:
-    - 0.13838180827232552
-    - 0.6465977142704361
-    bic_before: 172.87548836250508
-    bic_after: -432.709126014788
-    accepted: true
-    diagnostic: 0.2689429680248452
+    diagnostic: 0.5505567437928122
     why_rejected: ''
     rejected_by: ''
   rounds: 2
@@ -275,197 +252,205 @@ logs:
     by_test:
       practical drop: 64
       BIC: 2
+      drop interval: 1
       out-of-library: 2
     notable:
     - effect: encoder_bias
       joint: left_hip_roll_joint
       params:
-        b_rad: 0.00547088847017297
+        b_rad: 0.00710849087122207
       test: out-of-library
-      why: fitted beside sin/cos(16 q), sin/cos(1 q) (out of the library) it keeps
-        -6594 % of its size
-    - effect: torque_gain
-      joint: left_hip_roll_joint
+      why: fitted beside sin/cos(10 q), sign(qdot) (out of the library) it keeps 20
+        % of its size
+    - effect: backlash
+      joint: right_ankle_pitch_joint
       params:
-        g: 0.006353409010691211
+        b_rad: 0.0005
       test: BIC
       why: the BIC does not improve
     - effect: encoder_bias
       joint: left_hip_roll_joint
       params:
-        b_rad: 0.00547088847017297
+        b_rad: 0.00710849087122207
       test: out-of-library
-      why: fitted beside sin/cos(16 q), sin/cos(1 q) (out of the library) it keeps
-        -6594 % of its size
-    - effect: torque_gain
-      joint: left_hip_roll_joint
+      why: fitted beside sin/cos(10 q), sign(qdot) (out of the library) it keeps 20
+        % of its size
+    - effect: backlash
+      joint: right_ankle_pitch_joint
       params:
-        g: 0.006353409010691211
+        b_rad: 0.0005
       test: BIC
       why: the BIC does not improve
+    - effect: friction
+      joint: left_hip_pitch_joint
+      params:
+        Fc_nm: 1.5101473459012453
+        Fv_nm_s_rad: -0.012848246416961506
+      test: drop interval
+      why: 'after the joint refit with the other accepted effects: the held-out drop''s
+        95 % interval reaches 0'
   proposed_effects:
   - joint: left_hip_pitch_joint
-    formula: 0.362 sign(qdot) - 0.225 qdot + 0.0822 sin(28 q - 1.60) + 0.0883 sin(11
-      q + 0.05)
+    formula: -0.778 sign(qdot) + 0.00874 e[t-2] + 1.32 sin(1 q - 2.74) - 2.42 e[t-1]
     terms:
-      sign(qdot): 0.3616193553398305
-      qdot: -0.22535175944023533
-      sin(28 q): -0.0022029669047714143
-      cos(28 q): -0.082187857589123
-      sin(11 q): 0.08819725285543227
-      cos(11 q): 0.004186192897986114
+      sign(qdot): -0.7775829642222248
+      e[t-2]: 0.008741005458779982
+      sin(1 q): -1.217728614978369
+      cos(1 q): -0.5126314393989294
+      e[t-1]: -2.415835789069619
     ci95:
       sign(qdot):
-      - 0.2648208205397736
-      - 0.4330856631946296
-      qdot:
-      - -0.2827458688490163
-      - -0.16020746619731613
-      sin(28 q):
-      - -0.04348988702667376
-      - 0.0458427770905865
-      cos(28 q):
-      - -0.13184555004954335
-      - -0.030595148113033228
-      sin(11 q):
-      - 0.03677411850966663
-      - 0.13714620894973079
-      cos(11 q):
-      - -0.043652480257647654
-      - 0.060838972153014675
+      - -0.9534835513565209
+      - -0.6093744665763998
+      e[t-2]:
+      - -1.6460676116859037
+      - 1.5779870924834312
+      sin(1 q):
+      - -1.6175145529456834
+      - -0.8622193982684094
+      cos(1 q):
+      - -0.7376236479115399
+      - -0.30612652006191876
+      e[t-1]:
+      - -4.264488416490847
+      - -0.6017641160711176
     heldout_rmse_nm:
-    - 0.7735256633163247
-    - 0.6015610052237971
+    - 1.136028027664985
+    - 0.5389101025704243
     drop_ci95:
-    - 0.12255292023786905
-    - 0.2062923951798293
+    - 0.4011696784466452
+    - 0.8040851347162601
   - joint: left_hip_roll_joint
-    formula: 1.03 sin(10 q - 0.01)
+    formula: 1.17 sin(7 q + 0.10) + 0.029 sign(qdot)
     terms:
-      sin(10 q): 1.033892670176922
-      cos(10 q): -0.007700531122046793
+      sin(7 q): 1.1602815028507774
+      cos(7 q): 0.1160195672296615
+      sign(qdot): 0.02900654357623464
     ci95:
-      sin(10 q):
-      - 0.9994878868413445
-      - 1.0639888313026151
-      cos(10 q):
-      - -0.026990371041815564
-      - 0.012272214456411029
+      sin(7 q):
+      - 1.0849041444592735
+      - 1.2654260466897795
+      cos(7 q):
+      - 0.0539517673460957
+      - 0.1802069056094921
+      sign(qdot):
+      - 0.0036947072462095967
+      - 0.05968989739571194
     heldout_rmse_nm:
-    - 0.8224475559570322
-    - 0.22383775788643875
+    - 0.9560931315127397
+    - 0.24520090210995862
     drop_ci95:
-    - 0.5212683166450242
-    - 0.6755600277833366
+    - 0.6474722439391674
+    - 0.7723273795102933
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.155075819065714
-        left_hip_roll_joint: 0.8224475559570322
-        left_hip_yaw_joint: 0.12458763426904809
-        left_knee_joint: 1.267042545887985
-        left_ankle_pitch_joint: 0.12661018553150064
-        left_ankle_roll_joint: 0.12985411372681663
-        right_hip_pitch_joint: 0.2206944317360516
-        right_hip_roll_joint: 0.20741974437916263
-        right_hip_yaw_joint: 0.140366223751676
-        right_knee_joint: 0.24754211259209305
-        right_ankle_pitch_joint: 0.12238041381485505
-        right_ankle_roll_joint: 0.11838290196248248
+        left_hip_pitch_joint: 1.136028027664985
+        left_hip_roll_joint: 0.9560931315127397
+        left_hip_yaw_joint: 0.12716928389018428
+        left_knee_joint: 1.3815571449148294
+        left_ankle_pitch_joint: 0.12130865733740165
+        left_ankle_roll_joint: 0.12805908021873194
+        right_hip_pitch_joint: 0.20946498238549238
+        right_hip_roll_joint: 0.205599003415147
+        right_hip_yaw_joint: 0.1392860025730835
+        right_knee_joint: 0.22648233475681429
+        right_ankle_pitch_joint: 0.11935265134376832
+        right_ankle_roll_joint: 0.11855957664036688
     identified:
       actuator:
-        left_hip_pitch_joint: 0.7735256633163247
-        left_hip_roll_joint: 0.8224475559570322
-        left_hip_yaw_joint: 0.12458763426904809
-        left_knee_joint: 0.2313780400970464
-        left_ankle_pitch_joint: 0.12661018553150064
-        left_ankle_roll_joint: 0.12985411372681663
-        right_hip_pitch_joint: 0.2206944317360516
-        right_hip_roll_joint: 0.20741974437916263
-        right_hip_yaw_joint: 0.140366223751676
-        right_knee_joint: 0.24754211259209305
-        right_ankle_pitch_joint: 0.12238041381485505
-        right_ankle_roll_joint: 0.11838290196248248
+        left_hip_pitch_joint: 1.136028027664985
+        left_hip_roll_joint: 0.9560931315127397
+        left_hip_yaw_joint: 0.12716928389018428
+        left_knee_joint: 0.21913037634312843
+        left_ankle_pitch_joint: 0.12130865733740165
+        left_ankle_roll_joint: 0.12805908021873194
+        right_hip_pitch_joint: 0.20946498238549238
+        right_hip_roll_joint: 0.205599003415147
+        right_hip_yaw_joint: 0.1392860025730835
+        right_knee_joint: 0.22648233475681429
+        right_ankle_pitch_joint: 0.11935265134376832
+        right_ankle_roll_joint: 0.11855957664036688
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.1447924416029558
-        lag1_autocorr: 0.2387431862759033
-        corr_q: 0.1129735912179967
-        corr_qdot: 0.031187054080490915
-        corr_tau: 0.02518814735862579
+        rmse_over_noise_floor: 4.145591238500945
+        lag1_autocorr: 0.9120486345380034
+        corr_q: 0.046209740360737786
+        corr_qdot: 0.8425275198602966
+        corr_tau: 0.40055344563930156
       left_hip_roll_joint:
-        rmse_over_noise_floor: 3.490252628552334
-        lag1_autocorr: 0.7488818104867397
-        corr_q: 0.31730706052795987
-        corr_qdot: 0.048621340070673966
-        corr_tau: 0.19341243240536118
+        rmse_over_noise_floor: 3.7901568411507776
+        lag1_autocorr: 0.5188123042963316
+        corr_q: 0.6606173861585442
+        corr_qdot: 0.04808326037520501
+        corr_tau: 0.3977069111052669
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0052406671346918
-        lag1_autocorr: -0.019539639404672206
-        corr_q: 0.03433242984473298
-        corr_qdot: 0.025360424627412288
-        corr_tau: 0.013398662341794093
+        rmse_over_noise_floor: 1.01266734066679
+        lag1_autocorr: -0.011001906480619765
+        corr_q: 0.014453148777031148
+        corr_qdot: 0.03654393859217447
+        corr_tau: 0.0930964069959138
       left_knee_joint:
-        rmse_over_noise_floor: 0.9546247610719838
-        lag1_autocorr: -0.05026780970108156
-        corr_q: 0.05293728399392402
-        corr_qdot: 0.12060520455636072
-        corr_tau: 0.007808789588740859
+        rmse_over_noise_floor: 0.9664510244250271
+        lag1_autocorr: -0.028162459661504814
+        corr_q: 0.044582323931989444
+        corr_qdot: 0.08721453705233538
+        corr_tau: 0.02387963417284748
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9848600840417996
-        lag1_autocorr: -0.0413482920964158
-        corr_q: 0.017574855245565808
-        corr_qdot: 0.001042515981635733
-        corr_tau: 0.04304546484761209
+        rmse_over_noise_floor: 0.9891457836817861
+        lag1_autocorr: -0.03598769146045336
+        corr_q: 0.04823448481457297
+        corr_qdot: 0.03443142470232874
+        corr_tau: 0.0888404832300266
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9709339860336099
-        lag1_autocorr: -0.06865321192687059
-        corr_q: 0.10712742677503395
-        corr_qdot: 0.09365986960766982
-        corr_tau: 0.02946945110891476
+        rmse_over_noise_floor: 0.9733615033298879
+        lag1_autocorr: -0.06249352046789475
+        corr_q: 0.040727606486691624
+        corr_qdot: 0.00970160366601846
+        corr_tau: 0.04248833475571699
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.9580459268651595
-        lag1_autocorr: -0.0781107048340307
-        corr_q: 0.03335048499666169
-        corr_qdot: 0.07226250263143935
-        corr_tau: 0.0027374049186902403
+        rmse_over_noise_floor: 0.973900378690117
+        lag1_autocorr: -0.052747194382468984
+        corr_q: 0.08850407420521324
+        corr_qdot: 0.04905230158825939
+        corr_tau: 0.04604530255569146
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.9648361529751205
-        lag1_autocorr: -0.037258374534277924
-        corr_q: 0.07299615083805469
-        corr_qdot: 0.00944885739181571
-        corr_tau: 0.005107426618169813
+        rmse_over_noise_floor: 0.9807490893948263
+        lag1_autocorr: -0.019432871657101645
+        corr_q: 0.06125814243059311
+        corr_qdot: 0.05191231318895404
+        corr_tau: 0.06491664195634138
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.9646165765676102
-        lag1_autocorr: -0.0754595863973083
-        corr_q: 0.02214826440002919
-        corr_qdot: 0.08588415297177927
-        corr_tau: 0.04520896462508439
+        rmse_over_noise_floor: 0.9692652720349119
+        lag1_autocorr: -0.06867515409464087
+        corr_q: 0.01159175837717223
+        corr_qdot: 0.06585945640849321
+        corr_tau: 0.04990970497592075
       right_knee_joint:
-        rmse_over_noise_floor: 1.0226821906228147
-        lag1_autocorr: 0.002094881970315871
-        corr_q: 0.07039095269866592
-        corr_qdot: 0.04513834359536561
-        corr_tau: 0.007795503611421098
+        rmse_over_noise_floor: 1.0124777383170354
+        lag1_autocorr: -0.006120904767503664
+        corr_q: 0.050957648137099625
+        corr_qdot: 0.036529693189843435
+        corr_tau: 0.058627166113467
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9819053630308673
-        lag1_autocorr: -0.028092591973370554
-        corr_q: 0.007445485809631652
-        corr_qdot: 0.04070480773941073
-        corr_tau: 0.03366296126224564
+        rmse_over_noise_floor: 0.9875397063945273
+        lag1_autocorr: -0.017181016978881806
+        corr_q: 0.03282911026614893
+        corr_qdot: 0.0028214546550713393
+        corr_tau: 0.008491548757357033
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9442369595916262
-        lag1_autocorr: -0.07899825301411365
-        corr_q: 0.052966372536381916
-        corr_qdot: 0.049985001977800536
-        corr_tau: 0.09875743409574753
+        rmse_over_noise_floor: 0.9476957411952304
+        lag1_autocorr: -0.07309732069912295
+        corr_q: 0.03864240047489071
+        corr_qdot: 0.07703583801872035
+        corr_tau: 0.050697823786120956
   replay_rmse:
     position_mrad:
-      nominal: 7.901387975548063
-      identified: 7.0427564017607
-      injected: 6.963096744557054
+      nominal: 8.262715556666251
+      identified: 8.029501719343832
+      injected: 7.691868414740224
     velocity_rad_s:
-      nominal: 0.2917668085502156
-      identified: 0.27263536108815684
-      injected: 0.2735499233931438
+      nominal: 0.35356816409478975
+      identified: 0.3503383933602068
+      injected: 0.34597304637478654
