@@ -44,6 +44,7 @@ retarget:
   max_flagged_share: 1.0  # refuse a motion with a per-frame quality flag on more than this share of frames
   max_target_turn_deg: 30.0
   joint_speed_scale: 1.0  # IK joint speeds up to this x each motor's no-load speed (0: unlimited)
+  soles_to_floor: true  # human input: planted soles onto the floor, the body following the stances' height; false: the human's stance heights
   reseed_error_m: 0.05  # a frame whose worst position target is further (m) is solved afresh from the default pose (0: never)
 
 # Motions that get a PPO tracking expert. The default is a small subset sized for 2 CPU cores;

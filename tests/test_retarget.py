@@ -40,7 +40,9 @@ def test_feet_touch_the_ground_and_nothing_penetrates_beyond_1cm(retargeted):
     # all but the lowest 5 % of them (those sink at most the allowed penetration).
     planted = per_foot[_planted_mask(human)]
     assert np.percentile(planted, 5.0) == pytest.approx(0.0, abs=3e-3)
-    assert 0.0 < quality.planted_sole_on_floor_share <= 1.0
+    # The stance soles themselves are on it (the CMU walk's left foot rode 1.3-2.2 cm up, its marker
+    # heights differing from the right's: 43 % of its planted frames within 1 cm).
+    assert quality.planted_sole_on_floor_share >= 0.95
     assert -all_z.min() <= 0.01
     assert quality.max_penetration_m <= 0.01
 
@@ -227,3 +229,47 @@ def test_a_limb_stuck_on_its_joint_limits_is_solved_afresh_and_blended_into_at_m
     assert "ik_reseeded" in freed.flagged_frames and "ik_reseeded" not in stuck.flagged_frames
     speed = np.abs(np.diff(motion.joint_pos, axis=0)) / motion.dt_s
     assert (speed <= g1.JOINT_SPEED_LIMIT_RAD_S * (1 + 1e-3)).all()
+
+
+def _moved_keypoints(human: bvh.HumanMotion, names: tuple[str, ...], dz_m: np.ndarray) -> bvh.HumanMotion:
+    pos = human.keypoint_pos_w.copy()
+    for name in names:
+        pos[:, bvh.KEYPOINTS.index(name), 2] += dz_m
+    return bvh.HumanMotion(human.fps, pos, human.skeleton, human.source)
+
+
+def _planted_sole_heights_m(human: bvh.HumanMotion, motion) -> np.ndarray:
+    qpos = np.concatenate([motion.body_pos_w[:, 0], motion.body_quat_w[:, 0], motion.joint_pos], axis=1).astype(float)
+    _, _, per_foot = lowest_points(qpos)
+    planted = _planted_mask(human)
+    return np.array([np.median(per_foot[planted[:, k], k]) for k in range(2)])
+
+
+def test_a_foot_whose_markers_sit_higher_still_stands_on_the_floor():
+    """Marker heights differ between a capture's feet (the CMU walk's by ~1 cm): one constant ground
+    shift cannot put both stance soles on the floor. The left foot's markers 2 cm higher still: both
+    soles stand on the floor, by moving the left ankle, not the whole body."""
+    human = bvh.load_human_bvh(fixture_file("cmu_12_01_walk.bvh"))
+    raised = _moved_keypoints(human, ("left_ankle", "left_toe"), np.full(human.keypoint_pos_w.shape[0], 0.02))
+    motion, quality = retarget_human(raised, CFG)
+    assert quality.planted_sole_on_floor_share >= 0.95
+    assert np.all(_planted_sole_heights_m(raised, motion) < 0.005)
+    # What this fixes: with the human's stance heights kept, the left foot stands ~3 cm up.
+    kept, kept_quality = retarget_human(raised, RetargetConfig(progress=False, soles_to_floor=False))
+    assert _planted_sole_heights_m(raised, kept)[0] > 0.02
+    assert kept_quality.planted_sole_on_floor_share < 0.6
+
+
+def test_a_capture_whose_height_drifts_keeps_its_soles_on_the_floor_and_its_posture():
+    """A capture whose heights rise 3 cm and fall back over the clip (a marker set slipping; not a
+    tilted floor, which the levelling takes out): the stance soles stay on the floor by moving the
+    whole body with the drift (not by bending the legs 3 cm more)."""
+    human = bvh.load_human_bvh(fixture_file("cmu_12_01_walk.bvh"))
+    n = human.keypoint_pos_w.shape[0]
+    drifted = _moved_keypoints(human, bvh.KEYPOINTS, 0.03 * np.sin(np.linspace(0.0, np.pi, n)))
+    motion, quality = retarget_human(drifted, CFG)
+    original, _ = retarget_human(human, CFG)
+    assert quality.planted_sole_on_floor_share >= 0.95
+    assert np.all(_planted_sole_heights_m(drifted, motion) < 0.005)
+    # The pelvis goes where the undrifted capture's went (within 1.5 cm of the 3 cm drift).
+    assert np.abs(motion.body_pos_w[:, 0, 2] - original.body_pos_w[:, 0, 2]).max() < 0.015

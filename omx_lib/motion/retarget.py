@@ -25,7 +25,7 @@ from omx_lib.motion import quat
 from omx_lib.motion.bvh import KEYPOINTS, HumanMotion
 from omx_lib.motion.canonical import CANONICAL_FPS, Motion, motion_from_root_and_joints, output_times, resample
 from omx_lib.robot import g1
-from omx_lib.robot.geometry import collision_bodies, lowest_point_per_body
+from omx_lib.robot.geometry import collision_bodies, lowest_point_below_origin_m, lowest_point_per_body
 from omx_lib.robot.model import kinematic_model
 
 # Thigh + shank length over standing height (Drillis & Contini segment table: 0.245 + 0.246). Head
@@ -84,6 +84,9 @@ class RetargetConfig:
     # A frame whose worst position target is further than this (m) is solved afresh from the default
     # pose, and the fresh solution taken where its worst error is under half (0: never).
     reseed_error_m: float = 0.05
+    # Human input: planted soles onto the floor (`_soles_to_floor`); False keeps the human's stance
+    # heights, scaled (a capture's marker offsets then leave a stance foot floating or sunk).
+    soles_to_floor: bool = True
 
 
 @dataclass
@@ -305,6 +308,10 @@ def _segments(mask: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1), strict=True))
 
 
+# A planted stretch shorter than this is a foot passing slowly, not a stance.
+_MIN_STANCE_FRAMES = 3
+
+
 def _pin_feet(kp: dict[str, np.ndarray], dt_s: float, cfg: RetargetConfig) -> np.ndarray:
     """Pin the ankle target horizontally while the foot is planted (ankle low and slow), in place;
     returns the (T, 2) planted mask (left, right).
@@ -319,9 +326,44 @@ def _pin_feet(kp: dict[str, np.ndarray], dt_s: float, cfg: RetargetConfig) -> np
         planted = _contact_mask(ankle[:, 2], ankle[:, :2], ankle_rest_z, dt_s, cfg)
         masks.append(planted)
         for a, b in _segments(planted):
-            if b - a >= 3:
+            if b - a >= _MIN_STANCE_FRAMES:
                 ankle[a:b, :2] = np.median(ankle[a:b, :2], axis=0)
     return np.stack(masks, axis=1)
+
+
+def _soles_to_floor(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], planted: np.ndarray) -> None:
+    """Put the planted soles on the floor, in place. A stance's ankle goes to where the foot's lowest
+    collision point touches z = 0 at its target orientation. Each foot's height error is taken per
+    stance (the median over it), interpolated between stances; the body moves by the larger downward
+    error of the two feet (per frame, all keypoints), and the other foot's ankle rises by the rest,
+    so that no leg has to stretch further than the human's did. No foot goes below the floor."""
+    t = np.arange(planted.shape[0])
+    offsets: dict[str, np.ndarray] = {}
+    stances: dict[str, np.ndarray] = {}
+    touch: dict[str, np.ndarray] = {}
+    for k, side in enumerate(("left", "right")):
+        ankle_z = kp[f"{side}_ankle"][:, 2]
+        touch[side] = -lowest_point_below_origin_m(f"{side}_ankle_roll_link", frames[f"{side}_foot"])
+        segments = [(a, b) for a, b in _segments(planted[:, k]) if b - a >= _MIN_STANCE_FRAMES]
+        if not segments:
+            continue
+        stances[side] = np.zeros(t.shape, dtype=bool)
+        knots, errors = [], []
+        for a, b in segments:
+            stances[side][a:b] = True
+            knots += [a, b - 1]
+            errors += [float(np.median(touch[side][a:b] - ankle_z[a:b]))] * 2
+        offsets[side] = np.interp(t, knots, errors)
+    if offsets:
+        body = np.min(np.stack(list(offsets.values())), axis=0)
+        for points in kp.values():
+            points[:, 2] += body
+        for side, offset in offsets.items():
+            kp[f"{side}_ankle"][:, 2] += offset - body
+    for side, stance in stances.items():
+        kp[f"{side}_ankle"][stance, 2] = touch[side][stance]
+    for side in ("left", "right"):
+        np.maximum(kp[f"{side}_ankle"][:, 2], touch[side], out=kp[f"{side}_ankle"][:, 2])
 
 
 def _target_frames(kp: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
@@ -599,6 +641,8 @@ def retarget_human(human: HumanMotion, cfg: RetargetConfig | None = None) -> tup
     _, times = output_times(human.keypoint_pos_w.shape[0], human.fps, cfg.fps)
     kp, frames, scales = _scaled_keypoints(human, times)
     planted = _pin_feet(kp, 1.0 / cfg.fps, cfg)
+    if cfg.soles_to_floor:
+        _soles_to_floor(kp, frames, planted)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         qpos, reseeded = _ik(kp, frames, cfg, human.source)

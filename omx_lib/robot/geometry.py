@@ -8,11 +8,33 @@ import numpy as np
 from omx_lib.robot.model import kinematic_model
 
 
+def _capsule_lowest_z(model: mujoco.MjModel, geom_ids: np.ndarray, center_z: np.ndarray, axis_z: np.ndarray) -> np.ndarray:
+    """Lowest z of capsule/sphere geoms whose centres sit at `center_z` with their axes' world z
+    component `axis_z` (a sphere has no half length)."""
+    half_len = np.where(model.geom_type[geom_ids] == mujoco.mjtGeom.mjGEOM_CAPSULE, model.geom_size[geom_ids, 1], 0.0)
+    return center_z - np.abs(axis_z) * half_len - model.geom_size[geom_ids, 0]
+
+
 def geom_lowest_z(model: mujoco.MjModel, data: mujoco.MjData, geom_ids: np.ndarray) -> np.ndarray:
     """Lowest world z (m) of capsule/sphere geoms after mj_kinematics."""
-    half_len = np.where(model.geom_type[geom_ids] == mujoco.mjtGeom.mjGEOM_CAPSULE, model.geom_size[geom_ids, 1], 0.0)
     axis_z = data.geom_xmat[geom_ids].reshape(-1, 3, 3)[:, 2, 2]
-    return data.geom_xpos[geom_ids, 2] - np.abs(axis_z) * half_len - model.geom_size[geom_ids, 0]
+    return _capsule_lowest_z(model, geom_ids, data.geom_xpos[geom_ids, 2], axis_z)
+
+
+def lowest_point_below_origin_m(body: str, rot_w: np.ndarray) -> np.ndarray:
+    """(T,) height (m, negative below) of a body's lowest collision point relative to the body's
+    origin, for the body at (T, 3, 3) world orientations `rot_w`: where the origin must sit for
+    that point to touch z = 0 is minus this."""
+    model = kinematic_model()
+    ids = np.array([i for i in np.flatnonzero(model.geom_group == 3) if model.geom_bodyid[i] == model.body(body).id])
+    axes = np.empty((len(ids), 3))
+    for row, i in enumerate(ids):
+        mat = np.empty(9)
+        mujoco.mju_quat2Mat(mat, model.geom_quat[i])
+        axes[row] = mat.reshape(3, 3)[:, 2]
+    up = rot_w[:, 2, :]  # world z in the body frame
+    lowest = _capsule_lowest_z(model, ids, up @ model.geom_pos[ids].T, up @ axes.T)
+    return lowest.min(axis=1)
 
 
 def collision_bodies() -> tuple[str, ...]:
