@@ -57,6 +57,7 @@ expert:
   # shipped: use the committed GPU-trained expert of a motion (models/shipped_experts/<motion>/, its
   # provenance.json says how it was made) when there is one, else train; train: always train here.
   source: shipped
+  init: scratch  # where training starts; shipped: the motion's shipped expert (fine-tuning after its reference moved)
   num_envs: 64
   iterations: 100  # the CPU default's budget (about 30 min for the whole run); a shipped expert replaces it
   backend: batch

@@ -37,6 +37,8 @@ def main() -> None:
     cfg: ExpertStageConfig = typed_config(ExpertStageConfig, section(params, "expert"), "expert")
     if cfg.source not in ("shipped", "train"):
         raise InputError(PARAMS_FILE, f"expert.source must be 'shipped' or 'train', not {cfg.source!r}")
+    if cfg.init not in ("scratch", "shipped"):
+        raise InputError(PARAMS_FILE, f"expert.init must be 'scratch' or 'shipped', not {cfg.init!r}")
     torch.set_num_threads(cfg.torch_threads)
     motion_file = Path("data/retargeted") / f"{args.name}.npz"
     motion = load_canonical(motion_file)

@@ -28,9 +28,9 @@ from pipeline.common import PARAMS_FILE, load_params, main_guard, section, train
 def main() -> None:
     params = load_params()
     values = section(params, "scratch")
-    for key in ("iterations", "source"):
+    for key in ("iterations", "source", "init"):
         if key in values:
-            raise InputError(PARAMS_FILE, f"scratch.{key}: the from-scratch baseline is always trained, for scratch.env_steps")
+            raise InputError(PARAMS_FILE, f"scratch.{key}: the from-scratch baseline always trains afresh, for scratch.env_steps")
     cfg: ScratchStageConfig = typed_config(ScratchStageConfig, values, "scratch")
     if cfg.env_steps < 0:
         raise InputError(PARAMS_FILE, f"scratch.env_steps must be >= 0 (0: the experts' sum), not {cfg.env_steps}")

@@ -12,3 +12,4 @@ overrides:
   expert.torch_threads: 2
 variants:
   prior_on: {expert.action_prior: true}
+  finetune: {expert.init: shipped}  # from the shipped expert's weights, after its reference moved

@@ -77,6 +77,19 @@ def test_a_shipped_expert_is_used_as_it_is_and_a_changed_motion_is_reported(work
     assert metrics["source"] == "shipped" and metrics["env_changes"] == [] and metrics["iterations"] == 2
     assert metrics["env_steps"] == 2 * 8 * 24  # the shipped run's steps, not this placement's
 
+    # Fine-tuning starts from the shipped weights (iterations 0: nothing trained on top of them).
+    params["expert"] |= {"source": "train", "init": "shipped", "iterations": 0}
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    tuned = _run(["-m", "pipeline.train_expert", "squat"], workdir, tmp_path)
+    assert "starting from the weights of models/shipped_experts/squat/checkpoint.pt" in tuned.stdout
+    start = torch.load(out / "checkpoint.pt", weights_only=False)
+    ship_state = torch.load(shipped / "checkpoint.pt", map_location="cpu", weights_only=False)
+    for key, value in ship_state["actor_state_dict"].items():
+        assert torch.equal(start["actor_state_dict"][key], value), key
+    assert start["iter"] == 0
+    params["expert"] |= {"source": "shipped", "init": "scratch", "iterations": 2}
+    (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+
     other, _ = retarget_human(human_from_clip(generate("walk"), "walk"), RetargetConfig(progress=False))
     other.save(workdir / "data" / "retargeted" / "squat.npz")
     changed = _run(["-m", "pipeline.train_expert", "squat"], workdir, tmp_path)

@@ -61,6 +61,10 @@ def prepare(run: str, profile: dict, state: Path) -> tuple[Path, str]:
     (folder / "params.yaml").write_text(yaml.safe_dump(run_params(profile, variant or None, motion), sort_keys=False))
     if not (folder / "data").exists():
         (folder / "data").symlink_to(ROOT / "data")
+    shipped = folder / "models" / "shipped_experts"  # for a variant with expert.init: shipped
+    if not shipped.exists():
+        shipped.parent.mkdir(exist_ok=True)
+        shipped.symlink_to(ROOT / "models" / "shipped_experts")
     archive = state / f"{folder.name}.tar"
     if archive.exists():
         with tarfile.open(archive) as tar:

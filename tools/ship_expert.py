@@ -78,6 +78,10 @@ def main() -> None:
         "env_fingerprint": env_fingerprint(env, reference),
     }
     dest = SHIPPED_EXPERTS_DIR / motion
+    if config["stage"].get("init") == "shipped":  # a fine-tune of the expert it now replaces
+        earlier = json.loads((dest / "provenance.json").read_text())
+        provenance["initialized_from"] = {k: earlier[k] for k in ("summary", "motion_sha256", "trained_metrics")}
+        provenance["summary"] += f"; fine-tuned from the expert shipped before ({earlier['summary']})"
     dest.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(expert_dir / "checkpoint.pt", dest / "checkpoint.pt")
     shutil.copyfile(expert_dir / "curve.csv", dest / "curve.csv")

@@ -19,8 +19,9 @@ from pathlib import Path
 
 import torch
 
+from omx_lib.errors import InputError
 from omx_lib.io import digest, write_json
-from omx_lib.layout import EXPERTS_DIR
+from omx_lib.layout import EXPERTS_DIR, SHIPPED_EXPERTS_DIR
 from omx_lib.motion.canonical import Motion
 from omx_lib.sim.config import EnvConfig, expert_training
 from omx_lib.sim.env import TrackingEnv
@@ -50,6 +51,9 @@ class ExpertStageConfig:
     termination_curriculum_start_scale: float = 1.5
     # "shipped": use the committed GPU-trained expert of the motion when there is one; "train": train here.
     source: str = "shipped"
+    # Where training starts: "scratch" (a fresh policy) or "shipped" (the motion's shipped expert's
+    # weights and optimizer: fine-tuning after its reference moved; iterations count from 0).
+    init: str = "scratch"
 
     def env_config(self) -> EnvConfig:
         return expert_training(
@@ -112,9 +116,11 @@ def train(cfg: ExpertStageConfig, name: str, motions: list[Motion], motion_files
     fingerprint = digest({k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}, motion_files)
     curve: list[dict] = []
     timing: dict = {"train_wall_s": 0.0, "row_wall_s": []}
+    resumed = False
     if checkpoint.exists():
         extra = load_checkpoint(runner, checkpoint)
-        if extra.get("fingerprint") == fingerprint:
+        resumed = extra.get("fingerprint") == fingerprint
+        if resumed:
             curve = extra["curve"]
             if timing_file.exists():
                 timing = json.loads(timing_file.read_text())
@@ -124,6 +130,13 @@ def train(cfg: ExpertStageConfig, name: str, motions: list[Motion], motion_files
             # so the same seed gives the same policy whether or not a stale checkpoint was there.
             torch.manual_seed(cfg.seed)
             runner, vec = make_runner(TrackingEnv(env_cfg, motions), ppo)
+    if not resumed and cfg.init == "shipped":
+        start_from = SHIPPED_EXPERTS_DIR / name / "checkpoint.pt"
+        if not start_from.exists():
+            raise InputError(start_from, "expert.init: shipped, but this motion has no shipped expert")
+        load_checkpoint(runner, start_from)
+        runner.current_learning_iteration = 0
+        print(f"{name}: starting from the weights of {start_from}")
     earlier_wall_s = timing["train_wall_s"]  # training time of the runs this one resumes
     start = time.time()
     done_steps = runner.current_learning_iteration
@@ -156,7 +169,7 @@ def train(cfg: ExpertStageConfig, name: str, motions: list[Motion], motion_files
             break
     # A finished expert resumed only for evaluation keeps its checkpoint byte for byte, so that
     # the distillation stages downstream stay cached.
-    if runner.current_learning_iteration > done_steps or not checkpoint.exists():
+    if runner.current_learning_iteration > done_steps or not resumed:
         save()
     return TrainedExpert(runner, env_cfg, curve, timing, "trained")
 
