@@ -1,4 +1,4 @@
-commit: 9eec4d427e80fcbf4ccd1d3368ad19a79159e2d0
+commit: a7a2f149a66e4aa58a1c4c36cd9b1bda9f3bb8e0
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
@@ -219,7 +219,7 @@ logs:
       identified: 0.04469238730797971
       injected: 0.020001455163602386
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: c8a42bc22ba3dd9ad74043652f61de50a04cd4e97d5c514e3adfc13e6302db90
+  sha256: cfcaa9d50aa040fc2d440c8d2bbe270d3c03d504cde98062c0452973e39875a4
   synthetic: true
   control_rate_hz: 50.0
   gains: the log's
@@ -227,230 +227,214 @@ logs:
   dropped_samples: 0
   excerpt: ''
   accepted_effects:
+  - effect: encoder_bias
+    joint: left_hip_roll_joint
+    params:
+      b_rad: 0.007112037222083976
+    ci95:
+      b_rad:
+      - 0.006405234557565271
+      - 0.007636190913392537
+    heldout_rmse_before: 0.9520918221665593
+    heldout_rmse_after: 0.3393549579183125
+    drop_ci95:
+    - 0.5828797160033057
+    - 0.6392407245526585
+    bic_before: -121.74728660456874
+    bic_after: -532.518153910472
+    accepted: true
+    diagnostic: 0.08082175961991012
+    why_rejected: ''
+    rejected_by: ''
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.1507465703299505
+      g: 0.15064592029832585
     ci95:
       g:
-      - 0.14940012306605555
-      - 0.15200867726351766
-    heldout_rmse_before: 1.3815571449148294
-    heldout_rmse_after: 0.21913037634312843
+      - 0.14943807679569662
+      - 0.15217386856581935
+    heldout_rmse_before: 1.3968204531835497
+    heldout_rmse_after: 0.22639672578552447
     drop_ci95:
-    - 0.813208359600126
-    - 1.572106298227496
-    bic_before: 285.0618005429896
-    bic_after: -774.6283964708498
+    - 0.8083959396678474
+    - 1.5708182550499508
+    bic_before: 306.30029098651966
+    bic_after: -792.5450142377497
     accepted: true
-    diagnostic: 0.5505567437928122
+    diagnostic: 0.6178184040298835
     why_rejected: ''
     rejected_by: ''
-  rounds: 2
+  - effect: friction
+    joint: left_hip_pitch_joint
+    params:
+      Fc_nm: 1.5185518878536204
+      Fv_nm_s_rad: -0.015556154158744001
+    ci95:
+      Fc_nm:
+      - 1.4609493822793174
+      - 1.5531886717765893
+      Fv_nm_s_rad:
+      - -0.028829832806035245
+      - 0.006383834229511544
+    heldout_rmse_before: 1.1285690861625095
+    heldout_rmse_after: 0.8092778129721631
+    drop_ci95:
+    - 0.05049781369527983
+    - 0.6115944741365049
+    bic_before: 144.34882923930803
+    bic_after: -300.49346732833783
+    accepted: true
+    diagnostic: 0.27153381555967426
+    why_rejected: ''
+    rejected_by: ''
+  rounds: 3
   cap_hit: false
   rejected:
     by_test:
-      practical drop: 64
-      BIC: 2
-      drop interval: 1
-      out-of-library: 2
+      practical drop: 66
+      drop interval: 2
     notable:
-    - effect: encoder_bias
+    - effect: backlash
       joint: left_hip_roll_joint
       params:
-        b_rad: 0.00710849087122207
-      test: out-of-library
-      why: fitted beside sin/cos(10 q), sign(qdot) (out of the library) it keeps 20
-        % of its size
-    - effect: backlash
-      joint: right_ankle_pitch_joint
-      params:
-        b_rad: 0.0005
-      test: BIC
-      why: the BIC does not improve
-    - effect: encoder_bias
-      joint: left_hip_roll_joint
-      params:
-        b_rad: 0.00710849087122207
-      test: out-of-library
-      why: fitted beside sin/cos(10 q), sign(qdot) (out of the library) it keeps 20
-        % of its size
-    - effect: backlash
-      joint: right_ankle_pitch_joint
-      params:
-        b_rad: 0.0005
-      test: BIC
-      why: the BIC does not improve
-    - effect: friction
-      joint: left_hip_pitch_joint
-      params:
-        Fc_nm: 1.5101473459012453
-        Fv_nm_s_rad: -0.012848246416961506
+        b_rad: 0.002
       test: drop interval
-      why: 'after the joint refit with the other accepted effects: the held-out drop''s
-        95 % interval reaches 0'
+      why: the held-out drop's 95 % interval reaches 0
+    - effect: backlash
+      joint: left_hip_roll_joint
+      params:
+        b_rad: 0.002
+      test: drop interval
+      why: the held-out drop's 95 % interval reaches 0
   proposed_effects:
-  - joint: left_hip_pitch_joint
-    formula: -0.778 sign(qdot) + 0.00874 e[t-2] + 1.32 sin(1 q - 2.74) - 2.42 e[t-1]
-    terms:
-      sign(qdot): -0.7775829642222248
-      e[t-2]: 0.008741005458779982
-      sin(1 q): -1.217728614978369
-      cos(1 q): -0.5126314393989294
-      e[t-1]: -2.415835789069619
-    ci95:
-      sign(qdot):
-      - -0.9534835513565209
-      - -0.6093744665763998
-      e[t-2]:
-      - -1.6460676116859037
-      - 1.5779870924834312
-      sin(1 q):
-      - -1.6175145529456834
-      - -0.8622193982684094
-      cos(1 q):
-      - -0.7376236479115399
-      - -0.30612652006191876
-      e[t-1]:
-      - -4.264488416490847
-      - -0.6017641160711176
-    heldout_rmse_nm:
-    - 1.136028027664985
-    - 0.5389101025704243
-    drop_ci95:
-    - 0.4011696784466452
-    - 0.8040851347162601
   - joint: left_hip_roll_joint
-    formula: 1.17 sin(7 q + 0.10) + 0.029 sign(qdot)
+    formula: 0.364 sin(24 q - 1.87)
     terms:
-      sin(7 q): 1.1602815028507774
-      cos(7 q): 0.1160195672296615
-      sign(qdot): 0.02900654357623464
+      sin(24 q): -0.10752951513439694
+      cos(24 q): -0.3473601731121416
     ci95:
-      sin(7 q):
-      - 1.0849041444592735
-      - 1.2654260466897795
-      cos(7 q):
-      - 0.0539517673460957
-      - 0.1802069056094921
-      sign(qdot):
-      - 0.0036947072462095967
-      - 0.05968989739571194
+      sin(24 q):
+      - -0.12125664809416849
+      - -0.090262421570996
+      cos(24 q):
+      - -0.37976424171251133
+      - -0.31375378347172167
     heldout_rmse_nm:
-    - 0.9560931315127397
-    - 0.24520090210995862
+    - 0.3393549579183125
+    - 0.22210584621557325
     drop_ci95:
-    - 0.6474722439391674
-    - 0.7723273795102933
+    - 0.07842032510929785
+    - 0.15295673971933565
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.136028027664985
-        left_hip_roll_joint: 0.9560931315127397
-        left_hip_yaw_joint: 0.12716928389018428
-        left_knee_joint: 1.3815571449148294
-        left_ankle_pitch_joint: 0.12130865733740165
-        left_ankle_roll_joint: 0.12805908021873194
-        right_hip_pitch_joint: 0.20946498238549238
-        right_hip_roll_joint: 0.205599003415147
-        right_hip_yaw_joint: 0.1392860025730835
-        right_knee_joint: 0.22648233475681429
-        right_ankle_pitch_joint: 0.11935265134376832
-        right_ankle_roll_joint: 0.11855957664036688
+        left_hip_pitch_joint: 1.1285690861625095
+        left_hip_roll_joint: 0.9520918221665593
+        left_hip_yaw_joint: 0.12689278803305515
+        left_knee_joint: 1.3968204531835497
+        left_ankle_pitch_joint: 0.12228627518692566
+        left_ankle_roll_joint: 0.12867622654232524
+        right_hip_pitch_joint: 0.20803846819530078
+        right_hip_roll_joint: 0.20606327984612577
+        right_hip_yaw_joint: 0.1402237933993808
+        right_knee_joint: 0.22696673626907363
+        right_ankle_pitch_joint: 0.12022895627519585
+        right_ankle_roll_joint: 0.1185465610591378
     identified:
       actuator:
-        left_hip_pitch_joint: 1.136028027664985
-        left_hip_roll_joint: 0.9560931315127397
-        left_hip_yaw_joint: 0.12716928389018428
-        left_knee_joint: 0.21913037634312843
-        left_ankle_pitch_joint: 0.12130865733740165
-        left_ankle_roll_joint: 0.12805908021873194
-        right_hip_pitch_joint: 0.20946498238549238
-        right_hip_roll_joint: 0.205599003415147
-        right_hip_yaw_joint: 0.1392860025730835
-        right_knee_joint: 0.22648233475681429
-        right_ankle_pitch_joint: 0.11935265134376832
-        right_ankle_roll_joint: 0.11855957664036688
+        left_hip_pitch_joint: 0.8092778129721631
+        left_hip_roll_joint: 0.3393549579183125
+        left_hip_yaw_joint: 0.12689278803305515
+        left_knee_joint: 0.22639672578552447
+        left_ankle_pitch_joint: 0.12228627518692566
+        left_ankle_roll_joint: 0.12867622654232524
+        right_hip_pitch_joint: 0.20803846819530078
+        right_hip_roll_joint: 0.20606327984612577
+        right_hip_yaw_joint: 0.1402237933993808
+        right_knee_joint: 0.22696673626907363
+        right_ankle_pitch_joint: 0.12022895627519585
+        right_ankle_roll_joint: 0.1185465610591378
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 4.145591238500945
-        lag1_autocorr: 0.9120486345380034
-        corr_q: 0.046209740360737786
-        corr_qdot: 0.8425275198602966
-        corr_tau: 0.40055344563930156
+        rmse_over_noise_floor: 1.38412297008538
+        lag1_autocorr: 0.43570694687727207
+        corr_q: 0.07340435845293468
+        corr_qdot: 0.04476048443346375
+        corr_tau: 0.03706596802596619
       left_hip_roll_joint:
-        rmse_over_noise_floor: 3.7901568411507776
-        lag1_autocorr: 0.5188123042963316
-        corr_q: 0.6606173861585442
-        corr_qdot: 0.04808326037520501
-        corr_tau: 0.3977069111052669
+        rmse_over_noise_floor: 1.5426994469843316
+        lag1_autocorr: 0.5450399426720044
+        corr_q: 0.6524202765121683
+        corr_qdot: 0.052010984602452015
+        corr_tau: 0.37956735478700565
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.01266734066679
-        lag1_autocorr: -0.011001906480619765
-        corr_q: 0.014453148777031148
-        corr_qdot: 0.03654393859217447
-        corr_tau: 0.0930964069959138
+        rmse_over_noise_floor: 1.0088949007159507
+        lag1_autocorr: -0.015368794938467935
+        corr_q: 0.01691643845592329
+        corr_qdot: 0.01495488426990079
+        corr_tau: 0.10636751006875596
       left_knee_joint:
-        rmse_over_noise_floor: 0.9664510244250271
-        lag1_autocorr: -0.028162459661504814
-        corr_q: 0.044582323931989444
-        corr_qdot: 0.08721453705233538
-        corr_tau: 0.02387963417284748
+        rmse_over_noise_floor: 0.95652986947699
+        lag1_autocorr: -0.040630268411456415
+        corr_q: 0.043207434261207246
+        corr_qdot: 0.08516250014596245
+        corr_tau: 0.028713213172112617
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9891457836817861
-        lag1_autocorr: -0.03598769146045336
-        corr_q: 0.04823448481457297
-        corr_qdot: 0.03443142470232874
-        corr_tau: 0.0888404832300266
+        rmse_over_noise_floor: 0.9861110473841583
+        lag1_autocorr: -0.04050697467509037
+        corr_q: 0.055266806730351
+        corr_qdot: 0.04114296567602279
+        corr_tau: 0.08432949855438694
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9733615033298879
-        lag1_autocorr: -0.06249352046789475
-        corr_q: 0.040727606486691624
-        corr_qdot: 0.00970160366601846
-        corr_tau: 0.04248833475571699
+        rmse_over_noise_floor: 0.9736070811315087
+        lag1_autocorr: -0.06438758844549378
+        corr_q: 0.08085171733780348
+        corr_qdot: 0.03772992958170793
+        corr_tau: 0.05549303574948252
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.973900378690117
-        lag1_autocorr: -0.052747194382468984
-        corr_q: 0.08850407420521324
-        corr_qdot: 0.04905230158825939
-        corr_tau: 0.04604530255569146
+        rmse_over_noise_floor: 0.9780018444546772
+        lag1_autocorr: -0.044131746037017736
+        corr_q: 0.06619570897464838
+        corr_qdot: 0.04551146264843441
+        corr_tau: 0.016099736225062253
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.9807490893948263
-        lag1_autocorr: -0.019432871657101645
-        corr_q: 0.06125814243059311
-        corr_qdot: 0.05191231318895404
-        corr_tau: 0.06491664195634138
+        rmse_over_noise_floor: 0.980873407091318
+        lag1_autocorr: -0.015761372831018205
+        corr_q: 0.05777862529638347
+        corr_qdot: 0.05088496118193453
+        corr_tau: 0.0672993146533976
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.9692652720349119
-        lag1_autocorr: -0.06867515409464087
-        corr_q: 0.01159175837717223
-        corr_qdot: 0.06585945640849321
-        corr_tau: 0.04990970497592075
+        rmse_over_noise_floor: 0.9674500279384295
+        lag1_autocorr: -0.0737144497387802
+        corr_q: 0.012803227023796875
+        corr_qdot: 0.03766638302195804
+        corr_tau: 0.08703936086769598
       right_knee_joint:
-        rmse_over_noise_floor: 1.0124777383170354
-        lag1_autocorr: -0.006120904767503664
-        corr_q: 0.050957648137099625
-        corr_qdot: 0.036529693189843435
-        corr_tau: 0.058627166113467
+        rmse_over_noise_floor: 1.019072343865541
+        lag1_autocorr: 0.0005651826827806133
+        corr_q: 0.04316114535698494
+        corr_qdot: 0.032820072429211075
+        corr_tau: 0.04805165618360816
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9875397063945273
-        lag1_autocorr: -0.017181016978881806
-        corr_q: 0.03282911026614893
-        corr_qdot: 0.0028214546550713393
-        corr_tau: 0.008491548757357033
+        rmse_over_noise_floor: 0.9867403686446564
+        lag1_autocorr: -0.020328503185557487
+        corr_q: 0.029054593802535097
+        corr_qdot: 0.019141847639251565
+        corr_tau: 0.011820251925644178
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9476957411952304
-        lag1_autocorr: -0.07309732069912295
-        corr_q: 0.03864240047489071
-        corr_qdot: 0.07703583801872035
-        corr_tau: 0.050697823786120956
+        rmse_over_noise_floor: 0.9477462699492105
+        lag1_autocorr: -0.07319844090467277
+        corr_q: 0.012425516433649713
+        corr_qdot: 0.07356219000534503
+        corr_tau: 0.014222335776861824
   replay_rmse:
     position_mrad:
-      nominal: 8.262715556666251
-      identified: 8.029501719343832
-      injected: 7.691868414740224
+      nominal: 8.291524486358991
+      identified: 7.352313683412158
+      injected: 7.585875852724343
     velocity_rad_s:
-      nominal: 0.35356816409478975
-      identified: 0.3503383933602068
-      injected: 0.34597304637478654
+      nominal: 0.3299649887832113
+      identified: 0.3299557609035826
+      injected: 0.3193897956660544
