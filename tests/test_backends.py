@@ -55,17 +55,12 @@ def test_batch_and_warp_backends_agree_on_the_rough_terrain():
 
     The backends detect height-field contacts differently (MuJoCo: its prism collider; Warp: CCD per
     prism), so contact points differ, and a small difference early on grows on the rough floor. Measured
-    (mjlab's collision settings, 0.2 s, seeds 1-3): 10.6, 2.6, 3.9 mm apart; seed 1 starts with the hands
-    touching the hips (condim-1 self-contacts released one step apart). Replacing the terrain by a flat
-    floor moves the bodies by 13.5, 25.0, 18.2 mm: each backend must stay closer to the other than to
-    that, and the median gap under 5 mm (0.0003 mm on the plane).
-
-    The reference keeps the human's stance heights (its soles ~1 cm up): with the soles on z = 0 the
-    robot starts inside the terrain (heights 0-2 cm; the env spawns at the reference height, an open
-    defect), and the backends then end 4-18 mm apart over seeds 1-5 (not traced further: this test is
-    about the terrain contact, not about a spawn inside the floor)."""
-    kept_heights = RetargetConfig(progress=False, soles_to_floor=False)
-    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), kept_heights)
+    (mjlab's collision settings, 0.2 s, seeds 1-3, the robot spawned on the terrain): 3.4, 2.9, 1.7 mm
+    apart. Replacing the terrain by a flat floor moves the bodies by 16.1, 19.6, 29.8 mm: each backend
+    must stay closer to the other than to that, and the median gap under 5 mm (0.0003 mm on the plane).
+    Spawned inside the terrain (the reference's soles on z = 0, the terrain 0-2 cm above it) they ended
+    5.2, 13.5, 18.0 mm apart."""
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
     r = replace(RandomizationConfig(), terrain=AGGRESSIVE_RANDOMIZATION.terrain, action_delay_ms=(0.0, 0.0))
     gaps = []
     for seed in (1, 2, 3):

@@ -281,3 +281,27 @@ def test_foot_friction_is_randomized_per_world_on_the_soles_only(walk):
     others = np.setdiff1d(np.arange(friction.shape[1]), feet)
     assert np.allclose(friction[:, others], env.backend.model.geom_friction[others, 0])
     assert env.backend.model.geom_friction[feet[0], 0] == FOOT_FRICTION
+
+
+def test_on_rough_terrain_an_episode_starts_on_the_terrain_not_inside_it():
+    """The reference's soles are on z = 0 and the terrain rises 0-2 cm from it: the robot starts
+    lifted onto the highest terrain under its bodies near the floor (over the same start as on a
+    flat floor, the initial noise included), at least the height of the cells under its ankles."""
+    from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, RandomizationConfig, TerrainConfig
+    from omx_lib.sim.env import rough_terrain_heights_m
+
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    r = replace(RandomizationConfig(), terrain=AGGRESSIVE_RANDOMIZATION.terrain)
+    rough = EnvConfig(num_envs=16, observation_noise=False, seed=3, randomization=r)
+    flat = replace(rough, randomization=replace(r, terrain=TerrainConfig()))
+    states = []
+    for cfg in (rough, flat):
+        env = TrackingEnv(cfg, [motion])
+        env.reset()
+        states.append(env.backend.state())
+    lift = (states[0].qpos[:, 2] - states[1].qpos[:, 2]).numpy()
+    assert np.allclose(states[0].qpos[:, 3:], states[1].qpos[:, 3:])  # the same start otherwise
+    feet = [g1.BODY_NAMES.index(b) for b in g1.FOOT_BODIES]
+    cell = np.round((states[1].body_pos_w[:, feet, :2].numpy() + r.terrain.size_m / 2) / r.terrain.cell_m).astype(int)
+    under_ankles = rough_terrain_heights_m(rough)[cell[..., 1], cell[..., 0]].max(axis=1)  # row: y, column: x
+    assert (lift >= under_ankles - 1e-6).all() and (lift > 0.005).any()

@@ -28,7 +28,7 @@ from omx_lib.sim.actuator import ActuatorModel, ActuatorParams
 from omx_lib.sim.backends import BatchBackend, PhysicsBackend, WarpBackend
 from omx_lib.sim.config import CONTACT_ALLOWED, END_EFFECTORS, TRACKED_BODIES, EnvConfig
 from omx_lib.sim.obs_layout import ACTOR_DIM, History, proprio
-from omx_lib.sim.terrain import terrain_heights_m
+from omx_lib.sim.terrain import TerrainHeights, terrain_heights_m
 from omx_lib.sim.tmath import quat_apply_inverse
 
 DIVERGED_SPEED = 1000.0  # rad/s or m/s; the G1's joints stay below ~40 rad/s, a fall below ~10 m/s
@@ -36,12 +36,24 @@ DIVERGED_SPEED = 1000.0  # rad/s or m/s; the G1's joints stay below ~40 rad/s, a
 CRITIC_EXTRA_TERMS: tuple[tuple[str, int], ...] = terms.layout(terms.CRITIC_EXTRA)
 
 
+# Bodies whose reference origin is this low (m) rest on the floor at the start of an episode
+# (a standing robot's ankles sit 3.5 cm up, a lying one's torso ~10 cm).
+SPAWN_NEAR_FLOOR_M = 0.12
+
+
+def rough_terrain_heights_m(cfg: EnvConfig) -> np.ndarray | None:
+    """The floor's height field when randomization is on and a rough terrain configured (seed
+    cfg.seed), else None (a plane)."""
+    terrain = cfg.randomization.terrain
+    return terrain_heights_m(terrain, cfg.seed) if cfg.randomize and not terrain.flat else None
+
+
 def make_backend(cfg: EnvConfig, actuator: ActuatorModel | None = None) -> PhysicsBackend:
     """The configured physics; with an actuator model the actuators are torque motors driven by it.
-    With randomization on and a rough terrain configured, the floor is that terrain (seed cfg.seed)."""
-    terrain = cfg.randomization.terrain
-    heights = terrain_heights_m(terrain, cfg.seed) if cfg.randomize and not terrain.flat else None
-    model = g1_model(torque_actuators=actuator is not None, ground_heights_m=heights, ground_cell_m=terrain.cell_m)
+    The floor is `rough_terrain_heights_m`'s height field where there is one."""
+    heights = rough_terrain_heights_m(cfg)
+    cell_m = cfg.randomization.terrain.cell_m
+    model = g1_model(torque_actuators=actuator is not None, ground_heights_m=heights, ground_cell_m=cell_m)
     if actuator is not None and actuator.p.armature_kg_m2 is not None:
         model.dof_armature[6:] = actuator.p.armature_kg_m2.cpu().numpy()
     if cfg.backend == "batch":
@@ -129,6 +141,8 @@ class TrackingEnv:
         self.gen = torch.Generator(device=dev).manual_seed(cfg.seed)
         self.lib = MotionLibrary.from_motions(motions, dev)
         self.num_motions = len(motions)
+        heights = rough_terrain_heights_m(cfg)
+        self.terrain = None if heights is None else TerrainHeights(cfg.randomization.terrain, heights, dev)
         model = g1_model(floor=False, actuators=False)
         self.joint_lower = torch.tensor(model.jnt_range[1:, 0], dtype=torch.float32, device=dev)
         self.joint_upper = torch.tensor(model.jnt_range[1:, 1], dtype=torch.float32, device=dev)
@@ -247,6 +261,11 @@ class TrackingEnv:
         ref = self.lib.at(self.frame)
         r, dev, n = self.cfg.randomization, self.device, self.num_envs
         root_pos, root_quat = ref.body_pos_w[:, 0], ref.body_quat_w[:, 0]
+        if self.terrain is not None:
+            # The reference stands on z = 0 and the terrain rises from it: start on the terrain, not in it.
+            near_floor = ref.body_pos_w[..., 2] < SPAWN_NEAR_FLOOR_M
+            lift_m = torch.where(near_floor, self.terrain.under(ref.body_pos_w[..., :2]), 0.0).amax(dim=1)
+            root_pos = root_pos + torch.nn.functional.pad(lift_m[:, None], (2, 0))
         joint_pos = ref.joint_pos
         lin_vel = ref.body_lin_vel_w[:, 0]
         ang_vel_w = ref.body_ang_vel_w[:, 0]

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import torch
 
 
 @dataclass(frozen=True)
@@ -42,3 +43,23 @@ def terrain_heights_m(cfg: TerrainConfig, seed: int) -> np.ndarray:
             i, j = rng.integers(0, n - rows), rng.integers(0, n - cols)
             raised[i : i + rows, j : j + cols] = True
     return noise + cfg.step_height_m * raised
+
+
+class TerrainHeights:
+    """The terrain's height under positions, for placing a robot on it: the highest point within one
+    cell of each position (a capsule resting across a cell edge meets the higher cell)."""
+
+    def __init__(self, cfg: TerrainConfig, heights_m: np.ndarray, device: torch.device | str) -> None:
+        self.cell_m = cfg.cell_m
+        self.half_m = (heights_m.shape[0] - 1) * cfg.cell_m / 2.0
+        grid = torch.tensor(heights_m, dtype=torch.float32, device=device)[None, None]
+        self.highest_near_m = torch.nn.functional.max_pool2d(grid, 3, stride=1, padding=1)[0, 0]
+
+    def under(self, xy_m: torch.Tensor) -> torch.Tensor:
+        """(...) highest terrain height (m) within one cell of each (..., 2) position; 0 off the field."""
+        n = self.highest_near_m.shape[0]
+        col = torch.round((xy_m[..., 0] + self.half_m) / self.cell_m).long()
+        row = torch.round((xy_m[..., 1] + self.half_m) / self.cell_m).long()
+        inside = (row >= 0) & (row < n) & (col >= 0) & (col < n)
+        height = self.highest_near_m[row.clamp(0, n - 1), col.clamp(0, n - 1)]
+        return torch.where(inside, height, torch.zeros_like(height))
