@@ -248,7 +248,8 @@ def _planted_sole_heights_m(human: bvh.HumanMotion, motion) -> np.ndarray:
 def test_a_foot_whose_markers_sit_higher_still_stands_on_the_floor():
     """Marker heights differ between a capture's feet (the CMU walk's by ~1 cm): one constant ground
     shift cannot put both stance soles on the floor. The left foot's markers 2 cm higher still: both
-    soles stand on the floor, by moving the left ankle, not the whole body."""
+    soles stand on the floor, by moving the ankles, not the whole body, and with the knee targets
+    following the ankles the tracking costs little (without that it rose 27 %, the knee missed)."""
     human = bvh.load_human_bvh(fixture_file("cmu_12_01_walk.bvh"))
     raised = _moved_keypoints(human, ("left_ankle", "left_toe"), np.full(human.keypoint_pos_w.shape[0], 0.02))
     motion, quality = retarget_human(raised, CFG)
@@ -258,6 +259,7 @@ def test_a_foot_whose_markers_sit_higher_still_stands_on_the_floor():
     kept, kept_quality = retarget_human(raised, RetargetConfig(progress=False, soles_to_floor=False))
     assert _planted_sole_heights_m(raised, kept)[0] > 0.02
     assert kept_quality.planted_sole_on_floor_share < 0.6
+    assert quality.keypoint_error_mean_mm < 1.15 * kept_quality.keypoint_error_mean_mm
 
 
 def test_a_capture_whose_height_drifts_keeps_its_soles_on_the_floor_and_its_posture():

@@ -334,9 +334,12 @@ def _pin_feet(kp: dict[str, np.ndarray], dt_s: float, cfg: RetargetConfig) -> np
 def _soles_to_floor(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], planted: np.ndarray) -> None:
     """Put the planted soles on the floor, in place. A stance's ankle goes to where the foot's lowest
     collision point touches z = 0 at its target orientation. Each foot's height error is taken per
-    stance (the median over it), interpolated between stances; the body moves by the larger downward
-    error of the two feet (per frame, all keypoints), and the other foot's ankle rises by the rest,
-    so that no leg has to stretch further than the human's did. No foot goes below the floor."""
+    stance (the median over it), interpolated between stances; the body moves by the mean error of
+    the two feet (per frame, all keypoints) and each ankle by the rest, so that the two legs share
+    the difference between the human's two stance heights; each knee target follows its ankle
+    (`_knee_follows`).
+    No foot goes below the floor."""
+    leg_before = {k: kp[k] - kp[f"{k.split('_')[0]}_hip"] for k in _LEG_KEYPOINTS}
     t = np.arange(planted.shape[0])
     offsets: dict[str, np.ndarray] = {}
     stances: dict[str, np.ndarray] = {}
@@ -355,7 +358,7 @@ def _soles_to_floor(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], pl
             errors += [float(np.median(touch[side][a:b] - ankle_z[a:b]))] * 2
         offsets[side] = np.interp(t, knots, errors)
     if offsets:
-        body = np.min(np.stack(list(offsets.values())), axis=0)
+        body = np.mean(np.stack(list(offsets.values())), axis=0)
         for points in kp.values():
             points[:, 2] += body
         for side, offset in offsets.items():
@@ -364,6 +367,29 @@ def _soles_to_floor(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], pl
         kp[f"{side}_ankle"][stance, 2] = touch[side][stance]
     for side in ("left", "right"):
         np.maximum(kp[f"{side}_ankle"][:, 2], touch[side], out=kp[f"{side}_ankle"][:, 2])
+        _knee_follows(kp, side, leg_before[f"{side}_knee"], leg_before[f"{side}_ankle"], frames["pelvis"][:, :, 0])
+
+
+_LEG_KEYPOINTS = ("left_knee", "left_ankle", "right_knee", "right_ankle")
+
+
+def _knee_follows(
+    kp: dict[str, np.ndarray], side: str, knee_from_hip: np.ndarray, ankle_from_hip: np.ndarray, forward: np.ndarray
+) -> None:
+    """Re-place the knee target, in place, after its ankle target moved relative to the hip: at the
+    thigh and shin lengths it had (the leg straight where the ankle is now out of reach), in the
+    plane of the hip, the new ankle and the old knee. Without it the targets ask for a leg of another
+    length and the IK misses the knee by the difference. A leg that was straight bends `forward`."""
+    hip, ankle = kp[f"{side}_hip"], kp[f"{side}_ankle"]
+    thigh = np.linalg.norm(knee_from_hip, axis=-1)
+    shin = np.linalg.norm(ankle_from_hip - knee_from_hip, axis=-1)
+    axis = _unit(ankle - hip)
+    reach = np.minimum(np.linalg.norm(ankle - hip, axis=-1), thigh + shin)
+    along = (thigh**2 - shin**2 + reach**2) / (2.0 * reach)
+    across = np.sqrt(np.maximum(thigh**2 - along**2, 0.0))
+    bend = knee_from_hip + 1e-6 * forward
+    bend -= np.sum(bend * axis, axis=-1, keepdims=True) * axis
+    kp[f"{side}_knee"] = hip + along[:, None] * axis + across[:, None] * _unit(bend)
 
 
 def _target_frames(kp: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
