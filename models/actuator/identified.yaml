@@ -1,4 +1,4 @@
-commit: a7a2f149a66e4aa58a1c4c36cd9b1bda9f3bb8e0
+commit: 6fc7159f7df862490743f8d0fbbd65ca8bf81c0b
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
@@ -219,7 +219,7 @@ logs:
       identified: 0.04469238730797971
       injected: 0.020001455163602386
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: cfcaa9d50aa040fc2d440c8d2bbe270d3c03d504cde98062c0452973e39875a4
+  sha256: 538a1c13b04b3d63c6054e1145006d7003a3c0fc915bdf9f5e860810e8024b9c
   synthetic: true
   control_rate_hz: 50.0
   gains: the log's
@@ -230,69 +230,70 @@ logs:
   - effect: encoder_bias
     joint: left_hip_roll_joint
     params:
-      b_rad: 0.007112037222083976
+      b_rad: 0.0075912697374835745
     ci95:
       b_rad:
-      - 0.006405234557565271
-      - 0.007636190913392537
-    heldout_rmse_before: 0.9520918221665593
-    heldout_rmse_after: 0.3393549579183125
+      - 0.006824016913265221
+      - 0.008117564911594
+    heldout_rmse_before: 0.9675652868491608
+    heldout_rmse_after: 0.3204077226841218
     drop_ci95:
-    - 0.5828797160033057
-    - 0.6392407245526585
-    bic_before: -121.74728660456874
-    bic_after: -532.518153910472
+    - 0.6114234582956103
+    - 0.6788987484320309
+    bic_before: -99.38933201579854
+    bic_after: -557.793842830555
     accepted: true
-    diagnostic: 0.08082175961991012
+    diagnostic: 0.09327735270515425
     why_rejected: ''
     rejected_by: ''
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.15064592029832585
+      g: 0.1506516906806513
     ci95:
       g:
-      - 0.14943807679569662
-      - 0.15217386856581935
-    heldout_rmse_before: 1.3968204531835497
-    heldout_rmse_after: 0.22639672578552447
+      - 0.14959752648374486
+      - 0.15263620058635152
+    heldout_rmse_before: 1.4152417116412017
+    heldout_rmse_after: 0.22728156622591653
     drop_ci95:
-    - 0.8083959396678474
-    - 1.5708182550499508
-    bic_before: 306.30029098651966
-    bic_after: -792.5450142377497
+    - 0.8641460809985518
+    - 1.6114335350699753
+    bic_before: 295.0106611105861
+    bic_after: -792.2393909142916
     accepted: true
-    diagnostic: 0.6178184040298835
+    diagnostic: 0.6053243910823718
     why_rejected: ''
     rejected_by: ''
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.5185518878536204
-      Fv_nm_s_rad: -0.015556154158744001
+      Fc_nm: 1.4963608746739945
+      Fv_nm_s_rad: -0.006759512791228414
     ci95:
       Fc_nm:
-      - 1.4609493822793174
-      - 1.5531886717765893
+      - 1.43938453837778
+      - 1.5356363358308383
       Fv_nm_s_rad:
-      - -0.028829832806035245
-      - 0.006383834229511544
-    heldout_rmse_before: 1.1285690861625095
-    heldout_rmse_after: 0.8092778129721631
+      - -0.022717370926579664
+      - 0.019476704456918147
+    heldout_rmse_before: 1.1147799581097835
+    heldout_rmse_after: 0.8392476637825852
     drop_ci95:
-    - 0.05049781369527983
-    - 0.6115944741365049
-    bic_before: 144.34882923930803
-    bic_after: -300.49346732833783
+    - 0.005886078679403243
+    - 0.5751677745423207
+    bic_before: 147.3392796189597
+    bic_after: -361.3247637812989
     accepted: true
-    diagnostic: 0.27153381555967426
+    diagnostic: 0.2940925358200881
     why_rejected: ''
     rejected_by: ''
   rounds: 3
   cap_hit: false
   rejected:
     by_test:
-      practical drop: 66
+      practical drop: 63
+      BIC: 3
       drop interval: 2
     notable:
     - effect: backlash
@@ -301,140 +302,164 @@ logs:
         b_rad: 0.002
       test: drop interval
       why: the held-out drop's 95 % interval reaches 0
+    - effect: friction
+      joint: right_hip_pitch_joint
+      params:
+        Fc_nm: -0.0273832477344638
+        Fv_nm_s_rad: 0.007258154237596893
+      test: BIC
+      why: the BIC does not improve
     - effect: backlash
       joint: left_hip_roll_joint
       params:
         b_rad: 0.002
       test: drop interval
       why: the held-out drop's 95 % interval reaches 0
+    - effect: encoder_bias
+      joint: left_hip_pitch_joint
+      params:
+        b_rad: 0.00028039549605571274
+      test: BIC
+      why: the BIC does not improve
+    - effect: friction
+      joint: right_hip_pitch_joint
+      params:
+        Fc_nm: -0.0273832477344638
+        Fv_nm_s_rad: 0.007258154237596893
+      test: BIC
+      why: the BIC does not improve
   proposed_effects:
   - joint: left_hip_roll_joint
-    formula: 0.364 sin(24 q - 1.87)
+    formula: 0.31 sin(27 q - 2.31) + 0.0238 sign(qdot)
     terms:
-      sin(24 q): -0.10752951513439694
-      cos(24 q): -0.3473601731121416
+      sin(27 q): -0.20800234837737877
+      cos(27 q): -0.23002674729708367
+      sign(qdot): 0.023776984966558664
     ci95:
-      sin(24 q):
-      - -0.12125664809416849
-      - -0.090262421570996
-      cos(24 q):
-      - -0.37976424171251133
-      - -0.31375378347172167
+      sin(27 q):
+      - -0.2244290739205956
+      - -0.1811632974830953
+      cos(27 q):
+      - -0.2638060731322962
+      - -0.1931030577692848
+      sign(qdot):
+      - -0.0016018111459675725
+      - 0.05203435729719836
     heldout_rmse_nm:
-    - 0.3393549579183125
-    - 0.22210584621557325
+    - 0.3204077226841218
+    - 0.22328836062602841
     drop_ci95:
-    - 0.07842032510929785
-    - 0.15295673971933565
+    - 0.05371743698885473
+    - 0.13309922077012115
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.1285690861625095
-        left_hip_roll_joint: 0.9520918221665593
-        left_hip_yaw_joint: 0.12689278803305515
-        left_knee_joint: 1.3968204531835497
-        left_ankle_pitch_joint: 0.12228627518692566
-        left_ankle_roll_joint: 0.12867622654232524
-        right_hip_pitch_joint: 0.20803846819530078
-        right_hip_roll_joint: 0.20606327984612577
-        right_hip_yaw_joint: 0.1402237933993808
-        right_knee_joint: 0.22696673626907363
-        right_ankle_pitch_joint: 0.12022895627519585
-        right_ankle_roll_joint: 0.1185465610591378
+        left_hip_pitch_joint: 1.1147799581097835
+        left_hip_roll_joint: 0.9675652868491608
+        left_hip_yaw_joint: 0.12721111515753541
+        left_knee_joint: 1.4152417116412017
+        left_ankle_pitch_joint: 0.12222179617055941
+        left_ankle_roll_joint: 0.12685494744811154
+        right_hip_pitch_joint: 0.20478511040245057
+        right_hip_roll_joint: 0.20686373241960343
+        right_hip_yaw_joint: 0.14058376711288254
+        right_knee_joint: 0.22751479199084515
+        right_ankle_pitch_joint: 0.11960807589495492
+        right_ankle_roll_joint: 0.11877418735606339
     identified:
       actuator:
-        left_hip_pitch_joint: 0.8092778129721631
-        left_hip_roll_joint: 0.3393549579183125
-        left_hip_yaw_joint: 0.12689278803305515
-        left_knee_joint: 0.22639672578552447
-        left_ankle_pitch_joint: 0.12228627518692566
-        left_ankle_roll_joint: 0.12867622654232524
-        right_hip_pitch_joint: 0.20803846819530078
-        right_hip_roll_joint: 0.20606327984612577
-        right_hip_yaw_joint: 0.1402237933993808
-        right_knee_joint: 0.22696673626907363
-        right_ankle_pitch_joint: 0.12022895627519585
-        right_ankle_roll_joint: 0.1185465610591378
+        left_hip_pitch_joint: 0.8392476637825852
+        left_hip_roll_joint: 0.3204077226841218
+        left_hip_yaw_joint: 0.12721111515753541
+        left_knee_joint: 0.22728156622591653
+        left_ankle_pitch_joint: 0.12222179617055941
+        left_ankle_roll_joint: 0.12685494744811154
+        right_hip_pitch_joint: 0.20478511040245057
+        right_hip_roll_joint: 0.20686373241960343
+        right_hip_yaw_joint: 0.14058376711288254
+        right_knee_joint: 0.22751479199084515
+        right_ankle_pitch_joint: 0.11960807589495492
+        right_ankle_roll_joint: 0.11877418735606339
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.38412297008538
-        lag1_autocorr: 0.43570694687727207
-        corr_q: 0.07340435845293468
-        corr_qdot: 0.04476048443346375
-        corr_tau: 0.03706596802596619
+        rmse_over_noise_floor: 1.3756585166955935
+        lag1_autocorr: 0.406146125603168
+        corr_q: 0.053323548202238544
+        corr_qdot: 0.040795249789113204
+        corr_tau: 0.008438273582700736
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.5426994469843316
-        lag1_autocorr: 0.5450399426720044
-        corr_q: 0.6524202765121683
-        corr_qdot: 0.052010984602452015
-        corr_tau: 0.37956735478700565
+        rmse_over_noise_floor: 1.4436903045067604
+        lag1_autocorr: 0.4895447254258036
+        corr_q: 0.6160449709075202
+        corr_qdot: 0.043174302555437014
+        corr_tau: 0.3312135178136202
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0088949007159507
-        lag1_autocorr: -0.015368794938467935
-        corr_q: 0.01691643845592329
-        corr_qdot: 0.01495488426990079
-        corr_tau: 0.10636751006875596
+        rmse_over_noise_floor: 1.0026270738909004
+        lag1_autocorr: -0.025078255013974503
+        corr_q: 0.023293673555802766
+        corr_qdot: 0.04386670404459385
+        corr_tau: 0.09120944248430722
       left_knee_joint:
-        rmse_over_noise_floor: 0.95652986947699
-        lag1_autocorr: -0.040630268411456415
-        corr_q: 0.043207434261207246
-        corr_qdot: 0.08516250014596245
-        corr_tau: 0.028713213172112617
+        rmse_over_noise_floor: 0.9576648344998235
+        lag1_autocorr: -0.03658767603493423
+        corr_q: 0.04706928815981184
+        corr_qdot: 0.09079328125105209
+        corr_tau: 0.02432113049053299
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9861110473841583
-        lag1_autocorr: -0.04050697467509037
-        corr_q: 0.055266806730351
-        corr_qdot: 0.04114296567602279
-        corr_tau: 0.08432949855438694
+        rmse_over_noise_floor: 0.985830182468598
+        lag1_autocorr: -0.04017079434053373
+        corr_q: 0.05342870388196707
+        corr_qdot: 0.024156535986902646
+        corr_tau: 0.09012257716438493
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9736070811315087
-        lag1_autocorr: -0.06438758844549378
-        corr_q: 0.08085171733780348
-        corr_qdot: 0.03772992958170793
-        corr_tau: 0.05549303574948252
+        rmse_over_noise_floor: 0.9709417460936872
+        lag1_autocorr: -0.06652869024004994
+        corr_q: 0.07672220035803248
+        corr_qdot: 0.032047210549255696
+        corr_tau: 0.0404107582889738
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.9780018444546772
-        lag1_autocorr: -0.044131746037017736
-        corr_q: 0.06619570897464838
-        corr_qdot: 0.04551146264843441
-        corr_tau: 0.016099736225062253
+        rmse_over_noise_floor: 0.9707606903896652
+        lag1_autocorr: -0.0565775494740472
+        corr_q: 0.0694344159295511
+        corr_qdot: 0.04904143954641088
+        corr_tau: 0.017434542757936114
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.980873407091318
-        lag1_autocorr: -0.015761372831018205
-        corr_q: 0.05777862529638347
-        corr_qdot: 0.05088496118193453
-        corr_tau: 0.0672993146533976
+        rmse_over_noise_floor: 0.971063456664141
+        lag1_autocorr: -0.029387853779737683
+        corr_q: 0.04864737938625123
+        corr_qdot: 0.048723679476776416
+        corr_tau: 0.03247551275516151
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.9674500279384295
-        lag1_autocorr: -0.0737144497387802
-        corr_q: 0.012803227023796875
-        corr_qdot: 0.03766638302195804
-        corr_tau: 0.08703936086769598
+        rmse_over_noise_floor: 0.9659391351838521
+        lag1_autocorr: -0.07413855276078125
+        corr_q: 0.021801315539508287
+        corr_qdot: 0.05061741513818588
+        corr_tau: 0.054909881815488545
       right_knee_joint:
-        rmse_over_noise_floor: 1.019072343865541
-        lag1_autocorr: 0.0005651826827806133
-        corr_q: 0.04316114535698494
-        corr_qdot: 0.032820072429211075
-        corr_tau: 0.04805165618360816
+        rmse_over_noise_floor: 1.0134018796243494
+        lag1_autocorr: -0.005373409597916377
+        corr_q: 0.04404571062372319
+        corr_qdot: 0.03063867010486069
+        corr_tau: 0.026742561018666042
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9867403686446564
-        lag1_autocorr: -0.020328503185557487
-        corr_q: 0.029054593802535097
-        corr_qdot: 0.019141847639251565
-        corr_tau: 0.011820251925644178
+        rmse_over_noise_floor: 0.9778240271550201
+        lag1_autocorr: -0.03244277675142924
+        corr_q: 0.03576375138574684
+        corr_qdot: 0.010891228447295396
+        corr_tau: 0.0033947342548012282
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9477462699492105
-        lag1_autocorr: -0.07319844090467277
-        corr_q: 0.012425516433649713
-        corr_qdot: 0.07356219000534503
-        corr_tau: 0.014222335776861824
+        rmse_over_noise_floor: 0.9514585965728899
+        lag1_autocorr: -0.06664150611879771
+        corr_q: 0.040852400011143986
+        corr_qdot: 0.06561095566581165
+        corr_tau: 0.04224627388688906
   replay_rmse:
     position_mrad:
-      nominal: 8.291524486358991
-      identified: 7.352313683412158
-      injected: 7.585875852724343
+      nominal: 8.667405264301834
+      identified: 8.102183515785217
+      injected: 8.061116008786653
     velocity_rad_s:
-      nominal: 0.3299649887832113
-      identified: 0.3299557609035826
-      injected: 0.3193897956660544
+      nominal: 0.40850903140231065
+      identified: 0.38968698899214893
+      injected: 0.396495739800401
