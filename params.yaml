@@ -132,7 +132,7 @@ posttrain:
   mc: true  # the paper's actuator model (torque-speed envelope, friction) in the loop
   adr: true  # "Aggressive" randomization column and relaxed (1.5x) terminations
   ps: true  # knee negative-power penalty
-  actuator: nominal  # the actuator model's parameters: nominal (paper's table)
+  actuator: nominal  # the actuator model's parameters: nominal (paper's table), identified (sysid's accepted effects), identified_with_proposed (also its proposed effects that are lookups in q)
   num_envs: 64
   iterations: 60
   max_train_minutes: 0.0  # > 0: stop training after this wall time (the GPU profile sets it)

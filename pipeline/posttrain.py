@@ -41,7 +41,7 @@ from pipeline.common import PARAMS_FILE, load_params, main_guard, section, train
 
 OUT_DIR = RESIDUAL_DIR
 FLOW_DIR = Path("models/flow")
-ACTUATORS = ("nominal", "identified")
+ACTUATORS = ("nominal", "identified", "identified_with_proposed")
 IDENTIFIED = Path("models/actuator/identified.yaml")
 
 
@@ -68,8 +68,16 @@ def actuator(cfg: PosttrainStageConfig) -> tuple[ActuatorParams | None, float]:
     if cfg.actuator == "nominal":
         return None, 0.0
     if not IDENTIFIED.exists():
-        raise InputError(IDENTIFIED, "posttrain.actuator is 'identified' but there is no identified model (run the sysid stage)")
-    return identified_params(yaml.safe_load(IDENTIFIED.read_text())["logs"], cfg.device)
+        why = f"posttrain.actuator is '{cfg.actuator}' but there is no identified model (run the sysid stage)"
+        raise InputError(IDENTIFIED, why)
+    records = yaml.safe_load(IDENTIFIED.read_text())["logs"]
+    proposed = cfg.actuator == "identified_with_proposed"
+    if proposed:
+        for record in records:
+            for e in record.get("proposed_effects", []):
+                what = "adopted" if e.get("position_lookup") else "not adopted (not a lookup in the joint angle)"
+                print(f"{Path(record['log']).name}: proposed effect on {e['joint']}, {e['formula']}: {what}")
+    return identified_params(records, cfg.device, proposed)
 
 
 def main() -> None:

@@ -26,6 +26,7 @@ from omx_lib.sysid.identify import Proposal, effects_from_fits, identify, propos
 from omx_lib.sysid.mcap_log import JointLog, read_log
 from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 from omx_lib.sysid.replay import replay_fixed_base, replay_windows
+from omx_lib.sysid.sparse import position_lookup
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
 
 IN_DIR = Path("data/measured")
@@ -87,6 +88,8 @@ def study_log(path: Path, cfg: SysidStageConfig, params: ActuatorParams) -> tupl
             raise InputError(path, f"/joint_commands carries no kp/kd, so the PD the robot ran is unknown ({fix})")
         log = replace(log, kp=g1.KP.astype(np.float32), kd=g1.KD.astype(np.float32))
         gains = "the G1's built-in (the log has none)"
+    if log.gain_change_t_s.size:
+        gains += f", changed {log.gain_change_t_s.size}x during it (/joint_gains: {_times(log.gain_change_t_s)})"
     if log.base_mode not in ("fixed", "floating"):
         raise InputError(path, f"base_mode '{log.base_mode}' is neither 'fixed' (hoisted) nor 'floating'")
     if log.base_mode == "floating" and (log.base_pose is None or log.imu_angular_velocity is None):
@@ -139,6 +142,11 @@ def study_log(path: Path, cfg: SysidStageConfig, params: ActuatorParams) -> tupl
     return (path.name, synthetic, res, proposals, replay, facts), record
 
 
+def _times(t_s: np.ndarray, shown: int = 5) -> str:
+    more = f" and {t_s.size - shown} more" if t_s.size > shown else ""
+    return ", ".join(f"{t:.3f} s" for t in t_s[:shown]) + more
+
+
 def sha256_of(path: Path) -> str:
     h = hashlib.sha256()
     with open(path, "rb") as f:
@@ -148,7 +156,8 @@ def sha256_of(path: Path) -> str:
 
 
 def proposal_record(p: Proposal) -> dict:
-    """A proposed new effect for identified.yaml (reported, not part of the identified model)."""
+    """A proposed new effect for identified.yaml (reported; part of the simulated actuator only with
+    posttrain.actuator: identified_with_proposed, and only as a lookup in the joint angle)."""
     f = p.fit
     return {
         "joint": p.joint,
@@ -157,6 +166,7 @@ def proposal_record(p: Proposal) -> dict:
         "ci95": {k: list(v) for k, v in f.ci95.items()},
         "heldout_rmse_nm": [f.heldout_rmse_before, f.heldout_rmse_after],
         "drop_ci95": list(f.drop_ci95),
+        "position_lookup": position_lookup(f.params),  # what posttrain.actuator: identified_with_proposed adds
     }
 
 

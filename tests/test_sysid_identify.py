@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -11,6 +13,7 @@ from omx_lib.sysid.benchlog import BenchConfig, generate_bench_log
 from omx_lib.sysid.identify import REJECTION_TESTS, SEAM_ROWS, identify, implausible, judge, linear_candidate, propose
 from omx_lib.sysid.plant import JOINT_GROUPS, Effects
 from omx_lib.sysid.replay import replay_fixed_base
+from omx_lib.sysid.sparse import position_lookup
 
 P = ActuatorParams.g1_nominal()
 BENCH = BenchConfig(duration_s=6.0, f1_hz=6.0, amplitude_rad=0.5)
@@ -58,6 +61,16 @@ def test_negative_control_accepts_nothing():
     assert all(u["rmse_over_noise_floor"] < 1.5 for u in res.unexplained["actuator"].values())
     # The dynamics residual's floor is propagated through the smoothing (measured: 0.75-1.7 floors).
     assert all(u["rmse_over_noise_floor"] < 2.0 for u in res.unexplained["dynamics"].values())
+
+
+def test_gains_raised_during_the_log_are_no_effect_to_find():
+    """The robot's gains go to 1.2x at 2 s of 6 (a /joint_gains change, no effect injected): modelled
+    with the gains of each sample, nothing is accepted; modelled with the first gains throughout, the
+    change looks like a torque gain."""
+    log = generate_bench_log(replace(BENCH, gain_change_s=2.0, gain_change_scale=1.2), Effects())
+    assert identify(log, LEG, P).accepted == []
+    first_only = replace(log, gain_change_t_s=np.zeros(0), gain_change_kp=np.zeros((0, 29)), gain_change_kd=np.zeros((0, 29)))
+    assert "torque_gain" in {f.effect for f in identify(first_only, LEG, P).accepted}  # measured: g 0.13-0.18 on five joints
 
 
 def test_an_effect_outside_the_library_is_reported_as_unexplained_structure():
@@ -210,6 +223,25 @@ def test_cogging_is_proposed_as_sin_n_q_and_no_library_effect_soaks_it_up():
         assert np.hypot(a, b) == pytest.approx(amplitude, rel=0.10)
         assert p.formula.startswith(f"{np.hypot(a, b):.3g} sin({n:.0f} q")
         assert p.fit.heldout_rmse_after < 0.3 * p.fit.heldout_rmse_before
+    # Adopted by choice (posttrain.actuator: identified_with_proposed), the simulated actuator applies it.
+    import torch
+
+    from omx_lib.sim.actuator import ActuatorModel, identified_params
+
+    lookups = [{"joint": j, "position_lookup": position_lookup(p.fit.params)} for j, p in proposals.items()]
+    records = [{"accepted_effects": [], "proposed_effects": lookups}]
+    q = torch.tensor(g1.DEFAULT_JOINT_POS, dtype=torch.float32).repeat(64, 1)
+    for j in cogging:
+        q[:, g1.JOINT_NAMES.index(j)] = torch.linspace(-0.6, 1.2, 64)
+    at_rest = lambda params: ActuatorModel(params, 64, 0.005)(q, q, torch.zeros_like(q))  # noqa: E731 - the PD and friction are 0
+    adopted = at_rest(identified_params(records, proposed=True)[0])
+    for j, (amplitude, n) in cogging.items():
+        k = g1.JOINT_NAMES.index(j)
+        assert (adopted[:, k] - amplitude * torch.sin(n * q[:, k])).abs().max() < 0.1 * amplitude
+    others = [k for k, j in enumerate(g1.JOINT_NAMES) if j not in cogging]
+    assert adopted[:, others].abs().max() < 1e-6
+    assert at_rest(identified_params(records)[0]).abs().max() < 1e-6  # not adopted unless asked
+    assert position_lookup({"qdot": 0.3}) is None and position_lookup({"q - q0": -20.0})["spring_nm_rad"] == -20.0
 
 
 def test_a_spring_is_proposed_in_q_and_a_null_log_proposes_nothing():

@@ -299,6 +299,44 @@ def test_gains_of_the_log_are_the_ones_modelled(tmp_path):
         replace(log, kp=np.zeros(0, np.float32)).gains()
 
 
+def test_gains_that_change_during_the_log_are_modelled_from_their_time_on(tmp_path):
+    """A robot whose gains go from the built-in ones to 1.4x half-way (a /joint_gains message): read back,
+    each sample gets the gains in force at its time, and the nominal actuator explains the logged torque
+    with them; with the first gains kept throughout, the second half is off by the gain difference."""
+    from omx_lib.sim.actuator import ActuatorParams
+    from omx_lib.sysid.identify import nominal_torque, signals
+    from omx_lib.sysid.plant import JOINT_GROUPS
+
+    path = tmp_path / "bench_synthetic.mcap"
+    write_log(path, generate_bench_log(replace(SHORT, gain_change_s=0.5, gain_change_scale=1.4), Effects()))
+    log = read_log(path)
+    assert log.gain_change_t_s == pytest.approx([0.5]) and log.gain_change_kp[0] == pytest.approx(1.4 * g1.KP, rel=1e-6)
+    kp, kd = log.gains()
+    switch = int(np.searchsorted(log.t_s, 0.5))
+    assert kp[:switch] == pytest.approx(np.tile(g1.KP, (switch, 1)), rel=1e-6)
+    assert kd[switch:] == pytest.approx(np.tile(1.4 * g1.KD, (log.num_samples - switch, 1)), rel=1e-6)
+    joints = list(JOINT_GROUPS[SHORT.group])
+
+    def late_residual_rms_nm(log) -> float:
+        s = signals(log, joints)
+        r = s.effort - nominal_torque(s, ActuatorParams.g1_nominal())[0]
+        return float(np.sqrt(np.mean(r[switch:] ** 2)))
+
+    assert late_residual_rms_nm(log) < 0.3  # measured 0.18 N m (effort noise 0.1)
+    first_only = replace(log, gain_change_t_s=np.zeros(0), gain_change_kp=np.zeros((0, 29)), gain_change_kd=np.zeros((0, 29)))
+    assert late_residual_rms_nm(first_only) > 1.0  # measured 4.4 N m
+
+
+def test_a_bad_gain_change_message_is_refused_naming_it(nominal_log, tmp_path):
+    path = tmp_path / "bench_synthetic.mcap"
+    bad = replace(nominal_log, gain_change_t_s=np.array([0.2, 0.4]), gain_change_kp=np.tile(g1.KP, (2, 1)),
+                  gain_change_kd=np.tile(g1.KD, (2, 1)))  # fmt: skip
+    bad.gain_change_kd[1, 3] = np.nan
+    write_log(path, bad)
+    with pytest.raises(InputError, match=r"/joint_gains message 1: kd must be 29 finite values >= 0"):
+        read_log(path)
+
+
 def test_gains_that_are_not_one_per_joint_are_refused(nominal_log, tmp_path):
     path = tmp_path / "bench_synthetic.mcap"
     write_log(path, replace(nominal_log, kp=nominal_log.kp[:28]))

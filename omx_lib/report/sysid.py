@@ -100,7 +100,13 @@ def sysid_markdown(logs: list[tuple[str, bool, Identification, list[Proposal], d
                     f"| {p.joint} | {p.formula} | {f.heldout_rmse_before:.3f} → {f.heldout_rmse_after:.3f} "
                     f"| [{f.drop_ci95[0]:.3f}, {f.drop_ci95[1]:.3f}] |"
                 )
-            lines += ["", f"![proposed effects](figures/sysid_{Path(name).stem}_proposed.png)"]
+            lines += [
+                "",
+                "A proposal that is a lookup in the joint angle alone joins the simulated actuator with "
+                "`posttrain.actuator: identified_with_proposed`.",
+                "",
+                f"![proposed effects](figures/sysid_{Path(name).stem}_proposed.png)",
+            ]
         else:
             lines.append("None passed.")
         pos, vel = replay["position_mrad"], replay["velocity_rad_s"]

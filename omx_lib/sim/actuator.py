@@ -28,6 +28,24 @@ from omx_lib.robot import g1
 
 
 @dataclass(frozen=True)
+class PositionTorque:
+    """A torque that depends on each joint's angle alone, added to the applied torque: an effect the
+    paper's model lacks that system identification proposed (e.g. cogging),
+    tau(q) = sum_n a_n sin(n q) + b_n cos(n q) + k (q - q0)."""
+
+    harmonics: torch.Tensor  # (H,) periods per rad of joint angle
+    sin_nm: torch.Tensor  # (29, H) a_n
+    cos_nm: torch.Tensor  # (29, H) b_n
+    spring_nm_rad: torch.Tensor  # (29,) k
+    q0_rad: torch.Tensor  # (29,) the default pose
+
+    def torque_nm(self, q: torch.Tensor) -> torch.Tensor:
+        angle = q[..., None] * self.harmonics
+        periodic = (torch.sin(angle) * self.sin_nm).sum(-1) + (torch.cos(angle) * self.cos_nm).sum(-1)
+        return periodic + self.spring_nm_rad * (q - self.q0_rad)
+
+
+@dataclass(frozen=True)
 class ActuatorParams:
     """Per-joint parameters, (29,) tensors in MuJoCo joint order."""
 
@@ -41,6 +59,7 @@ class ActuatorParams:
     torque_gain: torch.Tensor | None = None  # applied / commanded torque (identified models; None = 1)
     # Reflected rotor inertia (kg m^2) where it differs from the robot model's (identified models).
     armature_kg_m2: torch.Tensor | None = None
+    position_torque: PositionTorque | None = None  # adopted proposed effects (identified models)
 
     @staticmethod
     def g1_nominal(device: torch.device | str = "cpu") -> ActuatorParams:
@@ -111,6 +130,8 @@ class ActuatorModel:
         tau = torch.clamp(tau_c, -limit, limit)
         if self.p.torque_gain is not None:
             tau = tau * self.p.torque_gain
+        if self.p.position_torque is not None:
+            tau = tau + self.p.position_torque.torque_nm(q)
         return tau - friction
 
     def reset_counts(self) -> None:
@@ -118,12 +139,15 @@ class ActuatorModel:
         self.substeps = 0
 
 
-def identified_params(records: list[dict], device: torch.device | str = "cpu") -> tuple[ActuatorParams, float]:
+def identified_params(
+    records: list[dict], device: torch.device | str = "cpu", proposed: bool = False
+) -> tuple[ActuatorParams, float]:
     """The nominal parameters with the accepted effects of `models/actuator/identified.yaml`'s logs
     folded in, and the identified command delay (ms). Friction adds to Fs and Fd, a ceiling scale
     multiplies Y1 and Y2, a gain error scales the applied torque, an armature error adds to the
     joint's armature (the physics backends put it into the model); encoder bias and backlash are
-    sensor/transmission effects the simulated actuator does not take."""
+    sensor/transmission effects the simulated actuator does not take. With `proposed`, the proposed
+    new effects that are lookups in the joint angle (`position_lookup`) are added too (`PositionTorque`)."""
     p = ActuatorParams.g1_nominal(device)
     fields = {k: getattr(p, k).clone() for k in ("tau_y1_nm", "tau_y2_nm", "mu_s_nm", "mu_d_nm_s_rad")}
     gain = torch.ones_like(p.mu_s_nm)
@@ -146,4 +170,23 @@ def identified_params(records: list[dict], device: torch.device | str = "cpu") -
                 armature[j] += v["dI_kg_m2"]
             elif e["effect"] == "delay":
                 delay_ms = max(delay_ms, 1000.0 * v["d_samples"] / rate_hz)
-    return replace(p, **fields, torque_gain=gain, armature_kg_m2=armature), delay_ms
+    lookups = [(g1.JOINT_NAMES.index(e["joint"]), e["position_lookup"]) for r in records for e in r.get("proposed_effects", [])
+               if proposed and e.get("position_lookup")]  # fmt: skip
+    position = _position_torque(lookups, device) if lookups else None
+    return replace(p, **fields, torque_gain=gain, armature_kg_m2=armature, position_torque=position), delay_ms
+
+
+def _position_torque(lookups: list[tuple[int, dict]], device: torch.device | str) -> PositionTorque:
+    """Per-joint lookups ({"harmonics", "sin_nm", "cos_nm", "spring_nm_rad"}) summed into one `PositionTorque`."""
+    harmonics = sorted({n for _, lookup in lookups for n in lookup["harmonics"]})
+    sin_nm, cos_nm, spring = (torch.zeros(29, len(harmonics)), torch.zeros(29, len(harmonics)), torch.zeros(29))
+    for j, lookup in lookups:
+        for n, a, b in zip(lookup["harmonics"], lookup["sin_nm"], lookup["cos_nm"], strict=True):
+            sin_nm[j, harmonics.index(n)] += a
+            cos_nm[j, harmonics.index(n)] += b
+        spring[j] += lookup["spring_nm_rad"]
+    as_device = lambda x: x.to(device=device, dtype=torch.float32)  # noqa: E731
+    return PositionTorque(
+        as_device(torch.tensor(harmonics, dtype=torch.float32)), as_device(sin_nm), as_device(cos_nm), as_device(spring),
+        as_device(torch.tensor(g1.DEFAULT_JOINT_POS)),
+    )  # fmt: skip

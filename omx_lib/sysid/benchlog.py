@@ -42,6 +42,8 @@ class BenchConfig:
     velocity_noise_rad_s: float = 0.02
     effort_noise_nm: float = 0.1
     gain_scale: float = 1.0  # the robot's PD gains (run and recorded in the log) over the built-in ones
+    gain_change_s: float = 0.0  # > 0: the gains change at this time (s) to gain_change_scale x the built-in ones
+    gain_change_scale: float = 1.0
     seed: int = 0
 
 
@@ -68,12 +70,13 @@ def generate_bench_log(cfg: BenchConfig, effects: Effects) -> JointLog:
     commands = chirp_targets(cfg, t_s)
     params = ActuatorParams.g1_nominal()
     dt = 1.0 / cfg.rate_hz
-    kp, kd = cfg.gain_scale * g1.KP, cfg.gain_scale * g1.KD
+    changes = np.array([cfg.gain_change_s]) if cfg.gain_change_s > 0 else np.zeros(0)
+    scale = np.where((t_s >= cfg.gain_change_s) & (changes.size > 0), cfg.gain_change_scale, cfg.gain_scale)
     q_log, qd_log, tau_log = np.zeros((n, 29)), np.zeros((n, 29)), np.zeros((n, 29))
     for k in range(n):
         q, qdot = data.qpos.copy(), data.qvel.copy()
         active = commands[max(k - effects.delay_samples, 0)]
-        tau = true_torque(effects, params, active, q, qdot, dt, kp, kd)
+        tau = true_torque(effects, params, active, q, qdot, dt, scale[k] * g1.KP, scale[k] * g1.KD)
         q_log[k], qd_log[k], tau_log[k] = q, qdot, tau
         data.ctrl[:] = tau
         mujoco.mj_step(model, data)
@@ -86,10 +89,13 @@ def generate_bench_log(cfg: BenchConfig, effects: Effects) -> JointLog:
         velocity=(qd_log + rng.normal(0, cfg.velocity_noise_rad_s, qd_log.shape)).astype(f32),
         effort=(tau_log + rng.normal(0, cfg.effort_noise_nm, tau_log.shape)).astype(f32),
         command_position=commands.astype(f32),
-        kp=kp.astype(f32),
-        kd=kd.astype(f32),
+        kp=(cfg.gain_scale * g1.KP).astype(f32),
+        kd=(cfg.gain_scale * g1.KD).astype(f32),
         control_rate_hz=cfg.rate_hz,
         base_mode="fixed",
+        gain_change_t_s=changes,
+        gain_change_kp=(cfg.gain_change_scale * g1.KP[None]).repeat(changes.size, 0).astype(f32),
+        gain_change_kd=(cfg.gain_change_scale * g1.KD[None]).repeat(changes.size, 0).astype(f32),
         metadata={"synthetic": "true", "bench": json.dumps(asdict(cfg)), "injected_effects": json.dumps(asdict(effects))},
     )
 

@@ -69,7 +69,7 @@ class Signals:
     q: np.ndarray
     qdot: np.ndarray
     effort: np.ndarray
-    kp: np.ndarray  # (J,) the log's PD gains of the studied joints
+    kp: np.ndarray  # (T, J) the log's PD gains of the studied joints, at each sample
     kd: np.ndarray
     dt_s: float  # the step the actuator model's friction cap is taken over (see `signals`)
     qacc: np.ndarray  # smoothed, as the dynamics residual used it
@@ -140,14 +140,14 @@ def candidates(s: Signals, params: ActuatorParams) -> list[Candidate]:
     qacc = s.qacc * s.dynamics_valid[:, None]
     out = []
     for i, jj in enumerate(s.joints):
-        kp = s.kp[i]
+        kp = s.kp[:, i]
         friction = np.stack([-np.tanh(s.qdot[:, i] / 0.01), -s.qdot[:, i]], -1)
         # Near rest the stop cap bounds friction (see omx_lib.sim.actuator): fit where it does not.
         free = g1.ARMATURE[jj] * np.abs(s.qdot[:, i]) / s.dt_s > FRICTION_FIT_MIN_CAP_NM
         out += [
             linear_candidate("torque_gain", i, ("g",), clipped[:, i : i + 1], i, shape),
             linear_candidate("friction", i, ("Fc_nm", "Fv_nm_s_rad"), friction, i, shape, rows=free),
-            linear_candidate("encoder_bias", i, ("b_rad",), np.full((shape[0], 1), kp), i, shape),
+            linear_candidate("encoder_bias", i, ("b_rad",), kp[:, None], i, shape),
             Candidate("backlash", i, ("b_rad",), _backlash_fit(err[:, i], kp, i), [i]),
             Candidate("torque_ceiling", i, ("s",), _ceiling_fit(tau_c, limit, i), [i]),
         ]
@@ -170,7 +170,7 @@ def _grid_fit(i: int, grid: np.ndarray, predict: Callable[[float], np.ndarray]):
     return fit
 
 
-def _backlash_fit(err: np.ndarray, kp: float, i: int):
+def _backlash_fit(err: np.ndarray, kp: np.ndarray, i: int):
     # Inside a play of +-b/2 the motor sees no error: r = -kp sign(e) min(|e|, b/2).
     return _grid_fit(i, BACKLASH_GRID_RAD, lambda b: -kp * np.sign(err) * np.minimum(np.abs(err), b / 2))
 
@@ -248,7 +248,7 @@ def signals(log: JointLog, joints: list[str]) -> Signals:
         # The friction cap of `omx_lib.sim.actuator` belongs to the physics step: the log's own
         # step for hoisted logs simulated at the log rate, the 5 ms physics for slower (on-ground) logs.
         model_index, f(log.command_position), f(log.position), f(log.velocity), f(log.effort),
-        *(g[index] for g in log.gains()), min(1.0 / log.control_rate_hz, SIM_DT_S),
+        *(g[:, index] for g in log.gains()), min(1.0 / log.control_rate_hz, SIM_DT_S),
         **_dynamics(log, index),
     )  # fmt: skip
 

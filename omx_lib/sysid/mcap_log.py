@@ -4,6 +4,7 @@
 |---|---|---|
 | `/joint_states` | `foxglove.JointStates` (protobuf) | measured position (rad), velocity (rad/s), effort (N m) per joint |
 | `/joint_commands` | `foxglove.JointStates` (protobuf) | position = PD target (rad); kp, kd in the channel metadata |
+| `/joint_gains` | JSON schema (`kp`, `kd`: one per joint, `joint_names` order) | new PD gains from the message's log time on |
 | `/imu` | JSON schema, ROS `sensor_msgs/Imu` field names | orientation (x, y, z, w), angular_velocity, linear_acceleration |
 | `/base_pose` | JSON schema (`position`, `orientation`) | the base pose, when known (floating base) |
 
@@ -45,6 +46,11 @@ IMU_SCHEMA = {
         "linear_acceleration": {"type": "object", "properties": {k: {"type": "number"} for k in "xyz"}},
     },
 }
+GAINS_SCHEMA = {
+    "type": "object",
+    "title": "omx/JointGains",
+    "properties": {"kp": {"type": "array", "items": {"type": "number"}}, "kd": {"type": "array", "items": {"type": "number"}}},
+}
 POSE_SCHEMA = {
     "type": "object",
     "title": "omx/BasePose",
@@ -65,7 +71,7 @@ class JointLog:
     velocity: np.ndarray  # (T, J) rad/s, measured
     effort: np.ndarray  # (T, J) N m, measured (motor current x torque constant on a real robot)
     command_position: np.ndarray  # (T, J) rad, PD target sent
-    kp: np.ndarray  # (J,) N m / rad
+    kp: np.ndarray  # (J,) N m / rad, from the log's start
     kd: np.ndarray  # (J,) N m s / rad
     control_rate_hz: float
     base_mode: str = "fixed"
@@ -75,6 +81,10 @@ class JointLog:
     metadata: dict[str, str] = field(default_factory=dict)  # e.g. synthetic, injected effects
     truncated: bool = False  # the file ended mid-record: these are the samples before the cut
     dropped_samples: int = 0  # isolated samples with NaN/inf that reading removed (t_s keeps the gap)
+    # Gains changed during the log (/joint_gains): row c's kp, kd (C, J) replace the earlier ones from gain_change_t_s[c] on.
+    gain_change_t_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    gain_change_kp: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
+    gain_change_kd: np.ndarray = field(default_factory=lambda: np.zeros((0, 0)))
 
     @property
     def num_samples(self) -> int:
@@ -95,10 +105,14 @@ class JointLog:
         return replace(self, **cut), np.arange(count) * window_samples
 
     def gains(self) -> tuple[np.ndarray, np.ndarray]:
-        """The PD gains the robot ran, (J,) kp and kd as float64; a log without them has none to give."""
+        """The PD gains the robot ran at each sample, (T, J) kp and kd as float64 (for a fit's excerpt:
+        an hour-long log's would be ~0.4 GB each); a log without them has none to give."""
         if self.kp.size != len(self.joint_names) or self.kd.size != len(self.joint_names):
             raise ValueError("the log holds no kp/kd per joint (the /joint_commands channel metadata)")
-        return self.kp.astype(np.float64), self.kd.astype(np.float64)
+        setting = np.searchsorted(self.gain_change_t_s, self.t_s, side="right")  # 0: the start's gains
+        kp = np.vstack([self.kp[None], self.gain_change_kp.reshape(-1, self.kp.size)]).astype(np.float64)
+        kd = np.vstack([self.kd[None], self.gain_change_kd.reshape(-1, self.kd.size)]).astype(np.float64)
+        return kp[setting], kd[setting]
 
 
 def _stamp(t_s: float) -> tuple[int, Timestamp]:
@@ -140,6 +154,13 @@ def write_log(path: Path, log: JointLog) -> None:
             "/joint_commands", "protobuf", joint_schema, metadata=gains | {"feedforward": "none", "position": "pd_target"}
         )
         imu = w.register_channel("/imu", "json", imu_schema) if log.imu_angular_velocity is not None else None
+        if log.gain_change_t_s.size:
+            schema = w.register_schema(name="omx/JointGains", encoding="jsonschema", data=json.dumps(GAINS_SCHEMA).encode())
+            new_gains = w.register_channel("/joint_gains", "json", schema)
+            for c, t_s in enumerate(log.gain_change_t_s):
+                ns, _ = _stamp(float(t_s))
+                body = {k: np.asarray(getattr(log, f"gain_change_{k}")[c], float).tolist() for k in ("kp", "kd")}
+                w.add_message(new_gains, ns, json.dumps(body).encode(), ns, sequence=c)
         pose = w.register_channel("/base_pose", "json", pose_schema) if log.base_pose is not None else None
         w.add_metadata(
             "omx",
@@ -175,6 +196,7 @@ def read_log(path: Path) -> JointLog:
     path = Path(path)
     parts: dict[str, list[np.ndarray]] = {topic: [] for topic in ("state", "command", "imu", "pose")}
     times: dict[str, list[np.ndarray]] = {"/joint_states": [], "/joint_commands": []}
+    gain_changes: list[tuple[int, dict]] = []  # (log time ns, message) of /joint_gains
     truncated = False
     walk: McapBatches | None = None
 
@@ -203,6 +225,9 @@ def read_log(path: Path) -> JointLog:
                 if offsets.size:
                     gyro = [m["angular_velocity"] for m in decode_json(batch.data, offsets, lengths)]
                     parts["imu"].append(np.array([[g["x"], g["y"], g["z"]] for g in gyro], np.float32))
+                offsets, lengths, log_times = batch.channel(by_topic.get("/joint_gains", -1))
+                if offsets.size:
+                    gain_changes += zip(log_times.tolist(), decode_json(batch.data, offsets, lengths), strict=True)
                 offsets, lengths, _ = batch.channel(by_topic.get("/base_pose", -1))
                 if offsets.size:
                     rows = [
@@ -261,6 +286,7 @@ def read_log(path: Path) -> JointLog:
     for name, g in (("kp", kp), ("kd", kd)):
         if g.size not in (0, j) or not np.all(np.isfinite(g)) or np.any(g < 0):
             raise InputError(path, f"/joint_commands: {name} must be {j} finite values >= 0, one per joint (got {g.size})")
+    change_t_s, change_kp, change_kd = _gain_changes(path, gain_changes, t0, j)
     extra = {k: v for k, v in meta.items() if k not in ("robot", "base_mode", "control_rate_hz", "joint_names")}
     return JointLog(
         joint_names=list(g1.JOINT_NAMES),
@@ -279,7 +305,28 @@ def read_log(path: Path) -> JointLog:
         metadata=extra,
         truncated=truncated,
         dropped_samples=int((~keep).sum()),
+        gain_change_t_s=change_t_s,
+        gain_change_kp=change_kp[:, order],
+        gain_change_kd=change_kd[:, order],
     )
+
+
+def _gain_changes(path: Path, messages: list[tuple[int, dict]], t0_ns: int, j: int) -> tuple[np.ndarray, ...]:
+    """/joint_gains as (C,) seconds on the log's clock and (C, J) kp, kd, in time order."""
+    messages = sorted(messages, key=lambda m: m[0])
+    kp, kd = np.zeros((len(messages), j), np.float32), np.zeros((len(messages), j), np.float32)
+    for c, (_, body) in enumerate(messages):
+        for name, out in (("kp", kp), ("kd", kd)):
+            try:
+                g = np.asarray(body.get(name, []) if isinstance(body, dict) else [], np.float64)
+            except (TypeError, ValueError):
+                g = np.zeros(0)
+            if g.ndim != 1 or g.size != j or not np.all(np.isfinite(g)) or np.any(g < 0):
+                what = f"{name} must be {j} finite values >= 0, one per joint (got {g.size})"
+                raise InputError(path, f"/joint_gains message {c}: {what}")
+            out[c] = g
+    t_s = np.array([(t - t0_ns) / 1e9 for t, _ in messages])
+    return t_s, kp, kd
 
 
 def _finite_rows(path: Path, state: np.ndarray, command: np.ndarray) -> np.ndarray:

@@ -69,7 +69,7 @@ def replay_fixed_base(
             mujoco.mj_forward(model, data)
         q[k], qd[k] = data.qpos, data.qvel
         active = log.command_position[max(k - effects.delay_samples, segment)].astype(np.float64)
-        tau[k] = true_torque(effects, params, active, data.qpos.copy(), data.qvel.copy(), dt, kp, kd)
+        tau[k] = true_torque(effects, params, active, data.qpos.copy(), data.qvel.copy(), dt, kp[k], kd[k])
         data.ctrl[:] = tau[k]
         mujoco.mj_step(model, data)
     q_measured_model = q + bias
@@ -109,7 +109,7 @@ def replay_windows(log: JointLog, params: ActuatorParams, effects: Effects | Non
             q[k], qd[k] = data.qpos[7:], data.qvel[6:]
             active = log.command_position[max(k - effects.delay_samples, start)].astype(np.float64)
             for sub in range(substeps):
-                torque = true_torque(effects, params, active, data.qpos[7:].copy(), data.qvel[6:].copy(), SIM_DT_S, kp, kd)
+                torque = true_torque(effects, params, active, data.qpos[7:].copy(), data.qvel[6:].copy(), SIM_DT_S, kp[k], kd[k])
                 if sub == 0:
                     tau[k] = torque
                 data.ctrl[:] = torque

@@ -10,6 +10,8 @@ part of an effect the library lacks), and for the proposed new effects of what r
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 HARMONICS = range(1, 31)  # sin/cos(n q), n per rad of joint angle
@@ -90,6 +92,25 @@ def formula(coefficients: dict[str, float]) -> str:
             parts.append((value, f"({term})" if " " in term else term))
     text = " ".join(f"{'-' if v < 0 else '+'} {abs(v):.3g} {t}" for v, t in parts)
     return text[2:] if text.startswith("+ ") else "-" + text[2:]
+
+
+def position_lookup(coefficients: dict[str, float]) -> dict | None:
+    """The proposed torque as a lookup in the joint angle alone, for the simulated actuator
+    (`omx_lib.sim.actuator.PositionTorque`): tau(q) = sum_n a_n sin(n q) + b_n cos(n q) + k (q - q0),
+    as {"harmonics": [n], "sin_nm": [a_n], "cos_nm": [b_n], "spring_nm_rad": k}; None where a term
+    depends on anything but q (qdot, the PD error), which a lookup in q cannot hold."""
+    out = {"harmonics": [], "sin_nm": [], "cos_nm": [], "spring_nm_rad": 0.0}
+    for term, value in coefficients.items():
+        if term == "q - q0":
+            out["spring_nm_rad"] = float(value)
+        elif (m := re.fullmatch(r"(sin|cos)\((\d+) q\)", term)) is None:
+            return None
+        elif m[1] == "sin":
+            n = int(m[2])
+            out["harmonics"].append(n)
+            out["sin_nm"].append(float(value))
+            out["cos_nm"].append(float(coefficients[f"cos({n} q)"]))
+    return out
 
 
 def rmse(x: np.ndarray) -> float:
