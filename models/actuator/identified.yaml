@@ -1,8 +1,8 @@
-commit: 6fc7159f7df862490743f8d0fbbd65ca8bf81c0b
+commit: ae8fe0213cd11b5d6d0b1495a36a23e937b21309
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
-  sha256: 996a0fcfa91ace8f979b46bf8ade9e4178d74c0c41ab974ae07d2d43846c2895
+  sha256: 339316bc07ceb4db838e318998e7e65adb25f6feecbc01312dac92dfefa0f752
   synthetic: true
   control_rate_hz: 500.0
   gains: the log's
@@ -115,6 +115,14 @@ logs:
     drop_ci95:
     - 0.3844864678254986
     - 0.4123942083262112
+    position_lookup:
+      harmonics:
+      - 10
+      sin_nm:
+      - 1.0002860788809842
+      cos_nm:
+      - 0.0021830565807919077
+      spring_nm_rad: 0.0
   heldout_rmse_nm:
     nominal:
       actuator:
@@ -351,6 +359,7 @@ logs:
     drop_ci95:
     - 0.05371743698885473
     - 0.13309922077012115
+    position_lookup: null
   heldout_rmse_nm:
     nominal:
       actuator:
