@@ -58,7 +58,11 @@ def test_windowed_replay_reproduces_the_log_only_with_the_true_plant(tracking_lo
     true = replay_windows(tracking_log, P, Effects(torque_gain={KNEE: 0.3}), window_s=0.2).rmse()
     assert true["position_rad"][k] < 0.5 * nominal["position_rad"][k]
     others = [i for i in range(29) if i != k]
-    assert np.median(true["position_rad"][others]) < 5e-3  # a few mrad: sensor noise and the base estimate
+    # The other joints: a few mrad, from sensor noise, the base estimate and contact timing, whatever
+    # the plant (measured, median: 5.1 mrad with the true plant and 5.2 with the nominal on this walk
+    # reference; 4.4 and 4.1 on session 9's, whose soles stood ~1 cm higher).
+    assert np.median(true["position_rad"][others]) < 6e-3
+    assert np.median(true["position_rad"][others]) < 1.1 * np.median(nominal["position_rad"][others])
 
 
 def test_floating_log_identification_finds_the_gain_on_the_actuator_residual(tracking_log):
