@@ -337,9 +337,9 @@ def _soles_to_floor(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], pl
     stance (the median over it), interpolated between stances; the body moves by the mean error of
     the two feet (per frame, all keypoints) and each ankle by the rest, so that the two legs share
     the difference between the human's two stance heights; each knee target follows its ankle
-    (`_knee_follows`).
-    No foot goes below the floor."""
-    leg_before = {k: kp[k] - kp[f"{k.split('_')[0]}_hip"] for k in _LEG_KEYPOINTS}
+    (`_knee_follows`). No foot goes below the floor."""
+    # Knee and ankle from the hip before any moves: the leg's thigh and shin as the human had them.
+    legs = {side: (kp[f"{side}_knee"] - kp[f"{side}_hip"], kp[f"{side}_ankle"] - kp[f"{side}_hip"]) for side in ("left", "right")}
     t = np.arange(planted.shape[0])
     offsets: dict[str, np.ndarray] = {}
     stances: dict[str, np.ndarray] = {}
@@ -367,10 +367,7 @@ def _soles_to_floor(kp: dict[str, np.ndarray], frames: dict[str, np.ndarray], pl
         kp[f"{side}_ankle"][stance, 2] = touch[side][stance]
     for side in ("left", "right"):
         np.maximum(kp[f"{side}_ankle"][:, 2], touch[side], out=kp[f"{side}_ankle"][:, 2])
-        _knee_follows(kp, side, leg_before[f"{side}_knee"], leg_before[f"{side}_ankle"], frames["pelvis"][:, :, 0])
-
-
-_LEG_KEYPOINTS = ("left_knee", "left_ankle", "right_knee", "right_ankle")
+        _knee_follows(kp, side, *legs[side], frames["pelvis"][:, :, 0])
 
 
 def _knee_follows(

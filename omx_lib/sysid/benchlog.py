@@ -71,7 +71,8 @@ def generate_bench_log(cfg: BenchConfig, effects: Effects) -> JointLog:
     params = ActuatorParams.g1_nominal()
     dt = 1.0 / cfg.rate_hz
     changes = np.array([cfg.gain_change_s]) if cfg.gain_change_s > 0 else np.zeros(0)
-    scale = np.where((t_s >= cfg.gain_change_s) & (changes.size > 0), cfg.gain_change_scale, cfg.gain_scale)
+    changed = (cfg.gain_change_s > 0) & (t_s >= cfg.gain_change_s)
+    scale = np.where(changed, cfg.gain_change_scale, cfg.gain_scale)
     q_log, qd_log, tau_log = np.zeros((n, 29)), np.zeros((n, 29)), np.zeros((n, 29))
     for k in range(n):
         q, qdot = data.qpos.copy(), data.qvel.copy()
