@@ -15,6 +15,7 @@ from omx_lib.policy.mlp import MlpPolicy, MlpPolicyConfig
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import HISTORY_STEPS, PROPRIO_COLUMNS, proprio
+from omx_lib.train import dagger_data
 from omx_lib.train.dagger import DaggerConfig, ExpertPanel, collect_round
 from omx_lib.train.dagger_data import (
     SCHEMA_VERSION,
@@ -46,10 +47,13 @@ def _random_rows(n: int, seed: int) -> Rows:
     )
 
 
-def test_parquet_round_trip_and_one_partition_returns_exactly_its_rows(tmp_path):
+def test_parquet_round_trip_and_one_partition_returns_exactly_its_rows(tmp_path, monkeypatch):
+    # Row groups of 700 rows: the squat file's ~1500 rows are gathered and written in three parts.
+    monkeypatch.setattr(dagger_data, "ROW_GROUP_ROWS", 700)
     rows = _random_rows(3000, 0)
     motion = np.random.default_rng(1).integers(0, 2, size=3000)
     write_round(tmp_path, 4, ["walk", "squat"], motion, rows)
+    assert pq.ParquetFile(partition_path(tmp_path, 4, "squat")).num_row_groups == 3
     back = read_partition(partition_path(tmp_path, 4, "squat"))
     expected = rows.take(np.flatnonzero(motion == 1))
     for name, column in vars(expected).items():

@@ -121,21 +121,22 @@ def partition_path(root: Path, round_index: int, motion: str) -> Path:
     return Path(root) / f"round={round_index:04d}" / f"motion={motion}" / "part-0.parquet"
 
 
-def write_table(table: pa.Table, path: Path) -> None:
-    """Uncompressed PLAIN pages without statistics: float observations barely compress, and
-    encoding is what bounds the write rate."""
-    write_atomic(
-        path,
-        lambda p: pq.write_table(
-            table,
-            p,
-            compression="none",
-            use_dictionary=False,
-            write_statistics=False,
-            data_page_version="2.0",
-            row_group_size=1 << 16,
-        ),
-    )
+ROW_GROUP_ROWS = 1 << 16
+_WRITE_OPTIONS = {"compression": "none", "use_dictionary": False, "write_statistics": False, "data_page_version": "2.0"}
+
+
+def write_rows(rows: Rows, index: np.ndarray, path: Path) -> None:
+    """Write rows[index] to one file, one row group at a time: uncompressed PLAIN pages without
+    statistics (float observations barely compress, and encoding is what bounds the write rate).
+    Gathering a row group at a time reuses a few MB of memory instead of touching a fresh copy of
+    the whole partition, which cost up to 2x the encoding on a cold VM."""
+
+    def write(p: Path) -> None:
+        with pq.ParquetWriter(p, schema(), **_WRITE_OPTIONS) as writer:
+            for s in range(0, index.size, ROW_GROUP_ROWS):
+                writer.write_table(rows.take(index[s : s + ROW_GROUP_ROWS]).table(), row_group_size=ROW_GROUP_ROWS)
+
+    write_atomic(path, write)
 
 
 def write_round(root: Path, round_index: int, motion_names: list[str], motion_of_row: np.ndarray, rows: Rows) -> list[Path]:
@@ -147,7 +148,7 @@ def write_round(root: Path, round_index: int, motion_names: list[str], motion_of
         if index.size:
             jobs.append((partition_path(root, round_index, name), index))
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-        list(pool.map(lambda job: write_table(rows.take(job[1]).table(), job[0]), jobs))
+        list(pool.map(lambda job: write_rows(rows, job[1], job[0]), jobs))
     return [path for path, _ in jobs]
 
 
