@@ -233,6 +233,7 @@ stages:
       - omx_lib/train/__init__.py
       - omx_lib/train/dagger.py
       - omx_lib/train/dagger_data.py
+      - omx_lib/train/distributed.py
       - omx_lib/train/ppo.py
       - omx_lib/train/student.py
       - pipeline/__init__.py
@@ -550,6 +551,7 @@ stages:
       - omx_lib/train/__init__.py
       - omx_lib/train/dagger.py
       - omx_lib/train/dagger_data.py
+      - omx_lib/train/distributed.py
       - omx_lib/train/experiments.py
       - omx_lib/train/expert.py
       - omx_lib/train/posttrain.py
@@ -620,6 +622,7 @@ stages:
       - omx_lib/train/__init__.py
       - omx_lib/train/dagger.py
       - omx_lib/train/dagger_data.py
+      - omx_lib/train/distributed.py
       - omx_lib/train/experiments.py
       - omx_lib/train/expert.py
       - omx_lib/train/posttrain.py

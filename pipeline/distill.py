@@ -36,7 +36,10 @@ def distill_config(values: dict, where: str = "dagger") -> DistillStageConfig:
     dagger_keys = set(asdict(DaggerConfig()))
     dagger = typed_config(DaggerConfig, {k: v for k, v in values.items() if k in dagger_keys}, where)
     stage = {k: v for k, v in values.items() if k not in dagger_keys} | {"dagger": dagger}
-    return typed_config(DistillStageConfig, stage, where)
+    cfg = typed_config(DistillStageConfig, stage, where)
+    if cfg.processes < 1 or cfg.num_envs % cfg.processes:
+        raise InputError(PARAMS_FILE, f"{where}: num_envs {cfg.num_envs} is not a multiple of processes {cfg.processes}")
+    return cfg
 
 
 def main() -> None:

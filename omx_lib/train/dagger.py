@@ -4,6 +4,9 @@ Each round: roll out the current student over the motion library in the env (mod
 randomization), label every visited state with its motion's expert, write the round as Parquet,
 then train the student on the last `keep_rounds` rounds (1 = Alg. 1's buffer reset). In early
 rounds the expert may act instead of the student with probability beta (a beta mixture).
+
+With several processes (`omx_lib.train.distributed`) each rolls out its own worlds and writes its
+own part of the round, and all train together on every part.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ from omx_lib.motion.clips import CLIP_LENGTH_S
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import student_inputs
 from omx_lib.train.dagger_data import Rows, iter_batches, round_files
+from omx_lib.train.distributed import SINGLE, Ranks, rank_seed
 
 
 @dataclass(frozen=True)
@@ -65,16 +69,18 @@ class ExpertPanel:
 
 
 def collect_round(
-    env: TrackingEnv, student: Student, experts: ExpertPanel, steps: int, beta: float, seed: int
+    env: TrackingEnv, student: Student, experts: ExpertPanel, steps: int, beta: float, seed: int, ranks: Ranks = SINGLE
 ) -> tuple[Rows, np.ndarray]:
     """Roll out `steps` control steps in every world from a full reset; rows in world-major order
     (each world's episodes one after another, so every episode's rows are contiguous and start at
-    step 0). Returns the rows and each row's motion index."""
+    step 0). Returns the rows and each row's motion index. Episode ids are unique over the
+    processes' worlds (each process has as many)."""
     gen = torch.Generator(device=env.device).manual_seed(seed)
     obs = env.reset()
     n = env.num_envs
+    n_total = n * ranks.world_size
     clip_frames = round(CLIP_LENGTH_S * 50)
-    episode = torch.arange(n, device=env.device)
+    episode = torch.arange(n, device=env.device) + ranks.rank * n
     log: dict[str, list[torch.Tensor]] = {
         k: []
         for k in (
@@ -105,7 +111,7 @@ def collect_round(
             obs, _, terminated, time_out, _ = env.step(torch.where(expert_acted[:, None], expert_action, student_action))
             log["terminated"].append(terminated)
             log["time_out"].append(time_out)
-            episode = torch.where(terminated | time_out, episode + n, episode)
+            episode = torch.where(terminated | time_out, episode + n_total, episode)
 
     def world_major(key: str, dtype) -> np.ndarray:
         x = torch.stack(log[key]).cpu().numpy()  # (T, N, ...)
@@ -128,9 +134,17 @@ def collect_round(
 
 
 def train_on_rounds(
-    student: nn.Module, optimizer: torch.optim.Optimizer, root: Path, rounds: list[int], cfg: DaggerConfig, seed: int
+    student: nn.Module,
+    optimizer: torch.optim.Optimizer,
+    root: Path,
+    rounds: list[int],
+    cfg: DaggerConfig,
+    seed: int,
+    ranks: Ranks = SINGLE,
 ) -> float:
-    """`cfg.epochs` passes over the given rounds' Parquet files; returns the mean loss of the last pass."""
+    """`cfg.epochs` passes over the given rounds' Parquet files; returns the mean loss of the last
+    pass. With several processes each streams every file and trains on its share of each batch,
+    its loss weighted by that share, so the averaged gradient is the whole batch's."""
     files = round_files(root, rounds)
     device = next(student.parameters()).device
     student.train()
@@ -138,30 +152,43 @@ def train_on_rounds(
     for epoch in range(cfg.epochs):
         total, count = 0.0, 0
         for b in iter_batches(files, cfg.batch_size, seed=seed * 1000 + epoch):
-            loss = student.loss(b.proprio.to(device), b.command.to(device), b.history.to(device), b.expert_action.to(device))
+            rows = b.proprio.shape[0]
+            if rows < ranks.world_size:  # a last batch too small to give every process a row
+                continue
+            share = ranks.batch_share(rows)
+            batch = (b.proprio, b.command, b.history, b.expert_action)
+            proprio, command, history, expert_action = (x[share].to(device) for x in batch)
+            loss = student.loss(proprio, command, history, expert_action)
             if not torch.isfinite(loss):
                 raise FloatingPointError(f"distillation loss is {loss.item()} in epoch {epoch}; stopping")
             optimizer.zero_grad()
-            loss.backward()
+            if ranks.world_size == 1:
+                loss.backward()
+            else:
+                (loss * (proprio.shape[0] * ranks.world_size / rows)).backward()
+            ranks.average_gradients(student)
             nn.utils.clip_grad_norm_(student.parameters(), 1.0)
             optimizer.step()
-            total += loss.item() * b.proprio.shape[0]
-            count += b.proprio.shape[0]
+            total += loss.item() * proprio.shape[0]
+            count += proprio.shape[0]
+        total, count = ranks.sum([total, count])
         mean = total / max(count, 1)
     student.eval()
     return mean
 
 
-def round_summary(rows: Rows) -> dict[str, float]:
-    """Episode statistics of a round's rollout and the student-expert action gap."""
+def round_summary(rows: Rows, ranks: Ranks = SINGLE) -> dict[str, float]:
+    """Episode statistics of a round's rollout (all processes') and the student-expert action gap."""
     ended = rows.terminated | rows.time_out
-    gap = np.sqrt(np.mean((rows.student_action - rows.expert_action) ** 2))
+    gap = (rows.student_action - rows.expert_action).astype(np.float64)
+    sums = [rows.step.shape[0], ended.sum(), rows.terminated.sum(), rows.step[ended].sum(), (gap**2).sum(), gap.size]
+    n_rows, n_ended, n_terminated, ended_steps, gap_sq, gap_size = ranks.sum([float(v) for v in sums])
     return {
-        "rows": int(rows.step.shape[0]),
-        "episodes_ended": int(ended.sum()),
-        "terminations": int(rows.terminated.sum()),
-        "mean_episode_steps": float(rows.step[ended].mean() + 1) if ended.any() else float("nan"),
-        "student_expert_rmse": float(gap),
+        "rows": int(n_rows),
+        "episodes_ended": int(n_ended),
+        "terminations": int(n_terminated),
+        "mean_episode_steps": ended_steps / n_ended + 1 if n_ended else float("nan"),
+        "student_expert_rmse": float(np.sqrt(gap_sq / max(gap_size, 1))),
     }
 
 
@@ -181,11 +208,13 @@ def distill(
     checkpoint: Path,
     fingerprint: str,
     log_name: str,
+    ranks: Ranks = SINGLE,
 ) -> DistillResult:
     """Alg. 1 for `cfg.rounds` rounds: collect a round with the student acting (the expert with
     probability beta), write it to `data_dir` as Parquet, train on the last `keep_rounds` rounds,
     checkpoint. A checkpoint whose `fingerprint` matches resumes after its last round; rounds of
-    another configuration, or one interrupted before its checkpoint, are deleted first."""
+    another configuration, or one interrupted before its checkpoint, are deleted first. With
+    several processes, rank 0 deletes, checkpoints and logs, and each process writes its own part."""
     from omx_lib.io import read_torch, write_torch
     from omx_lib.train.dagger_data import write_round
 
@@ -199,25 +228,33 @@ def distill(
             student.load_state_dict(state["student"])
             optimizer.load_state_dict(state["optimizer"])
             start_round, curve = state["rounds_done"], state["curve"]
-            print(f"{log_name}: resuming after round {start_round}")
-    if start_round == 0 and data_dir.exists():
-        shutil.rmtree(data_dir)
-    for stale in data_dir.glob("round=*") if data_dir.exists() else []:
-        if int(stale.name.split("=")[1]) >= start_round:
-            shutil.rmtree(stale)
+            if ranks.main:
+                print(f"{log_name}: resuming after round {start_round}")
+    ranks.broadcast_parameters(student)
+    if ranks.main:
+        if start_round == 0 and data_dir.exists():
+            shutil.rmtree(data_dir)
+        for stale in data_dir.glob("round=*") if data_dir.exists() else []:
+            if int(stale.name.split("=")[1]) >= start_round:
+                shutil.rmtree(stale)
+    ranks.barrier()
     student.eval()
     for r in range(start_round, cfg.rounds):
         t0 = time.time()
-        rows, motion_of_row = collect_round(env, student, experts, cfg.steps_per_round, cfg.beta(r), cfg.seed * 10_000 + r)
-        write_round(data_dir, r, motions, motion_of_row, rows)
+        seed = rank_seed(cfg.seed * 10_000 + r, ranks.rank)
+        rows, motion_of_row = collect_round(env, student, experts, cfg.steps_per_round, cfg.beta(r), seed, ranks)
+        write_round(data_dir, r, motions, motion_of_row, rows, part=ranks.rank)
+        ranks.barrier()  # every part is on disk before anyone trains on the round
         t_collect = time.time() - t0
         kept = list(range(max(0, r + 1 - cfg.keep_rounds), r + 1))
-        loss = train_on_rounds(student, optimizer, data_dir, kept, cfg, seed=r)
-        row = {"round": r + 1, "beta": cfg.beta(r), **round_summary(rows), "loss": loss}
+        loss = train_on_rounds(student, optimizer, data_dir, kept, cfg, seed=r, ranks=ranks)
+        row = {"round": r + 1, "beta": cfg.beta(r), **round_summary(rows, ranks), "loss": loss}
         curve.append(row)
         timing["round"].append(r + 1)
         timing["collect_s"].append(round(t_collect, 1))
         timing["train_s"].append(round(time.time() - t0 - t_collect, 1))
+        if not ranks.main:
+            continue
         print(
             f"{log_name} round {r + 1:3d}  loss {loss:.4f}  student-expert rmse {row['student_expert_rmse']:.3f}  "
             f"episode {row['mean_episode_steps']:.0f} steps  ({t_collect:.0f} s + {timing['train_s'][-1]:.0f} s)",

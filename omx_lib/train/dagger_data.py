@@ -1,5 +1,5 @@
 """DAgger data as a Parquet dataset: one row per visited state, hive-partitioned by round and motion
-(`<root>/round=0003/motion=walk/part-0.parquet`).
+(`<root>/round=0003/motion=walk/part-0.parquet`; part k is the rows of distillation process k).
 
 Schema (version in the file metadata, key `omx.schema_version`):
 
@@ -9,7 +9,7 @@ Schema (version in the file metadata, key `omx.schema_version`):
 | expert_action | fixed_size_binary[116]: 29 float32 | the motion's expert on `actor` (deterministic mean) |
 | student_action | fixed_size_binary[116]: 29 float32 | the student's action on the same state |
 | expert_acted | bool | the expert's action was executed (beta mixture) |
-| episode | int64 | episode id, unique within the round |
+| episode | int64 | episode id, unique within the round (across its parts) |
 | step | int32 | control step within the episode (0 = the reset state) |
 | clip | int32 | 10 s clip of the motion the frame falls in |
 | frame | int32 | frame of the motion |
@@ -117,8 +117,8 @@ class Rows:
         return Rows(**out)
 
 
-def partition_path(root: Path, round_index: int, motion: str) -> Path:
-    return Path(root) / f"round={round_index:04d}" / f"motion={motion}" / "part-0.parquet"
+def partition_path(root: Path, round_index: int, motion: str, part: int = 0) -> Path:
+    return Path(root) / f"round={round_index:04d}" / f"motion={motion}" / f"part-{part}.parquet"
 
 
 ROW_GROUP_ROWS = 1 << 16
@@ -139,14 +139,16 @@ def write_rows(rows: Rows, index: np.ndarray, path: Path) -> None:
     write_atomic(path, write)
 
 
-def write_round(root: Path, round_index: int, motion_names: list[str], motion_of_row: np.ndarray, rows: Rows) -> list[Path]:
-    """Write one round, one file per motion (in parallel threads: pyarrow releases the GIL); each
-    motion's rows keep their order, so episodes stay contiguous. Files are written atomically."""
+def write_round(
+    root: Path, round_index: int, motion_names: list[str], motion_of_row: np.ndarray, rows: Rows, part: int = 0
+) -> list[Path]:
+    """Write one round's part, one file per motion (in parallel threads: pyarrow releases the GIL);
+    each motion's rows keep their order, so episodes stay contiguous. Files are written atomically."""
     jobs = []
     for m, name in enumerate(motion_names):
         index = np.flatnonzero(motion_of_row == m)
         if index.size:
-            jobs.append((partition_path(root, round_index, name), index))
+            jobs.append((partition_path(root, round_index, name, part), index))
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
         list(pool.map(lambda job: write_rows(rows, job[1], job[0]), jobs))
     return [path for path, _ in jobs]
@@ -249,4 +251,4 @@ def iter_batches(
 
 
 def round_files(root: Path, rounds: list[int]) -> list[Path]:
-    return sorted(p for r in rounds for p in (Path(root) / f"round={r:04d}").glob("motion=*/part-0.parquet"))
+    return sorted(p for r in rounds for p in (Path(root) / f"round={r:04d}").glob("motion=*/part-*.parquet"))

@@ -4,7 +4,7 @@ experiment stages (Q2 scalability, Q3 capacity) share."""
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import torch
@@ -21,6 +21,7 @@ from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import student_inputs
 from omx_lib.train.dagger import DaggerConfig, DistillResult, ExpertPanel, distill
 from omx_lib.train.dagger_data import SCHEMA_VERSION as DAGGER_SCHEMA_VERSION
+from omx_lib.train.distributed import Ranks, launch, rank_device, rank_seed
 
 
 @dataclass(frozen=True)
@@ -29,6 +30,9 @@ class DistillStageConfig:
     backend: str = "batch"
     device: str = "cpu"
     torch_threads: int = 1
+    # Distillation processes on this host: one per GPU (cuda:0..P-1, NCCL) or CPU processes (gloo),
+    # each with num_envs / processes worlds (omx_lib.train.distributed).
+    processes: int = 1
     eval_rollouts: int = 10
     # Experts below this evaluation success are distilled anyway (the CPU demo's are), with a warning
     # here and in the reports: a student of failing experts learns to fail.
@@ -81,22 +85,62 @@ def distill_student(
             f"WARNING: the expert of {m} succeeds in {s:.0%} of its evaluation episodes "
             f"(below dagger.min_expert_success = {cfg.min_expert_success:.0%}); distilling it anyway"
         )
-    torch.manual_seed(cfg.dagger.seed)
     motion_files = [Path("data/retargeted") / f"{m}.npz" for m in motions]
-    library = [load_canonical(f) for f in motion_files]
-    experts = ExpertPanel([load_expert(EXPERTS_DIR / m, cfg.device) for m in motions])
     env_cfg = distillation(
         expert_env["action_prior"], cfg.dagger.seed,
         num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, action_check_every=cfg.dagger.steps_per_round,
     )  # fmt: skip
-    student, student_cfg = build_student(kind, flow_cfg, mlp_depth)
-    student = student.to(cfg.device)
+    with torch.random.fork_rng():
+        _, student_cfg = build_student(kind, flow_cfg, mlp_depth)
     keyed = {"student": kind, "student_cfg": student_cfg, "dagger": asdict(cfg.dagger), "env": asdict(env_cfg)}
+    keyed["processes"] = cfg.processes
     # What a checkpoint must match to be resumed: everything but the number of rounds, and rounds
     # on disk this code can read.
     resumable = keyed | {"dagger": asdict(cfg.dagger) | {"rounds": None}, "dagger_schema": DAGGER_SCHEMA_VERSION}
     fingerprint = digest(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
-    env = TrackingEnv(env_cfg, library)
     out.mkdir(parents=True, exist_ok=True)
-    result = distill(env, student, experts, motions, cfg.dagger, data_dir, out / "checkpoint.pt", fingerprint, log_name)
-    return Distilled(student, student_cfg, library, env_cfg, int(expert_env["seed"]), keyed, result, weak)
+    checkpoint = out / "checkpoint.pt"
+    job = _Job(kind, flow_cfg, mlp_depth, motions, motion_files, env_cfg, cfg.dagger, data_dir, checkpoint, fingerprint, log_name)
+    if cfg.processes == 1:
+        student, result = _distill_rank(Ranks(), job, cfg.torch_threads)
+    else:
+        student, result = launch(_distill_rank, cfg.processes, cfg.device, job, cfg.torch_threads)
+    library = [load_canonical(f) for f in motion_files]
+    return Distilled(student.to(cfg.device).eval(), student_cfg, library, env_cfg, int(expert_env["seed"]), keyed, result, weak)
+
+
+@dataclass(frozen=True)
+class _Job:
+    """What a distillation process needs to build its own env, experts and student."""
+
+    kind: str
+    flow_cfg: FlowPolicyConfig
+    mlp_depth: int
+    motions: list[str]
+    motion_files: list[Path]
+    env_cfg: EnvConfig
+    dagger: DaggerConfig
+    data_dir: Path
+    checkpoint: Path
+    fingerprint: str
+    log_name: str
+
+
+def _distill_rank(ranks: Ranks, job: _Job, torch_threads: int) -> tuple[nn.Module, DistillResult]:
+    """One process's distillation, its share of the worlds on its own device: the student (on the
+    CPU) and the rounds' result."""
+    torch.set_num_threads(torch_threads)
+    device = rank_device(job.env_cfg.device, ranks.rank)
+    torch.manual_seed(job.dagger.seed)
+    library = [load_canonical(f) for f in job.motion_files]
+    experts = ExpertPanel([load_expert(EXPERTS_DIR / m, device) for m in job.motions])
+    student, _ = build_student(job.kind, job.flow_cfg, job.mlp_depth)
+    if ranks.rank:  # the flow loss's noise of its own; rank 0's is the one-process run's
+        torch.manual_seed(rank_seed(job.dagger.seed, ranks.rank))
+    worlds = job.env_cfg.num_envs // ranks.world_size
+    env_cfg = replace(job.env_cfg, num_envs=worlds, device=device, seed=rank_seed(job.env_cfg.seed, ranks.rank))
+    env = TrackingEnv(env_cfg, library)
+    student = student.to(device)
+    dagger, log_name = job.dagger, job.log_name
+    result = distill(env, student, experts, job.motions, dagger, job.data_dir, job.checkpoint, job.fingerprint, log_name, ranks)
+    return student.cpu(), result
