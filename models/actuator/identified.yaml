@@ -1,4 +1,4 @@
-commit: ae8fe0213cd11b5d6d0b1495a36a23e937b21309
+commit: 659f4bc5037930ccb2fe849fe74c380196f0848a
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
@@ -227,7 +227,7 @@ logs:
       identified: 0.04469238730797971
       injected: 0.020001455163602386
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: 538a1c13b04b3d63c6054e1145006d7003a3c0fc915bdf9f5e860810e8024b9c
+  sha256: cdaf6e0f5cc51b1005b7306c7160700f55f954293ba5df108871b2dbbef48f22
   synthetic: true
   control_rate_hz: 50.0
   gains: the log's
@@ -238,62 +238,62 @@ logs:
   - effect: encoder_bias
     joint: left_hip_roll_joint
     params:
-      b_rad: 0.0075912697374835745
+      b_rad: 0.00759126469999034
     ci95:
       b_rad:
-      - 0.006824016913265221
-      - 0.008117564911594
-    heldout_rmse_before: 0.9675652868491608
-    heldout_rmse_after: 0.3204077226841218
+      - 0.006824010703075876
+      - 0.008117558976871088
+    heldout_rmse_before: 0.9675654782114894
+    heldout_rmse_after: 0.32040795176514403
     drop_ci95:
-    - 0.6114234582956103
-    - 0.6788987484320309
-    bic_before: -99.38933201579854
-    bic_after: -557.793842830555
+    - 0.6114238096585499
+    - 0.6788984817426115
+    bic_before: -99.38958127673516
+    bic_after: -557.7936711851388
     accepted: true
-    diagnostic: 0.09327735270515425
+    diagnostic: 0.09327728032308302
     why_rejected: ''
     rejected_by: ''
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.1506516906806513
+      g: 0.15065169191578484
     ci95:
       g:
-      - 0.14959752648374486
-      - 0.15263620058635152
-    heldout_rmse_before: 1.4152417116412017
-    heldout_rmse_after: 0.22728156622591653
+      - 0.14959752996483583
+      - 0.15263619100823533
+    heldout_rmse_before: 1.4152414105981395
+    heldout_rmse_after: 0.22728149251256147
     drop_ci95:
-    - 0.8641460809985518
-    - 1.6114335350699753
-    bic_before: 295.0106611105861
-    bic_after: -792.2393909142916
+    - 0.8641456427684558
+    - 1.611433488247069
+    bic_before: 295.0104921043849
+    bic_after: -792.2395389105358
     accepted: true
-    diagnostic: 0.6053243910823718
+    diagnostic: 0.6053242548189232
     why_rejected: ''
     rejected_by: ''
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.4963608746739945
-      Fv_nm_s_rad: -0.006759512791228414
+      Fc_nm: 1.496360759642381
+      Fv_nm_s_rad: -0.0067594571370756164
     ci95:
       Fc_nm:
-      - 1.43938453837778
-      - 1.5356363358308383
+      - 1.4393842866874431
+      - 1.5356363333980363
       Fv_nm_s_rad:
-      - -0.022717370926579664
-      - 0.019476704456918147
-    heldout_rmse_before: 1.1147799581097835
-    heldout_rmse_after: 0.8392476637825852
+      - -0.0227173539017139
+      - 0.019476618161945174
+    heldout_rmse_before: 1.1147800461541697
+    heldout_rmse_after: 0.8392476014883545
     drop_ci95:
-    - 0.005886078679403243
-    - 0.5751677745423207
-    bic_before: 147.3392796189597
-    bic_after: -361.3247637812989
+    - 0.005886601836347717
+    - 0.5751678236207017
+    bic_before: 147.33923621993475
+    bic_after: -361.3249975267148
     accepted: true
-    diagnostic: 0.2940925358200881
+    diagnostic: 0.29409265269211093
     why_rejected: ''
     rejected_by: ''
   rounds: 3
@@ -313,8 +313,8 @@ logs:
     - effect: friction
       joint: right_hip_pitch_joint
       params:
-        Fc_nm: -0.0273832477344638
-        Fv_nm_s_rad: 0.007258154237596893
+        Fc_nm: -0.02738322482774485
+        Fv_nm_s_rad: 0.007258141602537268
       test: BIC
       why: the BIC does not improve
     - effect: backlash
@@ -326,149 +326,149 @@ logs:
     - effect: encoder_bias
       joint: left_hip_pitch_joint
       params:
-        b_rad: 0.00028039549605571274
+        b_rad: 0.0002803964595828396
       test: BIC
       why: the BIC does not improve
     - effect: friction
       joint: right_hip_pitch_joint
       params:
-        Fc_nm: -0.0273832477344638
-        Fv_nm_s_rad: 0.007258154237596893
+        Fc_nm: -0.02738322482774485
+        Fv_nm_s_rad: 0.007258141602537268
       test: BIC
       why: the BIC does not improve
   proposed_effects:
   - joint: left_hip_roll_joint
     formula: 0.31 sin(27 q - 2.31) + 0.0238 sign(qdot)
     terms:
-      sin(27 q): -0.20800234837737877
-      cos(27 q): -0.23002674729708367
-      sign(qdot): 0.023776984966558664
+      sin(27 q): -0.20800200478342315
+      cos(27 q): -0.2300272973743515
+      sign(qdot): 0.023777106772119912
     ci95:
       sin(27 q):
-      - -0.2244290739205956
-      - -0.1811632974830953
+      - -0.2244288228273728
+      - -0.18116297067578627
       cos(27 q):
-      - -0.2638060731322962
-      - -0.1931030577692848
+      - -0.2638067781988969
+      - -0.19310337807421712
       sign(qdot):
-      - -0.0016018111459675725
-      - 0.05203435729719836
+      - -0.0016017371689386792
+      - 0.052034140151576855
     heldout_rmse_nm:
-    - 0.3204077226841218
-    - 0.22328836062602841
+    - 0.32040795176514403
+    - 0.22328826072248334
     drop_ci95:
-    - 0.05371743698885473
-    - 0.13309922077012115
+    - 0.053717538651356166
+    - 0.13309955728624348
     position_lookup: null
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.1147799581097835
-        left_hip_roll_joint: 0.9675652868491608
-        left_hip_yaw_joint: 0.12721111515753541
-        left_knee_joint: 1.4152417116412017
-        left_ankle_pitch_joint: 0.12222179617055941
-        left_ankle_roll_joint: 0.12685494744811154
-        right_hip_pitch_joint: 0.20478511040245057
-        right_hip_roll_joint: 0.20686373241960343
-        right_hip_yaw_joint: 0.14058376711288254
-        right_knee_joint: 0.22751479199084515
-        right_ankle_pitch_joint: 0.11960807589495492
-        right_ankle_roll_joint: 0.11877418735606339
+        left_hip_pitch_joint: 1.1147800461541697
+        left_hip_roll_joint: 0.9675654782114894
+        left_hip_yaw_joint: 0.12721112161158554
+        left_knee_joint: 1.4152414105981395
+        left_ankle_pitch_joint: 0.12222178062492169
+        left_ankle_roll_joint: 0.12685494498371286
+        right_hip_pitch_joint: 0.20478500235377836
+        right_hip_roll_joint: 0.2068637570292415
+        right_hip_yaw_joint: 0.14058376176252313
+        right_knee_joint: 0.22751475909415528
+        right_ankle_pitch_joint: 0.1196081236906631
+        right_ankle_roll_joint: 0.11877417957617481
     identified:
       actuator:
-        left_hip_pitch_joint: 0.8392476637825852
-        left_hip_roll_joint: 0.3204077226841218
-        left_hip_yaw_joint: 0.12721111515753541
-        left_knee_joint: 0.22728156622591653
-        left_ankle_pitch_joint: 0.12222179617055941
-        left_ankle_roll_joint: 0.12685494744811154
-        right_hip_pitch_joint: 0.20478511040245057
-        right_hip_roll_joint: 0.20686373241960343
-        right_hip_yaw_joint: 0.14058376711288254
-        right_knee_joint: 0.22751479199084515
-        right_ankle_pitch_joint: 0.11960807589495492
-        right_ankle_roll_joint: 0.11877418735606339
+        left_hip_pitch_joint: 0.8392476014883545
+        left_hip_roll_joint: 0.32040795176514403
+        left_hip_yaw_joint: 0.12721112161158554
+        left_knee_joint: 0.22728149251256147
+        left_ankle_pitch_joint: 0.12222178062492169
+        left_ankle_roll_joint: 0.12685494498371286
+        right_hip_pitch_joint: 0.20478500235377836
+        right_hip_roll_joint: 0.2068637570292415
+        right_hip_yaw_joint: 0.14058376176252313
+        right_knee_joint: 0.22751475909415528
+        right_ankle_pitch_joint: 0.1196081236906631
+        right_ankle_roll_joint: 0.11877417957617481
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.3756585166955935
-        lag1_autocorr: 0.406146125603168
-        corr_q: 0.053323548202238544
-        corr_qdot: 0.040795249789113204
-        corr_tau: 0.008438273582700736
+        rmse_over_noise_floor: 1.3756586301439147
+        lag1_autocorr: 0.4061464918287293
+        corr_q: 0.05332309439325626
+        corr_qdot: 0.040795230892237154
+        corr_tau: 0.008438986285107107
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.4436903045067604
-        lag1_autocorr: 0.4895447254258036
-        corr_q: 0.6160449709075202
-        corr_qdot: 0.043174302555437014
-        corr_tau: 0.3312135178136202
+        rmse_over_noise_floor: 1.443691539257401
+        lag1_autocorr: 0.4895453604186905
+        corr_q: 0.6160452803823316
+        corr_qdot: 0.043174368332962725
+        corr_tau: 0.3312129152812923
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0026270738909004
-        lag1_autocorr: -0.025078255013974503
-        corr_q: 0.023293673555802766
-        corr_qdot: 0.04386670404459385
-        corr_tau: 0.09120944248430722
+        rmse_over_noise_floor: 1.0026270183411654
+        lag1_autocorr: -0.025078398392733677
+        corr_q: 0.023293867083756144
+        corr_qdot: 0.04386669019220078
+        corr_tau: 0.09120960111527264
       left_knee_joint:
-        rmse_over_noise_floor: 0.9576648344998235
-        lag1_autocorr: -0.03658767603493423
-        corr_q: 0.04706928815981184
-        corr_qdot: 0.09079328125105209
-        corr_tau: 0.02432113049053299
+        rmse_over_noise_floor: 0.9576648382587665
+        lag1_autocorr: -0.036587645757740345
+        corr_q: 0.04706950310569703
+        corr_qdot: 0.09079314460641069
+        corr_tau: 0.024321342071254706
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.985830182468598
-        lag1_autocorr: -0.04017079434053373
-        corr_q: 0.05342870388196707
-        corr_qdot: 0.024156535986902646
-        corr_tau: 0.09012257716438493
+        rmse_over_noise_floor: 0.9858300130082477
+        lag1_autocorr: -0.04017108508180107
+        corr_q: 0.0534284193956325
+        corr_qdot: 0.024156308189852232
+        corr_tau: 0.0901221883338912
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9709417460936872
-        lag1_autocorr: -0.06652869024004994
-        corr_q: 0.07672220035803248
-        corr_qdot: 0.032047210549255696
-        corr_tau: 0.0404107582889738
+        rmse_over_noise_floor: 0.9709417913865975
+        lag1_autocorr: -0.06652864044279956
+        corr_q: 0.07672234281839621
+        corr_qdot: 0.032047011747266395
+        corr_tau: 0.040410536590030154
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.9707606903896652
-        lag1_autocorr: -0.0565775494740472
-        corr_q: 0.0694344159295511
-        corr_qdot: 0.04904143954641088
-        corr_tau: 0.017434542757936114
+        rmse_over_noise_floor: 0.9707604290771135
+        lag1_autocorr: -0.056577849771198355
+        corr_q: 0.06943484058975549
+        corr_qdot: 0.049041599986709636
+        corr_tau: 0.017435070871064443
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.971063456664141
-        lag1_autocorr: -0.029387853779737683
-        corr_q: 0.04864737938625123
-        corr_qdot: 0.048723679476776416
-        corr_tau: 0.03247551275516151
+        rmse_over_noise_floor: 0.971063096032887
+        lag1_autocorr: -0.02938842550328023
+        corr_q: 0.04864735096919898
+        corr_qdot: 0.0487238387178717
+        corr_tau: 0.032475080087280124
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.9659391351838521
-        lag1_autocorr: -0.07413855276078125
-        corr_q: 0.021801315539508287
-        corr_qdot: 0.05061741513818588
-        corr_tau: 0.054909881815488545
+        rmse_over_noise_floor: 0.9659391836665276
+        lag1_autocorr: -0.07413854989270616
+        corr_q: 0.021801366465633857
+        corr_qdot: 0.05061724819490035
+        corr_tau: 0.054909602065775075
       right_knee_joint:
-        rmse_over_noise_floor: 1.0134018796243494
-        lag1_autocorr: -0.005373409597916377
-        corr_q: 0.04404571062372319
-        corr_qdot: 0.03063867010486069
-        corr_tau: 0.026742561018666042
+        rmse_over_noise_floor: 1.0134018937071712
+        lag1_autocorr: -0.0053734589275717245
+        corr_q: 0.044045670003583934
+        corr_qdot: 0.030638760605698208
+        corr_tau: 0.026742768012333114
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9778240271550201
-        lag1_autocorr: -0.03244277675142924
-        corr_q: 0.03576375138574684
-        corr_qdot: 0.010891228447295396
-        corr_tau: 0.0033947342548012282
+        rmse_over_noise_floor: 0.9778234917686792
+        lag1_autocorr: -0.032443586151950685
+        corr_q: 0.03576401793774097
+        corr_qdot: 0.010891284374527369
+        corr_tau: 0.0033949639463925554
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9514585965728899
-        lag1_autocorr: -0.06664150611879771
-        corr_q: 0.040852400011143986
-        corr_qdot: 0.06561095566581165
-        corr_tau: 0.04224627388688906
+        rmse_over_noise_floor: 0.951458631860763
+        lag1_autocorr: -0.06664147593009136
+        corr_q: 0.04085237598032356
+        corr_qdot: 0.06561091731953334
+        corr_tau: 0.042246198028798275
   replay_rmse:
     position_mrad:
-      nominal: 8.667405264301834
-      identified: 8.102183515785217
-      injected: 8.061116008786653
+      nominal: 8.664063649092876
+      identified: 8.102175533887435
+      injected: 8.061109735684756
     velocity_rad_s:
-      nominal: 0.40850903140231065
-      identified: 0.38968698899214893
-      injected: 0.396495739800401
+      nominal: 0.40842651695308424
+      identified: 0.3896873276048782
+      injected: 0.3964960961937157
