@@ -139,6 +139,7 @@ stages:
       - omx_lib/robot/model.py
       - omx_lib/sim/__init__.py
       - omx_lib/sim/actuator.py
+      - omx_lib/sim/actuator_warp.py
       - omx_lib/sim/backends.py
       - omx_lib/sim/config.py
       - omx_lib/sim/env.py
@@ -222,6 +223,7 @@ stages:
       - omx_lib/robot/model.py
       - omx_lib/sim/__init__.py
       - omx_lib/sim/actuator.py
+      - omx_lib/sim/actuator_warp.py
       - omx_lib/sim/backends.py
       - omx_lib/sim/config.py
       - omx_lib/sim/env.py
@@ -311,6 +313,7 @@ stages:
     - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
     - omx_lib/sim/actuator.py
+    - omx_lib/sim/actuator_warp.py
     - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
     - omx_lib/sim/env.py
@@ -377,6 +380,7 @@ stages:
       - omx_lib/robot/model.py
       - omx_lib/sim/__init__.py
       - omx_lib/sim/actuator.py
+      - omx_lib/sim/actuator_warp.py
       - omx_lib/sim/backends.py
       - omx_lib/sim/config.py
       - omx_lib/sim/env.py
@@ -429,6 +433,7 @@ stages:
     - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
     - omx_lib/sim/actuator.py
+    - omx_lib/sim/actuator_warp.py
     - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
     - omx_lib/sim/env.py
@@ -486,6 +491,7 @@ stages:
     - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
     - omx_lib/sim/actuator.py
+    - omx_lib/sim/actuator_warp.py
     - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
     - omx_lib/sim/env.py
@@ -539,6 +545,7 @@ stages:
       - omx_lib/robot/model.py
       - omx_lib/sim/__init__.py
       - omx_lib/sim/actuator.py
+      - omx_lib/sim/actuator_warp.py
       - omx_lib/sim/backends.py
       - omx_lib/sim/config.py
       - omx_lib/sim/env.py
@@ -610,6 +617,7 @@ stages:
       - omx_lib/robot/model.py
       - omx_lib/sim/__init__.py
       - omx_lib/sim/actuator.py
+      - omx_lib/sim/actuator_warp.py
       - omx_lib/sim/backends.py
       - omx_lib/sim/config.py
       - omx_lib/sim/env.py
@@ -714,6 +722,7 @@ stages:
     - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
     - omx_lib/sim/actuator.py
+    - omx_lib/sim/actuator_warp.py
     - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
     - omx_lib/sim/env.py
@@ -763,6 +772,7 @@ stages:
     - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
     - omx_lib/sim/actuator.py
+    - omx_lib/sim/actuator_warp.py
     - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
     - omx_lib/sim/env.py
@@ -814,6 +824,7 @@ stages:
     - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
     - omx_lib/sim/actuator.py
+    - omx_lib/sim/actuator_warp.py
     - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
     - omx_lib/sim/env.py
@@ -852,6 +863,7 @@ stages:
     - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
     - omx_lib/sim/actuator.py
+    - omx_lib/sim/actuator_warp.py
     - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
     - omx_lib/sim/env.py
@@ -892,6 +904,7 @@ stages:
     - omx_lib/robot/model.py
     - omx_lib/sim/__init__.py
     - omx_lib/sim/actuator.py
+    - omx_lib/sim/actuator_warp.py
     - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
     - omx_lib/sim/env.py

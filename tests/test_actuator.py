@@ -2,6 +2,7 @@
 
 import itertools
 import math
+from dataclasses import replace
 
 import pytest
 import torch
@@ -147,3 +148,46 @@ def test_actuator_model_counts_envelope_clipping():
     tau = model(target, q, torch.zeros(2, 29))
     assert tau[1, knee] == pytest.approx(g1.motor_of("left_knee_joint").tau_y2_nm)  # at rest: the braking ceiling Y2
     assert model.clipped_substeps.tolist() == [0.0, 1.0] and model.substeps == 1
+
+
+@pytest.mark.parametrize("identified", [False, True])
+def test_warp_kernel_agrees_with_the_torch_model(identified):
+    """The Warp kernel the Warp backend runs inside its graph against the torch reference, on
+    Warp's CPU device: every quadrant, the taper, speeds near rest (friction capped), delayed
+    targets; with `identified`, a torque gain and a position-dependent torque as well."""
+    import warp as wp
+
+    from omx_lib.sim.actuator import ActuatorModel, PositionTorque
+    from omx_lib.sim.actuator_warp import WarpActuator
+
+    gen = torch.Generator().manual_seed(0)
+    n = 256
+    p = P
+    if identified:
+        harmonics = torch.tensor([8.0, 12.0])
+        sin_nm, cos_nm = torch.randn(29, 2, generator=gen), torch.randn(29, 2, generator=gen)
+        q0 = torch.tensor(g1.DEFAULT_JOINT_POS, dtype=torch.float32)
+        position = PositionTorque(harmonics, sin_nm, cos_nm, torch.randn(29, generator=gen), q0)
+        p = replace(P, torque_gain=1 + 0.1 * torch.randn(29, generator=gen), position_torque=position)
+    qpos = torch.randn(n, 36, generator=gen)
+    speed = torch.where(torch.rand(n, 29, generator=gen) < 0.3, 1e-3, 40.0)  # a third near rest
+    qvel = torch.cat([torch.randn(n, 6, generator=gen), speed * (2 * torch.rand(n, 29, generator=gen) - 1)], dim=1)
+    # Half the worlds ask for small corrections at low speed (nothing clipped), half for up to 1 rad.
+    calm = torch.rand(n, 1, generator=gen) < 0.5
+    qvel[:, 6:] = torch.where(calm, 0.01 * qvel[:, 6:], qvel[:, 6:])
+    offset = torch.where(calm, 0.01, 1.0)
+    target_new = qpos[:, 7:] + offset * (2 * torch.rand(n, 29, generator=gen) - 1)
+    target_old = qpos[:, 7:] + offset * (2 * torch.rand(n, 29, generator=gen) - 1)
+    delay = torch.randint(0, 3, (n,), generator=gen, dtype=torch.int32)
+    reference, kernel = ActuatorModel(p, n, 0.005), ActuatorModel(p, n, 0.005)
+    wp.init()
+    with wp.ScopedDevice("cpu"):
+        actuator = WarpActuator(kernel, n, "cpu")
+        ctrl = torch.zeros(n, 29)
+        arrays = [wp.from_torch(x) for x in (target_new, target_old, delay, qpos, qvel, ctrl)]
+        for substep in range(3):
+            actuator.launch(*arrays[:3], substep, *arrays[3:])
+            want = reference(torch.where(delay[:, None] > substep, target_old, target_new), qpos[:, 7:], qvel[:, 6:])
+            assert torch.allclose(ctrl, want, rtol=1e-5, atol=1e-4), float((ctrl - want).abs().max())
+    assert 0 < reference.clipped_substeps.sum() < 3 * n  # some worlds clipped, not all
+    assert torch.equal(kernel.clipped_substeps, reference.clipped_substeps)

@@ -15,8 +15,10 @@ from omx_lib.sim.terrain import TerrainConfig
 COMPARED_TERMS = ("anchor_pos", "anchor_ori", "body_pos", "body_ori", "body_lin_vel", "body_ang_vel", "joint_limit")
 
 
-def _rollout(cfg: EnvConfig, motion, steps: int) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+def _rollout(cfg: EnvConfig, motion, steps: int, env_out: list | None = None) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
     env = TrackingEnv(cfg, [motion])
+    if env_out is not None:
+        env_out.append(env)
     ids = torch.arange(cfg.num_envs)
     env.start_episodes(ids, ids * 0, ids * 0, ids * 0 + motion.num_frames - 1)
     positions, rewards, contact_n = [], [], []
@@ -33,13 +35,19 @@ def _rollout(cfg: EnvConfig, motion, steps: int) -> tuple[torch.Tensor, torch.Te
 
 @pytest.mark.parametrize("actuator_model", [False, True])
 def test_batch_and_warp_backends_agree_for_a_fixed_action_sequence(actuator_model):
-    """Also with the paper's actuator model evaluated every substep (one torch implementation for both)."""
+    """Also with the paper's actuator model evaluated every substep: the torch model between the CPU
+    backend's substeps, its Warp kernel inside the Warp backend's step."""
     motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
     cfg = EnvConfig(
         num_envs=2, randomize=False, observation_noise=False, adaptive_sampling=False, seed=1, actuator_model=actuator_model
     )
-    batch_pos, batch_rew, batch_contact_n = _rollout(cfg, motion, 15)
-    warp_pos, warp_rew, warp_contact_n = _rollout(replace(cfg, backend="warp", device="cpu"), motion, 15)
+    envs: list[TrackingEnv] = []
+    batch_pos, batch_rew, batch_contact_n = _rollout(cfg, motion, 15, envs)
+    warp_pos, warp_rew, warp_contact_n = _rollout(replace(cfg, backend="warp", device="cpu"), motion, 15, envs)
+    if actuator_model:
+        batch_actuator, warp_actuator = (env.actuator for env in envs)
+        assert batch_actuator.substeps == warp_actuator.substeps == 15 * cfg.decimation
+        assert torch.equal(batch_actuator.clipped_substeps, warp_actuator.clipped_substeps)
     # Warp runs in float32, MuJoCo in float64: 0.3 s of contact-rich motion stays within a millimetre.
     assert (batch_pos - warp_pos).norm(dim=-1).max() < 1e-3
     assert torch.allclose(batch_rew, warp_rew, atol=1e-4)

@@ -2,7 +2,8 @@
 
 - `BatchBackend`: `mujoco.batch.Batch` on the CPU (threaded, live numpy views of the state rows).
 - `WarpBackend`: `mujoco_warp` on a GPU (or, slowly, Warp's CPU device), the physics substeps of one
-  control step captured in a CUDA graph.
+  control step captured in a CUDA graph, the actuator model's kernel (`omx_lib.sim.actuator_warp`)
+  inside it when the actuators are torque motors driven by an `ActuatorModel`.
 
 The environment only sees `PhysicsBackend`: it writes PD targets and per-world randomization and
 reads the robot state; which backend runs is a config choice.
@@ -17,6 +18,9 @@ from typing import Protocol
 import mujoco
 import numpy as np
 import torch
+
+from omx_lib.sim.actuator import ActuatorModel
+from omx_lib.sim.actuator_warp import WarpActuator
 
 
 @dataclass
@@ -212,15 +216,18 @@ class WarpBackend:
         self._actuator_force = t(self.d.actuator_force)
         self._new_t, self._old_t, self._delay_t = t(self._new), t(self._old), t(self._delay)
         self._graphs: dict[str, object] = {}
+        self._actuator: WarpActuator | None = None
 
-    def _substeps(self, substeps: int) -> None:
+    def _substeps(self, substeps: int, actuator: WarpActuator | None = None) -> None:
+        """The substeps of a control step: ctrl from the delayed targets, through the actuator's
+        kernel when there is one, then the physics."""
         wp, mjw = self._wp, self._mjw
         for s in range(substeps):
-            wp.launch(
-                _select_ctrl_kernel(),
-                dim=(self.num_envs, self.model.nu),
-                inputs=[self._new, self._old, self._delay, s, self.d.ctrl],
-            )
+            if actuator is None:
+                inputs = [self._new, self._old, self._delay, s, self.d.ctrl]
+                wp.launch(_select_ctrl_kernel(), dim=(self.num_envs, self.model.nu), inputs=inputs)
+            else:
+                actuator.launch(self._new, self._old, self._delay, s, self.d.qpos, self.d.qvel, self.d.ctrl)
             mjw.step(self.m, self.d)
         self._kinematics()
 
@@ -249,8 +256,16 @@ class WarpBackend:
     def step(
         self, target_new: torch.Tensor, target_old: torch.Tensor, delay_substeps: torch.Tensor, substeps: int
     ) -> torch.Tensor:
-        if self.torque_model is not None:
-            # The torque model is torch: substeps run one graph launch each, the torque between them.
+        if isinstance(self.torque_model, ActuatorModel):
+            actuator = self._warp_actuator(self.torque_model)
+            self._new_t.copy_(target_new)
+            self._old_t.copy_(target_old)
+            self._delay_t.copy_(delay_substeps)
+            self._launch(f"actuated{substeps}", lambda: self._substeps(substeps, actuator))
+            self.torque_model.substeps += substeps
+        elif self.torque_model is not None:
+            # Another torque model (e.g. a plant under identification) is torch: substeps run one
+            # graph launch each, the torque between them.
             delay = delay_substeps.to(self.device)[:, None]
             for s in range(substeps):
                 target = torch.where(delay > s, target_old, target_new)
@@ -263,6 +278,13 @@ class WarpBackend:
             self._delay_t.copy_(delay_substeps)
             self._launch(f"step{substeps}", lambda: self._substeps(substeps))
         return ~(torch.isfinite(self._qpos).all(-1) & torch.isfinite(self._qvel).all(-1))
+
+    def _warp_actuator(self, model: ActuatorModel) -> WarpActuator:
+        """The kernel form of `model`, made once per model object."""
+        if self._actuator is None or self._actuator.model is not model:
+            self._actuator = WarpActuator(model, self.num_envs, self._wp_device)
+            self._graphs = {k: g for k, g in self._graphs.items() if not k.startswith("actuated")}  # hold the old arrays
+        return self._actuator
 
     def state(self) -> RobotState:
         ang, lin = _origin_velocity(self._cvel[:, 1:], self._xpos[:, 1:], self._subtree_com[:, 1])
