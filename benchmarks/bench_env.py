@@ -3,6 +3,7 @@
     .venv/bin/python benchmarks/bench_env.py --backend batch --envs 64 256 --steps 200
     python3 benchmarks/bench_env.py --backend warp --device cuda:0 --envs 4096 --steps 500   # on the GPU
     ... --configs moderate posttrain   # also the post-training env: actuator model + aggressive column (terrain)
+    ... --configs posttrain posttrain_torch_actuator   # the Warp actuator kernel against the torch model
 
 'raw' steps the backend alone with constant PD targets (decimation 4 substeps per control step);
 'env' runs TrackingEnv.step with an actor MLP [512, 256, 128] choosing the actions (observations,
@@ -26,8 +27,12 @@ from omx_lib.motion.canonical import load_canonical
 from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, EnvConfig
 from omx_lib.sim.env import TrackingEnv, observation_dims
 
-# The experts' env, and the post-training env (actuator model every substep, rough terrain, delays).
-CONFIGS = {"moderate": {}, "posttrain": {"actuator_model": True, "randomization": AGGRESSIVE_RANDOMIZATION}}
+# The experts' env, and the post-training env (actuator model every substep, rough terrain, delays);
+# `posttrain_torch_actuator` is the latter with the actuator model run as torch code between the
+# substeps (the Warp backend's path for a torque model that is not an `ActuatorModel`): the baseline
+# of the actuator kernel.
+POSTTRAIN = {"actuator_model": True, "randomization": AGGRESSIVE_RANDOMIZATION}
+CONFIGS = {"moderate": {}, "posttrain": POSTTRAIN, "posttrain_torch_actuator": POSTTRAIN}
 
 
 def _sync(device: torch.device) -> None:
@@ -35,8 +40,11 @@ def _sync(device: torch.device) -> None:
         torch.cuda.synchronize(device)
 
 
-def bench(cfg: EnvConfig, motion, steps: int) -> dict:
+def bench(cfg: EnvConfig, motion, steps: int, torch_actuator: bool = False) -> dict:
     env = TrackingEnv(cfg, [motion])
+    if torch_actuator:
+        model = env.actuator
+        env.backend.torque_model = lambda target, q, qdot: model(target, q, qdot)
     obs = env.reset()
     actor_dim, _ = observation_dims()
     layers, width = [], actor_dim
@@ -107,7 +115,8 @@ def main() -> None:
     for n in args.envs:
         for name in args.configs:
             cfg = EnvConfig(num_envs=n, backend=args.backend, device=args.device, **CONFIGS[name])
-            print(json.dumps({"config": name} | bench(cfg, motion, args.steps)), flush=True)
+            result = bench(cfg, motion, args.steps, torch_actuator=name == "posttrain_torch_actuator")
+            print(json.dumps({"config": name} | result), flush=True)
 
 
 if __name__ == "__main__":
