@@ -16,7 +16,7 @@ from omx_lib.policy.mlp import MlpPolicy, MlpPolicyConfig
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import ACTOR_DIM, HISTORY_STEPS
-from omx_lib.train.dagger import DaggerConfig, ExpertPanel, distill, train_on_rounds
+from omx_lib.train.dagger import DaggerConfig, DistillResult, ExpertPanel, distill, train_on_rounds
 from omx_lib.train.dagger_data import Rows, partition_path, write_round
 from omx_lib.train.distributed import Ranks, launch
 from pipeline.distill import distill_config
@@ -80,18 +80,18 @@ def squat():
     return motion
 
 
-def _distill(ranks: Ranks, motion, root, rounds: int) -> list[dict]:
+def _distill(ranks: Ranks, motion, root, rounds: int) -> DistillResult:
     torch.set_num_threads(1)
     torch.manual_seed(0)
     expert = torch.nn.Sequential(torch.nn.Linear(ACTOR_DIM, 29), torch.nn.Tanh())
     env = TrackingEnv(EnvConfig(num_envs=2, history_steps=HISTORY_STEPS, seed=ranks.rank), [motion])
     cfg = DaggerConfig(rounds=rounds, steps_per_round=20, epochs=1, batch_size=32)
     experts = ExpertPanel([expert])
-    return distill(env, _student(), experts, ["squat"], cfg, root / "data", root / "ck.pt", "fp", "test", ranks).curve
+    return distill(env, _student(), experts, ["squat"], cfg, root / "data", root / "ck.pt", "fp", "test", ranks)
 
 
 def test_distillation_in_two_processes_writes_a_part_each_and_resumes(squat, tmp_path, capfd):
-    curve = launch(_distill, 2, "cpu", squat, tmp_path, 2)
+    curve = launch(_distill, 2, "cpu", squat, tmp_path, 2).curve
     assert [row["rows"] for row in curve] == [2 * 2 * 20] * 2  # both processes' worlds counted
     episodes = []
     for part in (0, 1):
@@ -100,9 +100,10 @@ def test_distillation_in_two_processes_writes_a_part_each_and_resumes(squat, tmp
         episodes.append(set(table.column("episode").to_pylist()))
     assert not episodes[0] & episodes[1]  # episode ids are unique over the round
     first_round = partition_path(tmp_path / "data", 0, "squat", 1).read_bytes()
-    curve = launch(_distill, 2, "cpu", squat, tmp_path, 3)
+    resumed = launch(_distill, 2, "cpu", squat, tmp_path, 3)
     assert "resuming after round 2" in capfd.readouterr().out
-    assert len(curve) == 3 and partition_path(tmp_path / "data", 0, "squat", 1).read_bytes() == first_round
+    assert len(resumed.curve) == 3 and partition_path(tmp_path / "data", 0, "squat", 1).read_bytes() == first_round
+    assert resumed.timing["round"] == [1, 2, 3]  # the earlier call's rounds are kept with the checkpoint
 
 
 def test_worlds_that_do_not_split_evenly_are_refused():

@@ -195,7 +195,7 @@ def round_summary(rows: Rows, ranks: Ranks = SINGLE) -> dict[str, float]:
 @dataclass
 class DistillResult:
     curve: list[dict]  # one row per round, no wall-clock fields
-    timing: dict  # collect_s and train_s per round (machine-dependent, kept apart)
+    timing: dict  # collect_s and train_s per round, over every call (machine-dependent, kept apart)
 
 
 def distill(
@@ -220,7 +220,8 @@ def distill(
 
     optimizer = torch.optim.Adam(student.parameters(), lr=cfg.learning_rate)
     curve: list[dict] = []
-    timing: dict = {"round": [], "collect_s": [], "train_s": []}  # the rounds this call ran
+    # Kept in the checkpoint, so that a stage rerun on a finished checkpoint writes the same timing.
+    timing: dict = {"round": [], "collect_s": [], "train_s": []}
     start_round = 0
     if checkpoint.exists():
         state = read_torch(checkpoint, next(student.parameters()).device)
@@ -228,6 +229,7 @@ def distill(
             student.load_state_dict(state["student"])
             optimizer.load_state_dict(state["optimizer"])
             start_round, curve = state["rounds_done"], state["curve"]
+            timing = state.get("timing", timing)
             if ranks.main:
                 print(f"{log_name}: resuming after round {start_round}")
     ranks.broadcast_parameters(student)
@@ -260,7 +262,7 @@ def distill(
             f"episode {row['mean_episode_steps']:.0f} steps  ({t_collect:.0f} s + {timing['train_s'][-1]:.0f} s)",
             flush=True,
         )
-        state = {"fingerprint": fingerprint, "rounds_done": r + 1, "curve": curve}
+        state = {"fingerprint": fingerprint, "rounds_done": r + 1, "curve": curve, "timing": timing}
         state |= {"student": student.state_dict(), "optimizer": optimizer.state_dict()}
         write_torch(checkpoint, state)
     return DistillResult(curve, timing)
