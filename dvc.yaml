@@ -258,6 +258,7 @@ stages:
           cache: false
       - models/${item}/timing.json:
           cache: false
+          persist: true
       metrics:
       - models/${item}/metrics.json:
           cache: false

@@ -55,7 +55,8 @@ def main() -> None:
     out = STUDENT_DIRS[args.student]
     flow_cfg = flow_config(section(params, "flow"), PARAMS_FILE)
     depth = int(section(params, "mlp_unified").get("depth", 3))
-    made = distill_student(args.student, motions, cfg, flow_cfg, depth, out, DATA_DIR / args.student, args.student)
+    timing_file = out / "timing.json"
+    made = distill_student(args.student, motions, cfg, flow_cfg, depth, out, DATA_DIR / args.student, args.student, timing_file)
     student, env_cfg = made.student, made.env_cfg
     per_motion = {}
     for m, motion in zip(motions, made.library, strict=True):
@@ -68,7 +69,6 @@ def main() -> None:
     meta = policy_metadata(args.student, env_cfg, inputs, {k: params.get(k) for k in ("dagger", "flow", "mlp_unified")})
     export_student_onnx(module, out / "policy.onnx", with_noise=args.student == "flow", metadata=meta)
     write_csv(out / "curve.csv", made.result.curve)
-    write_json(out / "timing.json", made.result.timing)
     write_json(out / "config.json", made.keyed | {"motions": motions, "parameters": parameter_count(student)})
     mean = mean_over_motions(per_motion)
     record = {"student": args.student, "rounds": len(made.result.curve), "mean": mean, "motions": per_motion}

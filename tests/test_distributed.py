@@ -87,7 +87,8 @@ def _distill(ranks: Ranks, motion, root, rounds: int) -> DistillResult:
     env = TrackingEnv(EnvConfig(num_envs=2, history_steps=HISTORY_STEPS, seed=ranks.rank), [motion])
     cfg = DaggerConfig(rounds=rounds, steps_per_round=20, epochs=1, batch_size=32)
     experts = ExpertPanel([expert])
-    return distill(env, _student(), experts, ["squat"], cfg, root / "data", root / "ck.pt", "fp", "test", ranks)
+    data, checkpoint = root / "data", root / "ck.pt"
+    return distill(env, _student(), experts, ["squat"], cfg, data, checkpoint, "fp", "test", ranks, root / "timing.json")
 
 
 def test_distillation_in_two_processes_writes_a_part_each_and_resumes(squat, tmp_path, capfd):
@@ -103,7 +104,7 @@ def test_distillation_in_two_processes_writes_a_part_each_and_resumes(squat, tmp
     resumed = launch(_distill, 2, "cpu", squat, tmp_path, 3)
     assert "resuming after round 2" in capfd.readouterr().out
     assert len(resumed.curve) == 3 and partition_path(tmp_path / "data", 0, "squat", 1).read_bytes() == first_round
-    assert resumed.timing["round"] == [1, 2, 3]  # the earlier call's rounds are kept with the checkpoint
+    assert resumed.timing["round"] == [1, 2, 3]  # the earlier call's rounds are kept beside the checkpoint
 
 
 def test_worlds_that_do_not_split_evenly_are_refused():

@@ -11,6 +11,7 @@ own part of the round, and all train together on every part.
 
 from __future__ import annotations
 
+import json
 import shutil
 import time
 from dataclasses import dataclass
@@ -209,18 +210,20 @@ def distill(
     fingerprint: str,
     log_name: str,
     ranks: Ranks = SINGLE,
+    timing_file: Path | None = None,
 ) -> DistillResult:
     """Alg. 1 for `cfg.rounds` rounds: collect a round with the student acting (the expert with
     probability beta), write it to `data_dir` as Parquet, train on the last `keep_rounds` rounds,
     checkpoint. A checkpoint whose `fingerprint` matches resumes after its last round; rounds of
     another configuration, or one interrupted before its checkpoint, are deleted first. With
-    several processes, rank 0 deletes, checkpoints and logs, and each process writes its own part."""
-    from omx_lib.io import read_torch, write_torch
+    several processes, rank 0 deletes, checkpoints and logs, and each process writes its own part.
+    With `timing_file`, the rounds' wall-clock times are kept there (extended on resume) rather than
+    in the checkpoint, whose bytes must not depend on the machine's speed."""
+    from omx_lib.io import read_torch, write_json, write_torch
     from omx_lib.train.dagger_data import write_round
 
     optimizer = torch.optim.Adam(student.parameters(), lr=cfg.learning_rate)
     curve: list[dict] = []
-    # Kept in the checkpoint, so that a stage rerun on a finished checkpoint writes the same timing.
     timing: dict = {"round": [], "collect_s": [], "train_s": []}
     start_round = 0
     if checkpoint.exists():
@@ -229,7 +232,9 @@ def distill(
             student.load_state_dict(state["student"])
             optimizer.load_state_dict(state["optimizer"])
             start_round, curve = state["rounds_done"], state["curve"]
-            timing = state.get("timing", timing)
+            kept = json.loads(timing_file.read_text()) if timing_file and timing_file.exists() else {}
+            if kept.get("round") == list(range(1, start_round + 1)):
+                timing = kept
             if ranks.main:
                 print(f"{log_name}: resuming after round {start_round}")
     ranks.broadcast_parameters(student)
@@ -262,7 +267,9 @@ def distill(
             f"episode {row['mean_episode_steps']:.0f} steps  ({t_collect:.0f} s + {timing['train_s'][-1]:.0f} s)",
             flush=True,
         )
-        state = {"fingerprint": fingerprint, "rounds_done": r + 1, "curve": curve, "timing": timing}
+        state = {"fingerprint": fingerprint, "rounds_done": r + 1, "curve": curve}
         state |= {"student": student.state_dict(), "optimizer": optimizer.state_dict()}
         write_torch(checkpoint, state)
+        if timing_file:
+            write_json(timing_file, timing)
     return DistillResult(curve, timing)

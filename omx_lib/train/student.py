@@ -73,10 +73,12 @@ def distill_student(
     out: Path,
     data_dir: Path,
     log_name: str,
+    timing_file: Path | None = None,
 ) -> Distilled:
     """DAgger-distil the experts of `motions` (models/experts/<m>/) into a fresh student of `kind`
     (flow, or the MLP with `flow_cfg`'s parameter count), in the distillation env; checkpoints to
-    out/checkpoint.pt (resumed when it matches) and the rounds' rows to `data_dir`."""
+    out/checkpoint.pt (resumed when it matches), the rounds' rows to `data_dir` and, given
+    `timing_file`, their wall-clock times there."""
     expert_env = _expert_env(motions)
     expert_success = {m: json.loads((EXPERTS_DIR / m / "metrics.json").read_text())["success_rate"] for m in motions}
     weak = {m: s for m, s in sorted(expert_success.items()) if s < cfg.min_expert_success}
@@ -100,7 +102,10 @@ def distill_student(
     fingerprint = digest(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
     out.mkdir(parents=True, exist_ok=True)
     checkpoint = out / "checkpoint.pt"
-    job = _Job(kind, flow_cfg, mlp_depth, motions, motion_files, env_cfg, cfg.dagger, data_dir, checkpoint, fingerprint, log_name)
+    job = _Job(
+        kind, flow_cfg, mlp_depth, motions, motion_files, env_cfg, cfg.dagger,
+        data_dir, checkpoint, fingerprint, log_name, timing_file,
+    )  # fmt: skip
     if cfg.processes == 1:
         student, result = _distill_rank(Ranks(), job, cfg.torch_threads)
     else:
@@ -124,6 +129,7 @@ class _Job:
     checkpoint: Path
     fingerprint: str
     log_name: str
+    timing_file: Path | None = None
 
 
 def _distill_rank(ranks: Ranks, job: _Job, torch_threads: int) -> tuple[nn.Module, DistillResult]:
@@ -141,6 +147,8 @@ def _distill_rank(ranks: Ranks, job: _Job, torch_threads: int) -> tuple[nn.Modul
     env_cfg = replace(job.env_cfg, num_envs=worlds, device=device, seed=rank_seed(job.env_cfg.seed, ranks.rank))
     env = TrackingEnv(env_cfg, library)
     student = student.to(device)
-    dagger, log_name = job.dagger, job.log_name
-    result = distill(env, student, experts, job.motions, dagger, job.data_dir, job.checkpoint, job.fingerprint, log_name, ranks)
+    result = distill(
+        env, student, experts, job.motions, job.dagger, job.data_dir, job.checkpoint, job.fingerprint, job.log_name,
+        ranks=ranks, timing_file=job.timing_file,
+    )  # fmt: skip
     return student.cpu(), result
