@@ -163,10 +163,7 @@ def train_on_rounds(
             if not torch.isfinite(loss):
                 raise FloatingPointError(f"distillation loss is {loss.item()} in epoch {epoch}; stopping")
             optimizer.zero_grad()
-            if ranks.world_size == 1:
-                loss.backward()
-            else:
-                (loss * (proprio.shape[0] * ranks.world_size / rows)).backward()
+            (loss * (proprio.shape[0] * ranks.world_size / rows)).backward()  # one process: exactly 1.0
             ranks.average_gradients(student)
             nn.utils.clip_grad_norm_(student.parameters(), 1.0)
             optimizer.step()
