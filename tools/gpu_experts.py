@@ -27,29 +27,18 @@ import time
 from pathlib import Path
 
 import yaml
+from params_profile import ProfileError, apply_profile, profile_overrides
 
 ROOT = Path(__file__).resolve().parent.parent
 RUNS = ROOT / ".gpu_runs"
 
 
-def set_dotted(params: dict, key: str, value: object) -> None:
-    """params['a']['b'] = value for key 'a.b'."""
-    *parents, leaf = key.split(".")
-    node = params
-    for p in parents:
-        node = node.setdefault(p, {})
-    node[leaf] = value
-
-
 def run_params(profile: dict, variant: str | None, motion: str) -> dict:
     params = yaml.safe_load((ROOT / "params.yaml").read_text())
-    overrides = dict(profile.get("overrides", {}))
-    if variant:
-        if variant not in profile.get("variants", {}):
-            sys.exit(f"error: unknown variant {variant!r}: the profile has {sorted(profile.get('variants', {}))}")
-        overrides |= profile["variants"][variant]
-    for key, value in overrides.items():
-        set_dotted(params, key, value)
+    try:
+        apply_profile(params, profile_overrides(profile, variant))
+    except ProfileError as e:
+        sys.exit(f"error: {e}")
     params["expert_motions"] = [motion]
     return params
 

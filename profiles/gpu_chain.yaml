@@ -1,0 +1,55 @@
+# The whole study on one GPU (MuJoCo Warp): the campaign library (the synthetic standard and extreme
+# sets, the synthetic unseen set held out, and the real clips of ../shared/fixtures/motions/ read from
+# there), an expert per training motion, the paper-size flow student and the MLP baseline, the
+# from-scratch baseline at the experts' summed budget, post-training, Table 1, Q2/Q3 and the videos.
+#
+#     python tools/params_profile.py profiles/gpu_chain.yaml && dvc repro     # git checkout params.yaml undoes it
+#
+# Every training stage resumes from its checkpoint, so an interrupted `dvc repro` is run again. The time
+# budgets below are per stage run (a resumed stage gets its budget again). NOT RUN YET: no GPU machine
+# could be had for the whole chain (benchmarks/RESULTS.md); the experts' part (`profiles/gpu.yaml`)
+# is the one measured on an H100.
+overrides:
+  motions.cmu_walk: {source: ../shared/fixtures/motions/cmu_12_01_walk.bvh, format: bvh, fps: 0, set: real}
+  motions.lafan_dance: {source: ../shared/fixtures/motions/lafan1_dance1_subject2__bvhtools_test2.bvh, format: bvh, fps: 0, set: real}
+  motions.lafan_fight: {source: ../shared/fixtures/motions/fight1_subject2.csv, format: g1_csv, fps: 30, set: real}
+  motions.gangnam: {source: ../shared/fixtures/motions/G1_gangnam_style_V01.bvh_60hz.csv, format: g1_csv, fps: 60, set: real}
+  motions.take_102: {source: ../shared/fixtures/motions/G1_Take_102.bvh_60hz.npz, format: npz, fps: 0, set: real}
+  expert_motions: [walk, jog, turn_in_place, squat, side_step, arm_dance, jump, spin_jump, kick, cartwheel,
+    forward_roll, kip_up, cmu_walk, lafan_dance, lafan_fight, gangnam, take_102]
+  expert.source: train
+  expert.backend: warp
+  expert.device: cuda:0
+  expert.num_envs: 4096
+  expert.iterations: 100000  # the time budget stops training
+  expert.max_train_minutes: 6.0  # walk reached 90 % training success in 2.6 min of one H100 (RESULTS, session 9)
+  expert.init_noise_std: 0.5
+  expert.log_every: 5
+  expert.checkpoint_every: 25
+  expert.torch_threads: 2
+  dagger.backend: warp
+  dagger.device: cuda:0
+  dagger.num_envs: 4096
+  dagger.rounds: 10
+  dagger.batch_size: 4096
+  dagger.epochs: 5
+  flow.preset: paper
+  scratch.backend: warp
+  scratch.device: cuda:0
+  scratch.num_envs: 4096
+  scratch.env_steps: 0  # the sum of the experts' env steps: the paper's matched comparison
+  posttrain.backend: warp
+  posttrain.device: cuda:0
+  posttrain.num_envs: 4096
+  posttrain.iterations: 100000
+  posttrain.max_train_minutes: 20.0
+  evaluate.backend: warp
+  evaluate.device: cuda:0
+  experiments.dagger: {num_envs: 4096, rounds: 5, steps_per_round: 250, epochs: 5, batch_size: 4096}
+  experiments.scratch: {env_steps: 0, num_envs: 4096}
+  scalability.library_sizes: [1, 6, 12, 17]
+  scalability.eval_motions: 1
+  capacity.sizes:  # over the `flow` section, whose preset is now the paper's
+    small: {preset: small}
+    medium: {preset: small, token_mlp: [256, 256], embed_dim: 512, head_mlp: [1024, 1024]}
+    paper: {preset: paper}

@@ -1,0 +1,87 @@
+"""The params profiles (profiles/*.yaml) and tools/params_profile.py, which applies one to params.yaml."""
+
+from __future__ import annotations
+
+import importlib.util
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from omx_lib.eval.policies import EvaluateStageConfig
+from omx_lib.eval.test_sets import evaluation_sets
+from omx_lib.policy.loaders import flow_config
+from omx_lib.train.expert import ExpertStageConfig, ScratchStageConfig
+from pipeline.common import PARAMS_FILE, motion_set_labels, section, training_motions, typed_config
+from pipeline.distill import distill_config
+from pipeline.experiment import experiment_budget, point_setup
+from pipeline.posttrain import PosttrainStageConfig
+from tests.conftest import FIXTURES, REPO, fixture_file
+
+TOOL = REPO / "tools" / "params_profile.py"
+_spec = importlib.util.spec_from_file_location("params_profile", TOOL)
+params_profile = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(params_profile)
+
+
+def _applied(profile: str, variant: str | None = None) -> dict:
+    params = yaml.safe_load((REPO / "params.yaml").read_text())
+    profile_values = yaml.safe_load((REPO / "profiles" / profile).read_text())
+    params_profile.apply_profile(params, params_profile.profile_overrides(profile_values, variant))
+    return params
+
+
+def test_gpu_chain_profile_is_read_by_every_stage_and_holds_the_unseen_set_out():
+    """Every section the profile touches parses with its stage's own config (a misspelt key in the
+    profile fails here, not after the experts' GPU hours), its real clips exist, and the unseen
+    motions are no training motion."""
+    params = _applied("gpu_chain.yaml")
+    expert = typed_config(ExpertStageConfig, section(params, "expert"), "expert")
+    assert (expert.backend, expert.device, expert.source) == ("warp", "cuda:0", "train")
+    assert distill_config(section(params, "dagger")).backend == "warp"
+    assert typed_config(ScratchStageConfig, section(params, "scratch"), "scratch").env_steps == 0
+    assert typed_config(PosttrainStageConfig, section(params, "posttrain"), "posttrain").max_train_minutes > 0
+    assert typed_config(EvaluateStageConfig, section(params, "evaluate"), "evaluate").device == "cuda:0"
+    budget = experiment_budget(params)  # experiments.dagger over the dagger section: the GPU backend stays
+    assert (budget.distill.backend, budget.distill.num_envs, budget.distill.dagger.rounds) == ("warp", 4096, 5)
+    flow = flow_config(section(params, "flow"), PARAMS_FILE)
+    trained = training_motions(params)
+    sizes = {}
+    for size in section(params, "capacity")["sizes"]:
+        sizes[size] = flow_config(point_setup(params, "capacity", size, trained)[2], PARAMS_FILE)
+    assert sizes["paper"] == flow and sizes["small"] != flow  # the sizes do not all inherit the paper preset
+    for size in section(params, "scalability")["library_sizes"]:
+        point_setup(params, "scalability", str(size), trained)
+    sets = evaluation_sets(motion_set_labels(params), trained)
+    assert len(sets["unseen"]) == 4 and not set(sets["unseen"]) & set(trained)
+    assert {"jump", "kip_up"} <= set(sets["extreme"])
+    real = {m: v for m, v in params["motions"].items() if v["set"] == "real"}
+    assert len(real) == 5 and set(real) <= set(trained)
+    for entry in real.values():
+        source = REPO / entry["source"]
+        assert source.resolve().parent == FIXTURES.resolve()
+        fixture_file(source.name)
+
+
+def test_profile_tool_rewrites_params_keeping_comments_and_refuses_an_unknown_section(tmp_path):
+    params = tmp_path / "params.yaml"
+    params.write_text((REPO / "params.yaml").read_text())
+    ok = subprocess.run([sys.executable, str(TOOL), str(REPO / "profiles" / "gpu.yaml"), "--variant", "prior_on",
+                         "--params", str(params)], capture_output=True, text=True)  # fmt: skip
+    assert ok.returncode == 0, ok.stderr
+    text = params.read_text()
+    assert "# Every knob the pipeline reads." in text  # the round trip keeps params.yaml's comments
+    values = yaml.safe_load(text)
+    assert values["expert"]["action_prior"] is True and values["expert"]["num_envs"] == 4096
+    assert values["dagger"] == yaml.safe_load((REPO / "params.yaml").read_text())["dagger"]
+
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("overrides:\n  expert.num_envs: 8\n  exprt.device: cuda:0\n")
+    before = params.read_bytes()
+    proc = subprocess.run([sys.executable, str(TOOL), str(bad), "--params", str(params)], capture_output=True, text=True)
+    assert proc.returncode == 1 and proc.stderr.count("\n") == 1
+    assert str(bad) in proc.stderr and "['exprt.device']" in proc.stderr
+    assert params.read_bytes() == before  # nothing half-applied
+    with pytest.raises(params_profile.ProfileError, match="unknown variant"):
+        params_profile.profile_overrides({"overrides": {}}, "nope")
