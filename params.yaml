@@ -92,8 +92,10 @@ dagger:
   keep_rounds: 1  # 1 = Alg. 1's buffer reset; K = train on the last K rounds
   beta_start: 0.0  # probability that the expert acts in round 0 (Alg. 1: 0) ...
   beta_decay: 0.5  # ... times decay**round afterwards
-  epochs: 3  # passes over the kept rounds after each round
-  batch_size: 1024
+  # 10 passes of 256-row batches: at 3 of 1024 the default flow student won 0-1 of 20 episodes (3 seeds),
+  # at 10 of 256 13-16 of 20 (benchmarks/RESULTS.md, session 12)
+  epochs: 10  # passes over the kept rounds after each round
+  batch_size: 256
   learning_rate: 3.0e-4
   seed: 0
 
