@@ -85,6 +85,7 @@ def _eval_record(method: str, success: float, extreme: bool) -> dict:
 
 
 def test_table1_marks_empty_sets_an_unmatched_budget_and_all_failing_policies():
+    from omx_lib.report.common import all_fail_banner
     from omx_lib.report.table1 import table1_markdown
 
     evals = {p: _eval_record(p, 0.0, False) for p in ("scratch", "mlp_unified")}
@@ -93,6 +94,7 @@ def test_table1_marks_empty_sets_an_unmatched_budget_and_all_failing_policies():
     assert "| scratch | 50.00 | 5.00 | 2.00 | 0.0 (0/20) | – | – | – | – | 50.00 | 0.0 (0/20) |" in md
     assert "not the paper's matched budget" in md and "synthetic" in md
     assert "| *paper: OmniXtreme (pretrain + post-train)* | 30.93 |" in md and "(videos/flow_walk.gif)" in md
+    assert all_fail_banner([0.0, 0.0]) and not all_fail_banner([0.0, 0.1]) and not all_fail_banner([])  # no policy, no claim
     working = table1_markdown({"flow": _eval_record("flow", 0.9, True)}, {"env_steps": 10, "experts_env_steps": 10}, False, [])
     assert "fails every evaluation episode" not in working and "| flow | 50.00 | 5.00 | 2.00 | 90.0 (18/20) | 50.00 |" in working
 

@@ -6,9 +6,10 @@ SYNTHETIC_CAPTION = "Motions are from the **synthetic** default library unless t
 
 
 def all_fail_banner(success_rates: list[float]) -> list[str]:
-    """Lines for the top of a report whose policies all fail every episode (none if any succeeds):
-    its tracking numbers then describe falls, not tracking, and no comparison in it is a result."""
-    if success_rates and max(success_rates) > 0.0:
+    """Lines for the top of a report whose policies all fail every episode (none if any succeeds, or
+    if it has no policy yet): its tracking numbers then describe falls, not tracking, and no
+    comparison in it is a result."""
+    if not success_rates or max(success_rates) > 0.0:
         return []
     return [
         "> **Every policy in this report fails every evaluation episode** (success 0). The tracking errors",
