@@ -15,7 +15,6 @@ import sys
 from pathlib import Path
 
 import yaml
-from ruamel.yaml import YAML
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -59,6 +58,10 @@ def main() -> None:
     ap.add_argument("--variant")
     ap.add_argument("--params", type=Path, default=ROOT / "params.yaml", help="the params file to rewrite")
     args = ap.parse_args()
+    # Here only: tools/gpu_experts.py imports this module on the GPU machine, which has no ruamel.
+    from ruamel.yaml import YAML
+    from ruamel.yaml.error import YAMLError
+
     round_trip = YAML()  # params.yaml keeps its comments
     round_trip.width = 120
     try:
@@ -68,7 +71,7 @@ def main() -> None:
         overrides = profile_overrides(profile, args.variant)
         params = round_trip.load(args.params)
         apply_profile(params, overrides)
-    except (OSError, yaml.YAMLError, ProfileError) as e:
+    except (OSError, yaml.YAMLError, YAMLError, ProfileError) as e:
         sys.exit(f"error: {args.profile}: {str(e).splitlines()[0]}")
     tmp = args.params.with_suffix(".yaml.tmp")
     round_trip.dump(params, tmp)
