@@ -4,13 +4,15 @@
     python3 benchmarks/bench_env.py --backend warp --device cuda:0 --envs 4096 --steps 500   # on the GPU
     ... --configs moderate posttrain   # also the post-training env: actuator model + aggressive column (terrain)
     ... --configs posttrain posttrain_torch_actuator   # the Warp actuator kernel against the torch model
+    ... --compile   # each config also with torch.compile'd env terms (EnvConfig.compile), same run
 
 'raw' steps the backend alone with constant PD targets (decimation 4 substeps per control step);
 'env' runs TrackingEnv.step with an actor MLP [512, 256, 128] choosing the actions (observations,
 rewards, terminations, resets, randomization and pushes included). Two overheads:
 'overhead' = 1 - env / raw, against physics of a robot that holds constant targets (it falls and
 lies still, which is cheaper to simulate than tracking); 'overhead_own_physics' = the share of the
-env step spent outside `backend.step`, i.e. against the physics of the same steps.
+env step spent outside `backend.step`, i.e. against the physics of the same steps;
+'overhead_own_physics_without_policy' the same with the actor's forward pass left out of the step.
 """
 
 from __future__ import annotations
@@ -83,9 +85,14 @@ def bench(cfg: EnvConfig, motion, steps: int, torch_actuator: bool = False) -> d
             return out
 
         b.step = timed_step
+        policy_s = 0.0
         t0 = time.perf_counter()
         for _ in range(steps):
-            obs, *_ = env.step(policy(obs["actor"]))
+            t = time.perf_counter()
+            actions = policy(obs["actor"])
+            _sync(env.device)
+            policy_s += time.perf_counter() - t
+            obs, *_ = env.step(actions)
         _sync(env.device)
         total_s = time.perf_counter() - t0
         b.step = step
@@ -95,6 +102,8 @@ def bench(cfg: EnvConfig, motion, steps: int, torch_actuator: bool = False) -> d
         "env_control_steps_s": round(full),
         "overhead": round(1 - full / raw, 3),
         "overhead_own_physics": round(1 - physics_s[0] / total_s, 3),
+        # The env alone: the actor MLP's forward pass is the policy's cost, not the env's.
+        "overhead_own_physics_without_policy": round(1 - physics_s[0] / (total_s - policy_s), 3),
     }
 
 
@@ -107,6 +116,7 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=1, help="torch threads (the physics has its own)")
     ap.add_argument("--motion", default="data/retargeted/walk.npz", help="canonical motion (run dvc repro first)")
     ap.add_argument("--configs", nargs="+", default=["moderate"], choices=list(CONFIGS))
+    ap.add_argument("--compile", action="store_true", help="also each config with EnvConfig.compile, after its eager run")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     motion = load_canonical(args.motion)
@@ -114,9 +124,10 @@ def main() -> None:
     print(f"# {platform.node()}, {os.cpu_count()} cores, GPU {gpu}, {time.strftime('%Y-%m-%d %H:%M')}, backend {args.backend}")
     for n in args.envs:
         for name in args.configs:
-            cfg = EnvConfig(num_envs=n, backend=args.backend, device=args.device, **CONFIGS[name])
-            result = bench(cfg, motion, args.steps, torch_actuator=name == "posttrain_torch_actuator")
-            print(json.dumps({"config": name} | result), flush=True)
+            for compiled in (False, True) if args.compile else (False,):
+                cfg = EnvConfig(num_envs=n, backend=args.backend, device=args.device, compile=compiled, **CONFIGS[name])
+                result = bench(cfg, motion, args.steps, torch_actuator=name == "posttrain_torch_actuator")
+                print(json.dumps({"config": name, "compile": compiled} | result), flush=True)
 
 
 if __name__ == "__main__":

@@ -9,7 +9,7 @@ from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
 from omx_lib.sim.config import AGGRESSIVE_RANDOMIZATION, EnvConfig, RandomizationConfig
-from omx_lib.sim.env import TrackingEnv
+from omx_lib.sim.env import TrackingEnv, step_terms
 from omx_lib.sim.terrain import TerrainConfig
 
 COMPARED_TERMS = ("anchor_pos", "anchor_ori", "body_pos", "body_ori", "body_lin_vel", "body_ang_vel", "joint_limit")
@@ -28,7 +28,7 @@ def _rollout(cfg: EnvConfig, motion, steps: int, env_out: list | None = None) ->
         assert not (terminated | time_out).any()
         positions.append(env.backend.state().body_pos_w.cpu())
         contact_n.append(env.backend.state().contact_force_n.sum(-1).cpu())
-        _, terms = env._reward(env.tracking_frame())
+        _, terms, _, _ = step_terms(env, env.tracking_frame())
         rewards.append(torch.stack([terms[k].cpu() for k in COMPARED_TERMS]))
     return torch.stack(positions), torch.stack(rewards), torch.stack(contact_n)
 

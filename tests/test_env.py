@@ -16,11 +16,15 @@ from omx_lib.robot import g1
 from omx_lib.sim import mdp
 from omx_lib.sim.backends import RobotState
 from omx_lib.sim.config import EnvConfig
-from omx_lib.sim.env import CRITIC_EXTRA_TERMS, TrackingEnv, observation_dims
+from omx_lib.sim.env import CRITIC_EXTRA_TERMS, TrackingEnv, observation_dims, step_terms
 from omx_lib.sim.obs_layout import ACTOR_TERMS
 from omx_lib.sim.tmath import quat_apply_inverse, quat_from_rotvec, quat_mul
 
 QUIET = EnvConfig(num_envs=4, randomize=False, observation_noise=False, adaptive_sampling=False)
+
+
+def terminated(env: TrackingEnv, f: mdp.TrackingFrame) -> torch.Tensor:
+    return env._terminated(step_terms(env, f)[2])
 
 
 @pytest.fixture(scope="module")
@@ -45,7 +49,7 @@ def test_teleported_robot_gets_maximal_tracking_rewards_and_no_termination(walk)
         env.frame += 1
         _teleport_to_reference(env)
         f = env.tracking_frame()
-        _, terms = env._reward(f)
+        _, terms, _, _ = step_terms(env, f)
         assert torch.allclose(terms["anchor_pos"], torch.tensor(w.anchor_pos_weight), atol=1e-5)
         assert torch.allclose(terms["anchor_ori"], torch.tensor(w.anchor_ori_weight), atol=1e-4)
         assert torch.allclose(terms["body_pos"], torch.tensor(w.body_pos_weight), atol=1e-5)
@@ -54,7 +58,7 @@ def test_teleported_robot_gets_maximal_tracking_rewards_and_no_termination(walk)
         # they agree to the discretization error.
         assert (terms["body_lin_vel"] > 0.98 * w.body_lin_vel_weight).all()
         assert (terms["body_ang_vel"] > 0.98 * w.body_ang_vel_weight).all()
-        assert not env._terminated(f).any()
+        assert not terminated(env, f).any()
 
 
 def _frame_from_reference(env: TrackingEnv) -> mdp.TrackingFrame:
@@ -79,7 +83,7 @@ def test_anchor_height_termination_threshold(walk, offset_m):
     env.reset()
     f = _frame_from_reference(env)
     f.robot.body_pos_w[:, :, 2] -= offset_m  # the whole robot sinks: only the anchor z test sees it
-    fired = env._terminated(f)
+    fired = terminated(env, f)
     assert fired.all() if offset_m > 0.25 else not fired.any()
 
 
@@ -93,11 +97,11 @@ def test_anchor_gravity_termination_threshold(walk, tilt_rad):
     err = mdp.anchor_gravity_error(f)
     # For an upright reference torso a roll by theta changes g_z by 1 - cos(theta).
     ref_gz = quat_apply_inverse(f.ref.body_quat_w[:, env.anchor], torch.tensor([0.0, 0.0, -1.0]).expand(env.num_envs, 3))[:, 2]
-    assert torch.all((err > 0.8) == env._terminated(f))
+    assert torch.all((err > 0.8) == terminated(env, f))
     assert err.max() < 2.0 and ref_gz.abs().min() > 0.9
     big = quat_from_rotvec(torch.tensor([2.0, 0.0, 0.0])).expand(env.num_envs, -1)
     f.robot.body_quat_w[:, env.anchor] = quat_mul(big, f.ref.body_quat_w[:, env.anchor])
-    assert env._terminated(f).all()  # 1 - cos(2) = 1.42 > 0.8
+    assert terminated(env, f).all()  # 1 - cos(2) = 1.42 > 0.8
 
 
 @pytest.mark.parametrize(
@@ -108,7 +112,7 @@ def test_end_effector_termination_threshold(walk, body, offset_m):
     env.reset()
     f = _frame_from_reference(env)
     f.robot.body_pos_w[:, g1.BODY_NAMES.index(body), 2] += offset_m
-    fired = env._terminated(f)
+    fired = terminated(env, f)
     assert fired.all() if offset_m > 0.25 else not fired.any()
 
 
@@ -227,6 +231,26 @@ def test_same_seed_same_trajectory_on_the_cpu_backend(walk):
     assert not torch.allclose(first, other)
 
 
+def test_compiled_terms_give_the_eager_env_s_trajectory(walk):
+    """EnvConfig.compile fuses the reward, termination and observation terms: same resets, same
+    observations and rewards up to float rounding, the same generator draws (noise and pushes stay eager)."""
+
+    def run(compile: bool) -> tuple[torch.Tensor, ...]:
+        env = TrackingEnv(EnvConfig(num_envs=8, seed=3, compile=compile), [walk])
+        obs = env.reset()
+        out = []
+        for i in range(40):
+            obs, reward, terminated, time_out, _ = env.step(0.4 * torch.sin(torch.arange(29) + 0.3 * i).expand(8, -1))
+            out.append((obs["actor"], obs["critic"], reward, terminated, time_out))
+        return tuple(torch.stack(x) for x in zip(*out, strict=True))
+
+    eager, compiled = run(False), run(True)
+    assert eager[3].any()  # the trajectory has terminations (and so resets) to agree on
+    for e, c in zip(eager[:3], compiled[:3], strict=True):
+        torch.testing.assert_close(c, e, rtol=1e-5, atol=1e-5)
+    assert torch.equal(eager[3], compiled[3]) and torch.equal(eager[4], compiled[4])
+
+
 def test_termination_scale_relaxes_every_threshold(walk):
     from omx_lib.train.expert import ExpertStageConfig, termination_scale
 
@@ -234,11 +258,11 @@ def test_termination_scale_relaxes_every_threshold(walk):
     env.reset()
     f = _frame_from_reference(env)
     f.robot.body_pos_w[:, :, 2] -= 0.30
-    assert env._terminated(f).all()
+    assert terminated(env, f).all()
     env.termination_scale = 1.5  # 0.375 m: the paper's relaxed (aggressive-column) anchor threshold
-    assert not env._terminated(f).any()
+    assert not terminated(env, f).any()
     f.robot.body_pos_w[:, :, 2] -= 0.10
-    assert env._terminated(f).all()
+    assert terminated(env, f).all()
     cfg = ExpertStageConfig(termination_curriculum_iterations=100, termination_curriculum_start_scale=1.5)
     assert [termination_scale(cfg, i) for i in (0, 50, 100, 200)] == [1.5, 1.25, 1.0, 1.0]
     assert termination_scale(ExpertStageConfig(), 0) == 1.0

@@ -11,6 +11,7 @@ reads the robot state; which backend runs is a config choice.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
@@ -70,15 +71,12 @@ class PhysicsBackend(Protocol):
         """Contact damping ratio (solref) of every geom of the given worlds: below 1 contacts bounce."""
 
 
-def _origin_velocity(cvel: np.ndarray | torch.Tensor, xpos, subtree_com_root):
-    """Linear velocity of each body origin from MuJoCo's com-based cvel = [ang, lin] at the root
-    subtree's centre of mass: v = v_c + w x (x - c)."""
+def _origin_velocity(cvel: torch.Tensor, xpos: torch.Tensor, subtree_com_root: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """(angular, linear) velocity of each body origin from MuJoCo's com-based cvel = [ang, lin] at
+    the root subtree's centre of mass: v = v_c + w x (x - c)."""
     ang = cvel[..., :3]
-    lin = cvel[..., 3:]
     offset = xpos - subtree_com_root[..., None, :]
-    if isinstance(ang, torch.Tensor):
-        return ang, lin + torch.cross(ang, offset, dim=-1)
-    return ang, lin + np.cross(ang, offset)
+    return ang, cvel[..., 3:] + torch.cross(ang, offset, dim=-1)
 
 
 class BatchBackend:
@@ -102,6 +100,14 @@ class BatchBackend:
         self._solref = b.expand("geom_solref")
         self._qpos[:] = model.qpos0
         b.forward(stage=mujoco.mjtStage.mjSTAGE_VEL)
+        # Float64 torch views of the live state rows: state() converts in torch, ~2x numpy's time
+        # at 64 worlds, same float32 values. Some views are read-only: torch warns, and they are only read.
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            self._state_t = {
+                k: torch.from_numpy(getattr(self, f"_{k}"))
+                for k in ("qpos", "qvel", "xpos", "xquat", "cvel", "subtree_com", "cfrc_ext", "actuator_force")
+            }
 
     def step(
         self, target_new: torch.Tensor, target_old: torch.Tensor, delay_substeps: torch.Tensor, substeps: int
@@ -134,20 +140,17 @@ class BatchBackend:
         return torch.from_numpy(failed | reset_by_mujoco | ~finite)
 
     def state(self) -> RobotState:
-        ang, lin = _origin_velocity(self._cvel[:, 1:], self._xpos[:, 1:], self._subtree_com[:, 1])
-
-        def f(a: np.ndarray) -> torch.Tensor:
-            return torch.from_numpy(np.asarray(a, dtype=np.float32))
-
+        t = self._state_t
+        ang, lin = _origin_velocity(t["cvel"][:, 1:], t["xpos"][:, 1:], t["subtree_com"][:, 1])
         return RobotState(
-            qpos=f(self._qpos),
-            qvel=f(self._qvel),
-            body_pos_w=f(self._xpos[:, 1:]),
-            body_quat_w=f(self._xquat[:, 1:]),
-            body_lin_vel_w=f(lin),
-            body_ang_vel_w=f(ang),
-            contact_force_n=f(np.linalg.norm(self._cfrc_ext[:, 1:, 3:], axis=-1)),
-            joint_torque_nm=f(self._actuator_force),
+            qpos=t["qpos"].float(),
+            qvel=t["qvel"].float(),
+            body_pos_w=t["xpos"][:, 1:].float(),
+            body_quat_w=t["xquat"][:, 1:].float(),
+            body_lin_vel_w=lin.float(),
+            body_ang_vel_w=ang.float(),
+            contact_force_n=torch.linalg.vector_norm(t["cfrc_ext"][:, 1:, 3:], dim=-1).float(),
+            joint_torque_nm=t["actuator_force"].float(),
         )
 
     def set_state(self, mask: torch.Tensor, qpos: torch.Tensor, qvel: torch.Tensor) -> None:

@@ -130,6 +130,10 @@ class EnvConfig:
     seed: int = 0
     # Check actions for NaN/inf every this many steps: each check waits for the GPU (a host sync).
     action_check_every: int = 1
+    # torch.compile the step's reward, termination and observation terms (fused kernels; the first
+    # step compiles, ~1 min on the CPU; needs a C++ compiler, or Triton on CUDA). Same math, float
+    # rounding may differ in the last bits.
+    compile: bool = False
     history_steps: int = 0  # > 0: observation group "history" for the distilled student (15 in the paper)
     # The paper's actuator model every substep (torque-speed envelope, friction; torque motors)
     # instead of MuJoCo position servos with the URDF torque limits.

@@ -178,6 +178,8 @@ class TrackingEnv:
         self._bad_actions = torch.zeros((), dtype=torch.bool, device=dev)
         self._steps_since_check = 0
         self.termination_scale = 1.0  # > 1 relaxes the thresholds (termination curriculum)
+        compiled = (lambda fn: torch.compile(fn, dynamic=False)) if cfg.compile else (lambda fn: fn)
+        self._step_terms, self._observation_groups = compiled(step_terms), compiled(observation_groups)
         if cfg.randomize:
             self._randomize_startup()
 
@@ -325,13 +327,11 @@ class TrackingEnv:
         self.episode_length_buf += 1
         self.frame += 1
         f = self.tracking_frame()
-        # Speeds far beyond any joint's or the base's physical range: the physics blew up (seen on
-        # rough terrain with the actuator model: 25 k rad/s) though MuJoCo did not flag it.
-        diverged = diverged | (f.robot.qvel.abs() > DIVERGED_SPEED).any(-1)
+        reward, terms, errors, too_fast = self._step_terms(self, f)
+        diverged = diverged | too_fast
         self.last_step_state = (f.robot, f.ref)
-        reward, terms = self._reward(f)
         reward = torch.where(diverged, torch.zeros_like(reward), reward)
-        terminated = self._terminated(f) | diverged
+        terminated = self._terminated(errors) | diverged
         time_out = ((self.episode_length_buf >= self.cfg.max_episode_steps) | (self.frame >= self.stop_frame)) & ~terminated
         done = terminated | time_out
         self.failures.index_put_((self.motion_id, self._bin()), terminated.float(), accumulate=True)
@@ -370,34 +370,48 @@ class TrackingEnv:
         self.push_timer_s = torch.where(due, self._next_push_interval(), self.push_timer_s)
         return due, qvel + twist * due[:, None]
 
-    def _reward(self, f: mdp.TrackingFrame) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
-        weights = self.cfg.rewards
-        values = {t.name: w * t.fn(self, f) for t in terms.REWARDS if (w := getattr(weights, t.weight))}
-        # Rewards are per control step, scaled by its duration as in Isaac Lab / mjlab managers.
-        total = torch.stack(list(values.values())).sum(0) * self.cfg.control_dt_s
-        return torch.nan_to_num(total), values
-
-    def _terminated(self, f: mdp.TrackingFrame) -> torch.Tensor:
+    def _terminated(self, errors: tuple[torch.Tensor, torch.Tensor, torch.Tensor]) -> torch.Tensor:
+        """Any of `step_terms`' three tracking errors beyond its threshold (scaled by the curriculum)."""
         t, s = self.cfg.terminations, self.termination_scale
-        return (
-            (mdp.anchor_z_error_m(f) > s * t.anchor_z_m)
-            | (mdp.anchor_gravity_error(f) > s * t.anchor_gravity)
-            | (mdp.end_effector_z_error_m(f) > s * t.end_effector_z_m)
-        )
+        anchor_z, anchor_gravity, end_effector_z = errors
+        return (anchor_z > s * t.anchor_z_m) | (anchor_gravity > s * t.anchor_gravity) | (end_effector_z > s * t.end_effector_z_m)
 
     # ---- observations --------------------------------------------------------------------------
 
     def observations(self, frame: mdp.TrackingFrame | None = None) -> dict[str, torch.Tensor]:
         """Actor and critic observations of the current state (`frame`, when given, is that state)."""
-        f = frame or self.tracking_frame()
-        actor = terms.concatenate(terms.ACTOR, self, f)
-        critic = torch.cat([actor, terms.concatenate(terms.CRITIC_EXTRA, self, f)], dim=-1)
+        actor, critic = self._observation_groups(self, frame or self.tracking_frame())
         if self.cfg.observation_noise:
             actor = actor + _uniform(self.gen, self.num_envs, self.noise_half_width, self.device)
         obs = {"actor": torch.nan_to_num(actor), "critic": torch.nan_to_num(critic)}
         if self.cfg.history_steps:
             obs["history"] = self.history.advance(proprio(obs["actor"]), self.episode_length_buf == 0)
         return obs
+
+
+# The env's per-step tensor work after the physics, as two functions of the env and the frame that
+# `EnvConfig.compile` hands to torch.compile (random draws stay outside: they advance the env's generator).
+
+
+def step_terms(
+    env: TrackingEnv, f: mdp.TrackingFrame
+) -> tuple[torch.Tensor, dict[str, torch.Tensor], tuple[torch.Tensor, torch.Tensor, torch.Tensor], torch.Tensor]:
+    """(reward (N,), the weighted reward terms, the three termination errors, the (N,) mask of worlds
+    moving faster than any physical joint or fall: the physics blew up though MuJoCo did not flag it,
+    seen on rough terrain with the actuator model at 25 k rad/s)."""
+    weights = env.cfg.rewards
+    values = {t.name: w * t.fn(env, f) for t in terms.REWARDS if (w := getattr(weights, t.weight))}
+    # Rewards are per control step, scaled by its duration as in Isaac Lab / mjlab managers.
+    reward = torch.nan_to_num(torch.stack(list(values.values())).sum(0) * env.cfg.control_dt_s)
+    errors = (mdp.anchor_z_error_m(f), mdp.anchor_gravity_error(f), mdp.end_effector_z_error_m(f))
+    too_fast = (f.robot.qvel.abs() > DIVERGED_SPEED).any(-1)
+    return reward, values, errors, too_fast
+
+
+def observation_groups(env: TrackingEnv, f: mdp.TrackingFrame) -> tuple[torch.Tensor, torch.Tensor]:
+    """(actor without its noise, critic) observations of the frame."""
+    actor = terms.concatenate(terms.ACTOR, env, f)
+    return actor, torch.cat([actor, terms.concatenate(terms.CRITIC_EXTRA, env, f)], dim=-1)
 
 
 def observation_dims() -> tuple[int, int]:

@@ -22,7 +22,7 @@ from omx_lib.robot.model import g1_xml_path
 from omx_lib.sim.config import EnvConfig
 
 # Where and how often the env runs (and its random draws), not what it computes.
-PLACEMENT_FIELDS = ("num_envs", "backend", "device", "nthread", "action_check_every", "seed")
+PLACEMENT_FIELDS = ("num_envs", "backend", "device", "nthread", "action_check_every", "seed", "compile")
 ENV_SOURCES = ("sim", "robot")  # folders of omx_lib the env's behaviour lives in
 PROBE_STEPS = 20
 PROBE_WORLDS = 4

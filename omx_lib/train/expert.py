@@ -43,6 +43,7 @@ class ExpertStageConfig:
     checkpoint_every: int = 25
     torch_threads: int = 1
     nthread: int = 0  # physics threads of the CPU backend (0: all cores)
+    compile_env: bool = False  # torch.compile the env's per-step terms (EnvConfig.compile)
     init_noise_std: float = 1.0  # BeyondMimic's; smaller starts with less action-rate penalty
     max_train_minutes: float = 0.0  # stop training early after this wall time (0: run all iterations)
     # Termination curriculum: thresholds start at this multiple of the paper's and reach them
@@ -59,7 +60,7 @@ class ExpertStageConfig:
         return expert_training(
             self.action_prior, self.adaptive_sampling, self.seed,
             num_envs=self.num_envs, backend=self.backend, device=self.device, nthread=self.nthread,
-            action_check_every=PpoConfig.num_steps_per_env,
+            action_check_every=PpoConfig.num_steps_per_env, compile=self.compile_env,
         )  # fmt: skip
 
     def ppo_config(self) -> PpoConfig:
@@ -79,7 +80,9 @@ class ScratchStageConfig(ExpertStageConfig):
 
 
 # Budget, evaluation and thread knobs do not change what a checkpoint holds, so they do not stop a resume.
-NOT_RESUME_KEYS = ("iterations", "env_steps", "eval_rollouts", "max_train_minutes", "source", "nthread", "torch_threads")
+NOT_RESUME_KEYS = (
+    "iterations", "env_steps", "eval_rollouts", "max_train_minutes", "source", "nthread", "torch_threads", "compile_env",
+)  # fmt: skip
 
 
 def experts_env_steps(motions: list[str]) -> int:
@@ -179,7 +182,8 @@ def load_shipped(cfg: ExpertStageConfig, motion: Motion, motion_file: Path, ship
     byte and loaded into a runner over this stage's env placement (CPU by default)."""
     provenance = json.loads((shipped / "provenance.json").read_text())
     trained_env = config_from_record(EnvConfig, provenance["env"])
-    env_cfg = replace(trained_env, num_envs=cfg.num_envs, backend=cfg.backend, device=cfg.device, nthread=cfg.nthread)
+    placement = {"num_envs": cfg.num_envs, "backend": cfg.backend, "device": cfg.device, "nthread": cfg.nthread}
+    env_cfg = replace(trained_env, **placement, compile=cfg.compile_env)
     changes = fingerprint_changes(provenance["env_fingerprint"], env_fingerprint(trained_env, motion))
     if provenance.get("motion_sha256") != hashlib.sha256(motion_file.read_bytes()).hexdigest():
         changes.append(f"trained on another version of {motion_file} (its retargeting or source changed)")
