@@ -72,16 +72,23 @@ def restitution_damping_ratio(restitution: torch.Tensor) -> torch.Tensor:
     return torch.where(restitution > 0, -log_e / torch.sqrt(torch.pi**2 + log_e**2), torch.ones_like(restitution))
 
 
+# The reference fields of a frame, in the order of `mdp.Reference`, and their per-frame shapes.
+REFERENCE_FIELDS: tuple[tuple[str, tuple[int, ...]], ...] = (
+    ("joint_pos", (g1.NUM_JOINTS,)),
+    ("joint_vel", (g1.NUM_JOINTS,)),
+    ("body_pos_w", (len(g1.BODY_NAMES), 3)),
+    ("body_quat_w", (len(g1.BODY_NAMES), 4)),
+    ("body_lin_vel_w", (len(g1.BODY_NAMES), 3)),
+    ("body_ang_vel_w", (len(g1.BODY_NAMES), 3)),
+)
+
+
 @dataclass
 class MotionLibrary:
-    """Reference motions concatenated along time, on the env's device."""
+    """Reference motions concatenated along time, on the env's device: one (F, D) row per frame
+    holding every `REFERENCE_FIELDS` field, so that a step gathers its frames in one indexing op."""
 
-    joint_pos: torch.Tensor
-    joint_vel: torch.Tensor
-    body_pos_w: torch.Tensor
-    body_quat_w: torch.Tensor
-    body_lin_vel_w: torch.Tensor
-    body_ang_vel_w: torch.Tensor
+    frames: torch.Tensor  # (F, D)
     start: torch.Tensor  # (M,) first global frame of each motion
     length: torch.Tensor  # (M,) frames
 
@@ -90,31 +97,25 @@ class MotionLibrary:
         for m in motions:
             if m.joint_names != g1.JOINT_NAMES or m.body_names != g1.BODY_NAMES or abs(m.fps - 50.0) > 1e-6:
                 raise ValueError(f"{m.source}: not a canonical 50 fps G1 motion")
-
-        def cat(key: str) -> torch.Tensor:
-            return torch.from_numpy(np.concatenate([getattr(m, key) for m in motions])).float().to(device)
-
+        rows = [
+            np.concatenate([getattr(m, key).reshape(m.num_frames, -1) for key, _ in REFERENCE_FIELDS], axis=1) for m in motions
+        ]
         lengths = torch.tensor([m.num_frames for m in motions], device=device)
-        return MotionLibrary(
-            cat("joint_pos"),
-            cat("joint_vel"),
-            cat("body_pos_w"),
-            cat("body_quat_w"),
-            cat("body_lin_vel_w"),
-            cat("body_ang_vel_w"),
-            torch.cumsum(lengths, 0) - lengths,
-            lengths,
-        )
+        frames = torch.from_numpy(np.concatenate(rows)).float().to(device)
+        return MotionLibrary(frames, torch.cumsum(lengths, 0) - lengths, lengths)
+
+    @property
+    def joint_pos(self) -> torch.Tensor:
+        """(F, 29) reference joint positions (rad)."""
+        return self.frames[:, : g1.NUM_JOINTS]
 
     def at(self, frame: torch.Tensor) -> mdp.Reference:
-        return mdp.Reference(
-            self.joint_pos[frame],
-            self.joint_vel[frame],
-            self.body_pos_w[frame],
-            self.body_quat_w[frame],
-            self.body_lin_vel_w[frame],
-            self.body_ang_vel_w[frame],
-        )
+        rows, fields, col = self.frames[frame], [], 0
+        for _, shape in REFERENCE_FIELDS:
+            width = int(np.prod(shape))
+            fields.append(rows[:, col : col + width].reshape(-1, *shape))
+            col += width
+        return mdp.Reference(*fields)
 
 
 def _uniform(gen: torch.Generator, n: int, half_width: torch.Tensor | float, device: torch.device) -> torch.Tensor:
