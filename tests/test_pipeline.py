@@ -338,7 +338,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path, edits):
     report = _run(["dvc", "repro", "ablation_report"], workdir, tmp_path)
     assert _stages_run(report.stdout) == {"ablation_report"}
     ablation = (workdir / "reports" / "ablation.md").read_text()
-    assert "| None (base only) |" in ablation and f"| no-adr (MC+PS) | {record['commit']} |" in ablation
+    assert "| None (base only) |" in ablation and f"| no-adr (MC+PS) | {record['commit']} | 0 |" in ablation
     # The report is a function of the recorded files: rendering again gives the same bytes.
     _run([sys.executable, "-m", "pipeline.ablation_report"], workdir, tmp_path)
     assert (workdir / "reports" / "ablation.md").read_text() == ablation

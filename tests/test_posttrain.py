@@ -166,3 +166,24 @@ def test_exported_flow_plus_residual_acts_as_the_residual_env(squat, tmp_path):
             torch.cat([proprio(actor_obs), command(actor_obs), expected_base], -1)
         )
     assert np.allclose(total, direct.numpy(), atol=1e-4) and residual.abs().max() > 1e-3
+
+
+def _ablation_run(name: str, seed: int, success: float, adr: bool = True) -> tuple[str, dict, dict, str]:
+    cell = {"success_rate": success, "mpjpe_mm": 40.0 + 10 * success, "dvel_mm_per_frame": 1.0, "dacc_mm_per_frame2": 1.0}
+    cell |= {"torque_clipped_share": 0.01, "knee_braking_share": 0.02, "episodes": 20}
+    metrics = {"aggressive": {"base": cell | {"success_rate": 0.1 * seed}, "posttrained": cell}}
+    return name, {"mc": True, "adr": adr, "ps": False, "actuator": "nominal", "seed": seed}, metrics, "abc1234"
+
+
+def test_ablation_rows_are_variants_with_mean_and_spread_over_their_seeds():
+    from omx_lib.report.ablation import ablation_markdown
+
+    runs = [_ablation_run("pt-mc-adr-seed0", 0, 0.5), _ablation_run("pt-mc-adr-seed1", 1, 0.7)]
+    runs.append(_ablation_run("pt-mc-adr-seed2", 2, 0.9))
+    table = ablation_markdown(runs, synthetic=True)
+    # success 50/70/90 %: mean 70.0, sample std 20.0; MPJPE 45/47/49 mm; base 0/10/20 %.
+    assert "| pt-mc-adr (MC+ADR) | abc1234 | 0, 1, 2 | 70.0 ± 20.0 | 47.0 ± 2.0 | 1.00 ± 0.00 |" in table
+    assert "| None (base only) | abc1234 | 0, 1, 2 | 10.0 ± 10.0 |" in table
+    assert table.count("| pt-mc-adr") == 1 and "| 20 |" in table
+    with pytest.raises(ValueError, match=r"pt-mc-adr-seed1\.json: params differ"):
+        ablation_markdown([runs[0], _ablation_run("pt-mc-adr-seed1", 1, 0.7, adr=False)], synthetic=True)

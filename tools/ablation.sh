@@ -1,20 +1,34 @@
 #!/usr/bin/env bash
 # The paper's post-training ablation (Table 4) as DVC experiments: +MC, +MC+ADR, Full (+MC+ADR+PS)
-# and Full with the identified actuator; "None" (the base policy alone) is evaluated inside every
-# run. Each experiment reruns only `posttrain` (everything upstream is cached); its params, metrics
-# and baseline commit are written to reports/ablation/<name>.json (committed), from which the
-# `ablation_report` stage renders reports/ablation.md. The workspace is restored at the end.
+# and Full with the identified actuator, each for every seed in SEEDS (default "0 1 2"; the seed sets
+# the residual's training and the evaluation episodes); "None" (the base policy alone) is evaluated
+# inside every run. Arguments name a subset of the variants (default: all four). Each experiment
+# reruns only `posttrain` (everything upstream is cached); its params, metrics and baseline commit are
+# written to reports/ablation/<variant>-seed<N>.json (committed), from which the `ablation_report`
+# stage renders reports/ablation.md (mean ± std over seeds). The workspace is restored at the end.
+#   bash tools/ablation.sh                      # 4 variants x 3 seeds
+#   SEEDS="0" bash tools/ablation.sh pt-mc pt-full
 set -euo pipefail
 cd "$(dirname "$0")/.."
-run() {
-  local name=$1; shift
-  dvc exp run -n "$name" "$@"
-  python -m pipeline.ablation_record "$name"
-}
-run pt-mc -S posttrain.mc=true -S posttrain.adr=false -S posttrain.ps=false -S posttrain.actuator=nominal
-run pt-mc-adr -S posttrain.mc=true -S posttrain.adr=true -S posttrain.ps=false -S posttrain.actuator=nominal
-run pt-full -S posttrain.mc=true -S posttrain.adr=true -S posttrain.ps=true -S posttrain.actuator=nominal
-run pt-identified -S posttrain.mc=true -S posttrain.adr=true -S posttrain.ps=true -S posttrain.actuator=identified
+declare -A FLAGS=(
+  [pt-mc]="-S posttrain.mc=true -S posttrain.adr=false -S posttrain.ps=false -S posttrain.actuator=nominal"
+  [pt-mc-adr]="-S posttrain.mc=true -S posttrain.adr=true -S posttrain.ps=false -S posttrain.actuator=nominal"
+  [pt-full]="-S posttrain.mc=true -S posttrain.adr=true -S posttrain.ps=true -S posttrain.actuator=nominal"
+  [pt-identified]="-S posttrain.mc=true -S posttrain.adr=true -S posttrain.ps=true -S posttrain.actuator=identified"
+)
+variants=("$@")
+[ ${#variants[@]} -gt 0 ] || variants=(pt-mc pt-mc-adr pt-full pt-identified)
+for variant in "${variants[@]}"; do
+  [ -n "${FLAGS[$variant]:-}" ] || { echo "tools/ablation.sh: unknown variant $variant (use ${!FLAGS[*]})" >&2; exit 2; }
+done
+for variant in "${variants[@]}"; do
+  for seed in ${SEEDS:-0 1 2}; do
+    name="$variant-seed$seed"
+    # shellcheck disable=SC2086  # FLAGS holds several words on purpose
+    dvc exp run -n "$name" ${FLAGS[$variant]} -S "posttrain.seed=$seed"
+    python -m pipeline.ablation_record "$name"
+  done
+done
 git checkout -- params.yaml dvc.lock
 dvc checkout -q
 dvc repro ablation_report

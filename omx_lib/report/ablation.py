@@ -1,40 +1,89 @@
-"""Post-training ablation report (paper Table 4) from the recorded experiments (reports/ablation/*.json)."""
+"""Post-training ablation report (paper Table 4) from the recorded experiments (reports/ablation/*.json).
+
+Experiments named `<variant>-seed<N>` whose params differ only in `seed` are one variant: its row
+gives the mean ± standard deviation (n - 1) over their seeds."""
 
 from __future__ import annotations
 
+import re
+import statistics
+
 from omx_lib.report.common import header
-from omx_lib.report.posttrain import METRICS_HEADER, metrics_cells
 
 CONDITION = "aggressive"
+SEED_SUFFIX = re.compile(r"-seed\d+$")
+# metric key, column, scale, digits
+COLUMNS = (
+    ("success_rate", "success (%)", 100.0, 1),
+    ("mpjpe_mm", "MPJPE (mm)", 1.0, 1),
+    ("dvel_mm_per_frame", "Δvel (mm/frame)", 1.0, 2),
+    ("dacc_mm_per_frame2", "Δacc (mm/frame²)", 1.0, 2),
+    ("torque_clipped_share", "torque clipped (% substeps)", 100.0, 2),
+    ("knee_braking_share", "knee braking (% steps)", 100.0, 2),
+)
+
+Run = tuple[str, dict, dict, str]  # experiment name, posttrain params, residual metrics.json, commit
 
 
-def ablation_markdown(runs: list[tuple[str, dict, dict, str]], synthetic: bool) -> str:
-    """`runs`: (experiment name, posttrain params, residual metrics.json, commit), in table order."""
+def variants(runs: list[Run]) -> dict[str, list[Run]]:
+    """Runs grouped by variant (the name without its -seed<N>), in first-seen order; raises
+    ValueError where runs of one variant differ in more than the seed."""
+    groups: dict[str, list[Run]] = {}
+    for run in runs:
+        groups.setdefault(SEED_SUFFIX.sub("", run[0]), []).append(run)
+    for members in groups.values():
+        first = {k: v for k, v in members[0][1].items() if k != "seed"}
+        for name, params, _, _ in members[1:]:
+            if {k: v for k, v in params.items() if k != "seed"} != first:
+                raise ValueError(f"reports/ablation/{name}.json: params differ from {members[0][0]}'s beyond the seed")
+    return groups
+
+
+def _cells(metrics: list[dict]) -> str:
+    """The metric columns as mean ± std over `metrics` (one dict per seed), then episodes per seed."""
+    cells = []
+    for key, _, scale, digits in COLUMNS:
+        values = [scale * m[key] for m in metrics]
+        spread = f" ± {statistics.stdev(values):.{digits}f}" if len(values) > 1 else ""
+        cells.append(f"{statistics.fmean(values):.{digits}f}{spread}")
+    episodes = sorted({f"{m['episodes']:.0f}" for m in metrics})
+    return "| " + " | ".join([*cells, "/".join(episodes)]) + " |"
+
+
+def ablation_markdown(runs: list[Run], synthetic: bool) -> str:
+    """`runs` in table order (see `variants` for the seeds' grouping)."""
     rates = [m[CONDITION][p]["success_rate"] for _, _, m, _ in runs for p in ("base", "posttrained")]
     lines = header("Post-training ablation (paper Table 4)", synthetic, rates)
     lines += [
         "Every row is evaluated under the actuator model and the aggressive randomization (standard termination",
-        "thresholds), on every clip of the expert motions with the same seeds; `None` is the flow base policy",
-        "alone (from the first experiment with that actuator: an identified actuator is another plant, so its",
-        "runs get their own base row), the others base + residual trained with the named mechanisms: MC = motor",
-        "constraints (torque-speed envelope, friction), ADR = aggressive randomization + relaxed terminations,",
-        "PS = knee negative-power penalty. Clipped = share of physics substeps in which the envelope cut some",
-        "joint's PD torque; knee braking = share of control steps with a knee braking beyond 150 W. Each row is",
-        "rendered from `reports/ablation/<experiment>.json` (written by `bash tools/ablation.sh`); the commit is",
-        "the one the experiment ran on.",
+        "thresholds), on every clip of the expert motions; within one seed every variant and the base policy",
+        "play the same episodes. `None` is the flow base policy alone (from the first variant with that",
+        "actuator: an identified actuator is another plant, so its runs get their own base row), the others",
+        "base + residual trained with the named mechanisms: MC = motor constraints (torque-speed envelope,",
+        "friction), ADR = aggressive randomization + relaxed terminations, PS = knee negative-power penalty.",
+        "Clipped = share of physics substeps in which the envelope cut some joint's PD torque; knee braking =",
+        "share of control steps with a knee braking beyond 150 W. Each cell is the mean ± standard deviation",
+        "(n - 1) over the variant's seeds (`posttrain.seed`: the residual's training and the evaluation",
+        "episodes). Each row is rendered from `reports/ablation/<experiment>.json` (written by",
+        "`bash tools/ablation.sh`); the commit is the one the experiment ran on.",
         "",
-        "| variant | commit " + METRICS_HEADER,
-        "|---|---|---|---|---|---|---|---|---|",
+        "| variant | commit | seeds | " + " | ".join(c for _, c, _, _ in COLUMNS) + " | episodes per seed |",
+        "|---" * (len(COLUMNS) + 4) + "|",
     ]
     based: set[str] = set()
-    for name, params, metrics, commit in runs:
+    for variant, members in variants(runs).items():
+        params = members[0][1]
         actuator = params.get("actuator", "nominal")
         suffix = "" if actuator == "nominal" else f", {actuator} actuator"
+        commits = ", ".join(dict.fromkeys(c for *_, c in members))
+        seeds = ", ".join(str(p.get("seed", 0)) for _, p, _, _ in members)
         if actuator not in based:
             based.add(actuator)
-            lines.append(f"| None (base only{suffix}) | {commit} " + metrics_cells(metrics[CONDITION]["base"]))
+            base = [m[CONDITION]["base"] for _, _, m, _ in members]
+            lines.append(f"| None (base only{suffix}) | {commits} | {seeds} " + _cells(base))
         flags = "+".join(k.upper() for k in ("mc", "adr", "ps") if params.get(k)) or "residual, no mechanism"
-        lines.append(f"| {name} ({flags}{suffix}) | {commit} " + metrics_cells(metrics[CONDITION]["posttrained"]))
+        posttrained = [m[CONDITION]["posttrained"] for _, _, m, _ in members]
+        lines.append(f"| {variant} ({flags}{suffix}) | {commits} | {seeds} " + _cells(posttrained))
     if not runs:
-        lines.append("| (no experiments recorded: run `bash tools/ablation.sh`) | | | | | | | | |")
+        lines.append("| (no experiments recorded: run `bash tools/ablation.sh`) |" + " |" * (len(COLUMNS) + 3))
     return "\n".join(lines) + "\n"
