@@ -116,15 +116,16 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=1, help="torch threads (the physics has its own)")
     ap.add_argument("--motion", default="data/retargeted/walk.npz", help="canonical motion (run dvc repro first)")
     ap.add_argument("--configs", nargs="+", default=["moderate"], choices=list(CONFIGS))
-    ap.add_argument("--compile", action="store_true", help="also each config with EnvConfig.compile, after its eager run")
+    ap.add_argument("--compile", action="store_true", help="then every config again with EnvConfig.compile")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     motion = load_canonical(args.motion)
     gpu = torch.cuda.get_device_name(0) if torch.cuda.is_available() else "none"
     print(f"# {platform.node()}, {os.cpu_count()} cores, GPU {gpu}, {time.strftime('%Y-%m-%d %H:%M')}, backend {args.backend}")
-    for n in args.envs:
-        for name in args.configs:
-            for compiled in (False, True) if args.compile else (False,):
+    # Every eager run first: a compile that fails on this machine (no C++ compiler, no Triton) loses no baseline.
+    for compiled in (False, True) if args.compile else (False,):
+        for n in args.envs:
+            for name in args.configs:
                 cfg = EnvConfig(num_envs=n, backend=args.backend, device=args.device, compile=compiled, **CONFIGS[name])
                 result = bench(cfg, motion, args.steps, torch_actuator=name == "posttrain_torch_actuator")
                 print(json.dumps({"config": name, "compile": compiled} | result), flush=True)
