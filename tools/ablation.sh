@@ -3,7 +3,8 @@
 # and Full with the identified actuator, each for every seed in SEEDS (default "0 1 2"; the seed sets
 # the residual's training and the evaluation episodes); "None" (the base policy alone) is evaluated
 # inside every run. Arguments name a subset of the variants (default: all four). Each experiment
-# reruns only `posttrain` (everything upstream is cached); its params, metrics and baseline commit are
+# runs only the `posttrain` stage (everything upstream is cached; Table 1's stages downstream of it
+# are not run, their outputs are not part of the record); its params, metrics and baseline commit are
 # written to reports/ablation/<variant>-seed<N>.json (committed), from which the `ablation_report`
 # stage renders reports/ablation.md (mean ± std over seeds). The workspace is restored at the end.
 #   bash tools/ablation.sh                      # 4 variants x 3 seeds
@@ -25,7 +26,7 @@ for variant in "${variants[@]}"; do
   for seed in ${SEEDS:-0 1 2}; do
     name="$variant-seed$seed"
     # shellcheck disable=SC2086  # FLAGS holds several words on purpose
-    dvc exp run -n "$name" ${FLAGS[$variant]} -S "posttrain.seed=$seed"
+    dvc exp run -n "$name" ${FLAGS[$variant]} -S "posttrain.seed=$seed" posttrain
     python -m pipeline.ablation_record "$name"
   done
 done
