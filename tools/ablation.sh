@@ -6,7 +6,9 @@
 # runs only the `posttrain` stage (everything upstream is cached; Table 1's stages downstream of it
 # are not run, their outputs are not part of the record); its params, metrics and baseline commit are
 # written to reports/ablation/<variant>-seed<N>.json (committed), from which the `ablation_report`
-# stage renders reports/ablation.md (mean ± std over seeds). The workspace is restored at the end.
+# stage renders reports/ablation.md (mean ± std over seeds). It needs a workspace without uncommitted
+# changes, and restores every tracked file but the records at the end (the experiments leave the last
+# one's params, lock and post-training outputs behind).
 #   bash tools/ablation.sh                      # 4 variants x 3 seeds
 #   SEEDS="0" bash tools/ablation.sh pt-mc pt-full
 set -euo pipefail
@@ -19,6 +21,8 @@ declare -A FLAGS=(
 )
 variants=("$@")
 [ ${#variants[@]} -gt 0 ] || variants=(pt-mc pt-mc-adr pt-full pt-identified)
+git diff --quiet HEAD -- . ':(exclude)reports/ablation' || {
+  echo "tools/ablation.sh: the workspace has uncommitted changes (commit or stash them first)" >&2; exit 2; }
 for variant in "${variants[@]}"; do
   [ -n "${FLAGS[$variant]:-}" ] || { echo "tools/ablation.sh: unknown variant $variant (use ${!FLAGS[*]})" >&2; exit 2; }
 done
@@ -30,6 +34,6 @@ for variant in "${variants[@]}"; do
     python -m pipeline.ablation_record "$name"
   done
 done
-git checkout -- params.yaml dvc.lock
+git checkout -- . ':(exclude)reports/ablation'
 dvc checkout -q
 dvc repro ablation_report
