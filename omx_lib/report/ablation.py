@@ -5,10 +5,11 @@ gives the mean ± standard deviation (n - 1) over their seeds."""
 
 from __future__ import annotations
 
+import math
 import re
 import statistics
 
-from omx_lib.report.common import header
+from omx_lib.report.common import header, mean_std
 
 CONDITION = "aggressive"
 SEED_SUFFIX = re.compile(r"-seed\d+$")
@@ -44,8 +45,8 @@ def _cells(metrics: list[dict]) -> str:
     cells = []
     for key, _, scale, digits in COLUMNS:
         values = [scale * m[key] for m in metrics]
-        spread = f" ± {statistics.stdev(values):.{digits}f}" if len(values) > 1 else ""
-        cells.append(f"{statistics.fmean(values):.{digits}f}{spread}")
+        std = statistics.stdev(values) if len(values) > 1 else math.nan
+        cells.append(mean_std(statistics.fmean(values), std, digits))
     episodes = sorted({f"{m['episodes']:.0f}" for m in metrics})
     return "| " + " | ".join([*cells, "/".join(episodes)]) + " |"
 

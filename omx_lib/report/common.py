@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 SYNTHETIC_CAPTION = "Motions are from the **synthetic** default library unless their source says otherwise."
 
 
@@ -22,3 +24,9 @@ def all_fail_banner(success_rates: list[float]) -> list[str]:
 def header(title: str, synthetic: bool, success_rates: list[float]) -> list[str]:
     lines = [f"# {title}", "", *all_fail_banner(success_rates)]
     return lines + ([SYNTHETIC_CAPTION, ""] if synthetic else [])
+
+
+def mean_std(mean: float, std: float, digits: int) -> str:
+    """A table cell "mean ± std", the mean alone where the spread is undefined (NaN: one seed)."""
+    spread = "" if math.isnan(std) else f" ± {std:.{digits}f}"
+    return f"{mean:.{digits}f}{spread}"

@@ -8,16 +8,14 @@ from collections.abc import Callable
 from pathlib import Path
 
 from omx_lib.io import write_atomic
-from omx_lib.report.common import header
+from omx_lib.report.common import header, mean_std
 
 METRIC_COLUMNS = ("success (%)", "MPJPE (mm)", "Δvel (mm/frame)", "Δacc (mm/frame²)")
 METHOD_LABELS = {"flow": "flow student (DAgger)", "mlp_unified": "MLP student (DAgger)", "scratch": "from-scratch RL"}
 
 
 def _mean_std(stat: dict, scale: float = 1.0, digits: int = 1) -> str:
-    mean, std = scale * stat["mean"], scale * stat["std"]
-    spread = "" if math.isnan(std) else f" ± {std:.{digits}f}"
-    return f"{mean:.{digits}f}{spread}"
+    return mean_std(scale * stat["mean"], scale * stat["std"], digits)
 
 
 def _metric_cells(stats: dict) -> str:
