@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import torch
 
+from omx_lib.errors import InputError
 from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
@@ -185,5 +186,5 @@ def test_ablation_rows_are_variants_with_mean_and_spread_over_their_seeds():
     assert "| pt-mc-adr (MC+ADR) | abc1234 | 0, 1, 2 | 70.0 ± 20.0 | 47.0 ± 2.0 | 1.00 ± 0.00 |" in table
     assert "| None (base only) | abc1234 | 0, 1, 2 | 10.0 ± 10.0 |" in table
     assert table.count("| pt-mc-adr") == 1 and "| 20 |" in table
-    with pytest.raises(ValueError, match=r"pt-mc-adr-seed1\.json: params differ"):
+    with pytest.raises(InputError, match=r"pt-mc-adr-seed1\.json: params differ"):
         ablation_markdown([runs[0], _ablation_run("pt-mc-adr-seed1", 1, 0.7, adr=False)], synthetic=True)

@@ -9,6 +9,7 @@ import math
 import re
 import statistics
 
+from omx_lib.errors import InputError
 from omx_lib.report.common import header, mean_std
 
 CONDITION = "aggressive"
@@ -28,7 +29,7 @@ Run = tuple[str, dict, dict, str]  # experiment name, posttrain params, residual
 
 def variants(runs: list[Run]) -> dict[str, list[Run]]:
     """Runs grouped by variant (the name without its -seed<N>), in first-seen order; raises
-    ValueError where runs of one variant differ in more than the seed."""
+    InputError, naming the record, where runs of one variant differ in more than the seed."""
     groups: dict[str, list[Run]] = {}
     for run in runs:
         groups.setdefault(SEED_SUFFIX.sub("", run[0]), []).append(run)
@@ -36,7 +37,7 @@ def variants(runs: list[Run]) -> dict[str, list[Run]]:
         first = {k: v for k, v in members[0][1].items() if k != "seed"}
         for name, params, _, _ in members[1:]:
             if {k: v for k, v in params.items() if k != "seed"} != first:
-                raise ValueError(f"reports/ablation/{name}.json: params differ from {members[0][0]}'s beyond the seed")
+                raise InputError(f"reports/ablation/{name}.json", f"params differ from {members[0][0]}'s beyond the seed")
     return groups
 
 
