@@ -15,6 +15,7 @@ import yaml
 from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
+from omx_lib.report.experts import experts_markdown
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.fingerprint import env_fingerprint, fingerprint_changes
 from tests.conftest import REPO
@@ -76,6 +77,7 @@ def test_a_shipped_expert_is_used_as_it_is_and_a_changed_motion_is_reported(work
     metrics = json.loads((out / "metrics.json").read_text())
     assert metrics["source"] == "shipped" and metrics["env_changes"] == [] and metrics["iterations"] == 2
     assert metrics["env_steps"] == 2 * 8 * 24  # the shipped run's steps, not this placement's
+    assert f"- squat: {provenance['summary']}. Trained under the current env." in experts_markdown([metrics], True)
 
     # Fine-tuning starts from the shipped weights (iterations 0: nothing trained on top of them).
     params["expert"] |= {"source": "train", "init": "shipped", "iterations": 0}
@@ -94,4 +96,8 @@ def test_a_shipped_expert_is_used_as_it_is_and_a_changed_motion_is_reported(work
     other.save(workdir / "data" / "retargeted" / "squat.npz")
     changed = _run(["-m", "pipeline.train_expert", "squat"], workdir, tmp_path)
     assert "WARNING: trained on another version of data/retargeted/squat.npz" in changed.stdout
-    assert json.loads((out / "metrics.json").read_text())["env_changes"]
+    stale = json.loads((out / "metrics.json").read_text())
+    assert stale["env_changes"]
+    note = experts_markdown([stale], True).splitlines()[-1]
+    assert note.startswith("- squat: ") and "**Trained under another env**:" in note
+    assert "trained on another version of data/retargeted/squat.npz" in note

@@ -20,4 +20,18 @@ def experts_markdown(records: list[dict], synthetic: bool) -> str:
             f"| {r['motion']} | {r.get('source', 'trained')} | {r['iterations']} | {r['env_steps']:,} | {r['success_rate']:.2f} "
             f"| {r['mpjpe_mm']:.1f} | {r['dvel_mm_per_frame']:.2f} | {r['dacc_mm_per_frame2']:.2f} | {r['episodes']} |"
         )
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines + _shipped_notes(records)) + "\n"
+
+
+def _shipped_notes(records: list[dict]) -> list[str]:
+    """Where each shipped expert was trained, and how the current env differs from its training env
+    (the numbers above are measured under the current env)."""
+    shipped = [r for r in records if r.get("source") == "shipped"]
+    if not shipped:
+        return []
+    lines = ["", "Shipped experts (`models/shipped_experts/`; `expert.source: train` retrains them here):", ""]
+    for r in shipped:
+        changes = r.get("env_changes") or []
+        differs = f" **Trained under another env**: {'; '.join(changes)}." if changes else " Trained under the current env."
+        lines.append(f"- {r['motion']}: {r['shipped']}.{differs}")
+    return lines
