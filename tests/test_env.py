@@ -232,8 +232,9 @@ def test_same_seed_same_trajectory_on_the_cpu_backend(walk):
 
 
 def test_compiled_terms_give_the_eager_env_s_trajectory(walk):
-    """EnvConfig.compile fuses the reward, termination and observation terms: same resets, same
-    observations and rewards up to float rounding, the same generator draws (noise and pushes stay eager)."""
+    """EnvConfig.compile fuses the reward, termination and observation terms and the episode-start and
+    push arithmetic: same resets, same observations and rewards up to float rounding, the same generator
+    draws (the draws themselves stay eager)."""
 
     def run(compile: bool) -> tuple[torch.Tensor, ...]:
         env = TrackingEnv(EnvConfig(num_envs=8, seed=3, compile=compile), [walk])
@@ -241,14 +242,14 @@ def test_compiled_terms_give_the_eager_env_s_trajectory(walk):
         out = []
         for i in range(40):
             obs, reward, terminated, time_out, _ = env.step(0.4 * torch.sin(torch.arange(29) + 0.3 * i).expand(8, -1))
-            out.append((obs["actor"], obs["critic"], reward, terminated, time_out))
-        return tuple(torch.stack(x) for x in zip(*out, strict=True))
+            out.append((obs["actor"], obs["critic"], reward, terminated, time_out, env.push_timer_s, env.frame))
+        return *(torch.stack(x) for x in zip(*out, strict=True)), env.gen.get_state()
 
     eager, compiled = run(False), run(True)
     assert eager[3].any()  # the trajectory has terminations (and so resets) to agree on
-    for e, c in zip(eager[:3], compiled[:3], strict=True):
+    for e, c in zip(eager[:3] + eager[5:6], compiled[:3] + compiled[5:6], strict=True):
         torch.testing.assert_close(c, e, rtol=1e-5, atol=1e-5)
-    assert torch.equal(eager[3], compiled[3]) and torch.equal(eager[4], compiled[4])
+    assert all(torch.equal(e, c) for e, c in zip(eager[3:5] + eager[6:], compiled[3:5] + compiled[6:], strict=True))
 
 
 def test_termination_scale_relaxes_every_threshold(walk):

@@ -130,7 +130,7 @@ class EnvConfig:
     seed: int = 0
     # Check actions for NaN/inf every this many steps: each check waits for the GPU (a host sync).
     action_check_every: int = 1
-    # torch.compile the step's reward, termination and observation terms (fused kernels; the first
+    # torch.compile the step's reward, termination, observation and episode-start terms (fused kernels; the first
     # step compiles, ~1 min on the CPU; needs a C++ compiler, or Triton on CUDA). Same math, float
     # rounding may differ in the last bits.
     compile: bool = False

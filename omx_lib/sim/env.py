@@ -15,6 +15,7 @@ actor group carried it.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -112,7 +113,7 @@ class MotionLibrary:
     def at(self, frame: torch.Tensor) -> mdp.Reference:
         rows, fields, col = self.frames[frame], [], 0
         for _, shape in REFERENCE_FIELDS:
-            width = int(np.prod(shape))
+            width = math.prod(shape)
             fields.append(rows[:, col : col + width].reshape(-1, *shape))
             col += width
         return mdp.Reference(*fields)
@@ -181,6 +182,7 @@ class TrackingEnv:
         self.termination_scale = 1.0  # > 1 relaxes the thresholds (termination curriculum)
         compiled = (lambda fn: torch.compile(fn, dynamic=False)) if cfg.compile else (lambda fn: fn)
         self._step_terms, self._observation_groups = compiled(step_terms), compiled(observation_groups)
+        self._restart_worlds = compiled(restart_worlds)
         if cfg.randomize:
             self._randomize_startup()
 
@@ -202,9 +204,9 @@ class TrackingEnv:
     # Episode starts work on (N,) masks over all worlds rather than index lists, so that a GPU step
     # never waits for the host to learn how many worlds ended.
 
-    def _sample_start_frames(self, mask: torch.Tensor) -> None:
-        """Motion uniformly; phase bin by past failure rate (BeyondMimic's adaptive sampling) mixed
-        with a uniform share, then a uniform offset inside the bin."""
+    def _start_frame_draws(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(motion, phase bin, uniform offset in the bin) for every world: motion uniformly; bin by
+        past failure rate (BeyondMimic's adaptive sampling) mixed with a uniform share."""
         n, dev, bins = self.num_envs, self.device, self.cfg.adaptive_bins
         motion = torch.randint(0, self.num_motions, (n,), generator=self.gen, device=dev)
         if self.cfg.adaptive_sampling:
@@ -215,14 +217,15 @@ class TrackingEnv:
             b = torch.multinomial(prob[motion], 1, generator=self.gen).squeeze(-1)
         else:
             b = torch.randint(0, bins, (n,), generator=self.gen, device=dev)
-        length = self.lib.length[motion]
-        # The last frame cannot start an episode: it would time out at once.
-        phase = (b.float() + torch.rand(n, generator=self.gen, device=dev)) / bins
-        offset = (phase * (length - 1).float()).long().clamp(max=length - 2)
-        self.motion_id = torch.where(mask, motion, self.motion_id)
-        self.frame = torch.where(mask, self.lib.start[motion] + offset, self.frame)
-        self.stop_frame = torch.where(mask, self.lib.start[motion] + length - 1, self.stop_frame)
-        self.starts.index_put_((motion, b), mask.float(), accumulate=True)
+        return motion, b, torch.rand(n, generator=self.gen, device=dev)
+
+    def _start_noise_draws(self) -> tuple[torch.Tensor, ...]:
+        """The uniform [0, 1) draws of `start_state`'s noise, delay and push timer (none without randomization)."""
+        if not self.cfg.randomize:
+            return ()
+        n, j = self.num_envs, g1.NUM_JOINTS
+        shapes = ((n, j), (n, 3), (n, 3), (n, j), (n,), (n,))
+        return tuple(torch.rand(shape, generator=self.gen, device=self.device) for shape in shapes)
 
     def _bin(self) -> torch.Tensor:
         """(N,) adaptive-sampling bin of every world's current frame."""
@@ -252,51 +255,11 @@ class TrackingEnv:
         return self.observations()
 
     def _reset_worlds(self, mask: torch.Tensor) -> None:
-        self._sample_start_frames(mask)
+        start_frames(self, mask, *self._start_frame_draws())
         self._init_worlds(mask)
 
     def _init_worlds(self, mask: torch.Tensor) -> None:
-        self.backend.set_state(mask, *self._start_state(mask))
-
-    def _start_state(self, mask: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Reference state initialization at each world's current frame, with the paper's initial
-        noise: (qpos, qvel) of all worlds; the per-episode buffers of the masked worlds restart."""
-        ref = self.lib.at(self.frame)
-        r, dev, n = self.cfg.randomization, self.device, self.num_envs
-        root_pos, root_quat = ref.body_pos_w[:, 0], ref.body_quat_w[:, 0]
-        if self.terrain is not None:
-            # The reference stands on z = 0 and the terrain rises from it: start on the terrain, not in it.
-            near_floor = ref.body_pos_w[..., 2] < SPAWN_NEAR_FLOOR_M
-            lift_m = torch.where(near_floor, self.terrain.under(ref.body_pos_w[..., :2]), 0.0).amax(dim=1)
-            root_pos = root_pos + torch.nn.functional.pad(lift_m[:, None], (2, 0))
-        joint_pos = ref.joint_pos
-        lin_vel = ref.body_lin_vel_w[:, 0]
-        ang_vel_w = ref.body_ang_vel_w[:, 0]
-        col = mask[:, None]
-        if self.cfg.randomize:
-            joint_pos = joint_pos + _uniform(self.gen, n, [r.init_joint_pos_rad] * g1.NUM_JOINTS, dev)
-            lin_vel = lin_vel + _uniform(self.gen, n, [r.init_lin_vel_xy_m_s] * 2 + [r.init_lin_vel_z_m_s], dev)
-            ang_vel_w = ang_vel_w + _uniform(self.gen, n, [r.init_ang_vel_rp_rad_s] * 2 + [r.init_ang_vel_y_rad_s], dev)
-            calibration = _uniform(self.gen, n, [r.default_calibration_rad] * g1.NUM_JOINTS, dev)
-            self.calibration = torch.where(col, calibration, self.calibration)
-            lo, hi = r.action_delay_ms
-            delay_ms = lo + (hi - lo) * torch.rand(n, generator=self.gen, device=dev)
-            delay = torch.round(delay_ms / (1000.0 * self.cfg.sim_dt_s)).int()
-            self.delay_substeps = torch.where(mask, delay, self.delay_substeps)
-            self.push_timer_s = torch.where(mask, self._next_push_interval(), self.push_timer_s)
-        joint_pos = torch.clamp(joint_pos, self.joint_lower, self.joint_upper)
-        qpos = torch.cat([root_pos, root_quat, joint_pos], dim=-1)
-        # The free joint's angular velocity is in the body frame.
-        qvel = torch.cat([lin_vel, quat_apply_inverse(root_quat, ang_vel_w), ref.joint_vel], dim=-1)
-        self.episode_length_buf = torch.where(mask, 0, self.episode_length_buf)
-        self.action = torch.where(col, 0.0, self.action)
-        self.prev_action = torch.where(col, 0.0, self.prev_action)
-        self.target = torch.where(col, self._pd_target(self.action), self.target)
-        return qpos, qvel
-
-    def _next_push_interval(self) -> torch.Tensor:
-        lo, hi = self.cfg.randomization.push_interval_s
-        return lo + (hi - lo) * torch.rand(self.num_envs, generator=self.gen, device=self.device)
+        self.backend.set_state(mask, *start_state(self, mask, self._start_noise_draws()))
 
     def _pd_target(self, action: torch.Tensor) -> torch.Tensor:
         """q_tar = q0 + alpha * a (q0 shifted by the world's calibration error). With the action prior
@@ -337,39 +300,28 @@ class TrackingEnv:
         done = terminated | time_out
         self.failures.index_put_((self.motion_id, self._bin()), terminated.float(), accumulate=True)
         self.nan_resets += diverged.sum()
-        qvel = f.robot.qvel
-        pushed = torch.zeros_like(done)
+        pushed, push_u = torch.zeros_like(done), ()
         if self.cfg.randomize:
-            pushed, qvel = self._push(qvel)
+            self.push_timer_s = self.push_timer_s - self.cfg.control_dt_s
+            pushed, push_u = self.push_timer_s <= 0, self._push_draws()
         # A host sync is free on the CPU, and skipping the reset work there when nothing ended pays;
-        # then the step's frame is still the current state.
+        # then the step's frame is still the current state (and no push timer ran out).
         unchanged = self.device.type == "cpu" and not (done | pushed).any()
         if not unchanged:
-            self._sample_start_frames(done)
-            start_qpos, start_qvel = self._start_state(done)
-            col = done[:, None]
-            qpos = torch.where(col, start_qpos, f.robot.qpos)
-            self.backend.set_state(done | pushed, qpos, torch.where(col, start_qvel, qvel))
+            draws = (push_u, self._start_frame_draws(), self._start_noise_draws())
+            self.backend.set_state(done | pushed, *self._restart_worlds(self, f, done, pushed, *draws))
         info = {"log": {f"/reward/{k}": v.mean() for k, v in terms.items()}}
         return self.observations(f if unchanged else None), reward, terminated, time_out, info
 
-    def _push(self, qvel: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """Every 1-3 s (per world) a random twist added to the root velocity: the (N,) mask of
-        pushed worlds and qvel with their pushes."""
-        r = self.cfg.randomization
-        self.push_timer_s = self.push_timer_s - self.cfg.control_dt_s
-        due = self.push_timer_s <= 0
-        n, dev = self.num_envs, self.device
-        twist = torch.cat(
-            [
-                _uniform(self.gen, n, [r.push_lin_vel_xy_m_s] * 2 + [r.push_lin_vel_z_m_s], dev),
-                _uniform(self.gen, n, [r.push_ang_vel_rp_rad_s] * 2 + [r.push_ang_vel_y_rad_s], dev),
-                torch.zeros(n, qvel.shape[1] - 6, device=dev),
-            ],
-            dim=-1,
+    def _push_draws(self) -> tuple[torch.Tensor, ...]:
+        """The uniform [0, 1) draws of `restart_worlds`' pushes: linear (N, 3), angular (N, 3) twist and
+        the next interval (N,)."""
+        n, gen, dev = self.num_envs, self.gen, self.device
+        return (
+            torch.rand((n, 3), generator=gen, device=dev),
+            torch.rand((n, 3), generator=gen, device=dev),
+            torch.rand(n, generator=gen, device=dev),
         )
-        self.push_timer_s = torch.where(due, self._next_push_interval(), self.push_timer_s)
-        return due, qvel + twist * due[:, None]
 
     def _terminated(self, errors: tuple[torch.Tensor, torch.Tensor, torch.Tensor]) -> torch.Tensor:
         """Any of `step_terms`' three tracking errors beyond its threshold (scaled by the curriculum)."""
@@ -388,6 +340,102 @@ class TrackingEnv:
         if self.cfg.history_steps:
             obs["history"] = self.history.advance(proprio(obs["actor"]), self.episode_length_buf == 0)
         return obs
+
+
+# The episode-start arithmetic, on uniform draws that `TrackingEnv` makes beforehand in a fixed
+# order (so that the generator advances the same whether `EnvConfig.compile` fuses it or not).
+
+
+def _scaled(u: torch.Tensor, half_width: list[float]) -> torch.Tensor:
+    """Uniform [0, 1) draws mapped to [-half_width, half_width)."""
+    return (u * 2.0 - 1.0) * torch.tensor(half_width, dtype=torch.float32, device=u.device)
+
+
+def _push_interval_s(env: TrackingEnv, u: torch.Tensor) -> torch.Tensor:
+    """Seconds to each world's next push, uniform over `push_interval_s`."""
+    lo, hi = env.cfg.randomization.push_interval_s
+    return lo + (hi - lo) * u
+
+
+def start_frames(env: TrackingEnv, mask: torch.Tensor, motion: torch.Tensor, b: torch.Tensor, offset_u: torch.Tensor) -> None:
+    """The masked worlds' new episode frames from `TrackingEnv._start_frame_draws`: phase bin `b` of
+    `motion`, offset uniformly inside the bin."""
+    bins, length = env.cfg.adaptive_bins, env.lib.length[motion]
+    # The last frame cannot start an episode: it would time out at once.
+    phase = (b.float() + offset_u) / bins
+    offset = (phase * (length - 1).float()).long().clamp(max=length - 2)
+    env.motion_id = torch.where(mask, motion, env.motion_id)
+    env.frame = torch.where(mask, env.lib.start[motion] + offset, env.frame)
+    env.stop_frame = torch.where(mask, env.lib.start[motion] + length - 1, env.stop_frame)
+    env.starts.index_put_((motion, b), mask.float(), accumulate=True)
+
+
+def start_state(env: TrackingEnv, mask: torch.Tensor, noise_u: tuple[torch.Tensor, ...]) -> tuple[torch.Tensor, torch.Tensor]:
+    """Reference state initialization at each world's current frame, with the paper's initial noise
+    (from `noise_u`, `TrackingEnv._start_noise_draws`): (qpos, qvel) of all worlds; the per-episode
+    buffers of the masked worlds restart."""
+    ref = env.lib.at(env.frame)
+    r = env.cfg.randomization
+    root_pos, root_quat = ref.body_pos_w[:, 0], ref.body_quat_w[:, 0]
+    if env.terrain is not None:
+        # The reference stands on z = 0 and the terrain rises from it: start on the terrain, not in it.
+        near_floor = ref.body_pos_w[..., 2] < SPAWN_NEAR_FLOOR_M
+        lift_m = torch.where(near_floor, env.terrain.under(ref.body_pos_w[..., :2]), 0.0).amax(dim=1)
+        root_pos = root_pos + torch.nn.functional.pad(lift_m[:, None], (2, 0))
+    joint_pos = ref.joint_pos
+    lin_vel = ref.body_lin_vel_w[:, 0]
+    ang_vel_w = ref.body_ang_vel_w[:, 0]
+    col = mask[:, None]
+    if env.cfg.randomize:
+        joint_u, lin_u, ang_u, calibration_u, delay_u, push_u = noise_u
+        joint_pos = joint_pos + _scaled(joint_u, [r.init_joint_pos_rad] * g1.NUM_JOINTS)
+        lin_vel = lin_vel + _scaled(lin_u, [r.init_lin_vel_xy_m_s] * 2 + [r.init_lin_vel_z_m_s])
+        ang_vel_w = ang_vel_w + _scaled(ang_u, [r.init_ang_vel_rp_rad_s] * 2 + [r.init_ang_vel_y_rad_s])
+        env.calibration = torch.where(col, _scaled(calibration_u, [r.default_calibration_rad] * g1.NUM_JOINTS), env.calibration)
+        lo, hi = r.action_delay_ms
+        delay = torch.round((lo + (hi - lo) * delay_u) / (1000.0 * env.cfg.sim_dt_s)).int()
+        env.delay_substeps = torch.where(mask, delay, env.delay_substeps)
+        env.push_timer_s = torch.where(mask, _push_interval_s(env, push_u), env.push_timer_s)
+    joint_pos = torch.clamp(joint_pos, env.joint_lower, env.joint_upper)
+    qpos = torch.cat([root_pos, root_quat, joint_pos], dim=-1)
+    # The free joint's angular velocity is in the body frame.
+    qvel = torch.cat([lin_vel, quat_apply_inverse(root_quat, ang_vel_w), ref.joint_vel], dim=-1)
+    env.episode_length_buf = torch.where(mask, 0, env.episode_length_buf)
+    env.action = torch.where(col, 0.0, env.action)
+    env.prev_action = torch.where(col, 0.0, env.prev_action)
+    env.target = torch.where(col, env._pd_target(env.action), env.target)
+    return qpos, qvel
+
+
+def restart_worlds(
+    env: TrackingEnv,
+    f: mdp.TrackingFrame,
+    done: torch.Tensor,
+    pushed: torch.Tensor,
+    push_u: tuple[torch.Tensor, ...],
+    frame_draws: tuple[torch.Tensor, torch.Tensor, torch.Tensor],
+    noise_u: tuple[torch.Tensor, ...],
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """After a step: the ended worlds start new episodes, and worlds whose push timer ran out get a
+    random twist added to their root velocity (every 1-3 s per world). (qpos, qvel) of all worlds."""
+    qvel = f.robot.qvel
+    if push_u:
+        r = env.cfg.randomization
+        lin_u, ang_u, interval_u = push_u
+        twist = torch.cat(
+            [
+                _scaled(lin_u, [r.push_lin_vel_xy_m_s] * 2 + [r.push_lin_vel_z_m_s]),
+                _scaled(ang_u, [r.push_ang_vel_rp_rad_s] * 2 + [r.push_ang_vel_y_rad_s]),
+                torch.zeros(env.num_envs, qvel.shape[1] - 6, device=qvel.device),
+            ],
+            dim=-1,
+        )
+        qvel = qvel + twist * pushed[:, None]
+        env.push_timer_s = torch.where(pushed, _push_interval_s(env, interval_u), env.push_timer_s)
+    start_frames(env, done, *frame_draws)
+    start_qpos, start_qvel = start_state(env, done, noise_u)
+    col = done[:, None]
+    return torch.where(col, start_qpos, f.robot.qpos), torch.where(col, start_qvel, qvel)
 
 
 # The env's per-step tensor work after the physics, as two functions of the env and the frame that
