@@ -35,6 +35,7 @@ from omx_lib.sim.env import TrackingEnv, observation_dims
 # of the actuator kernel.
 POSTTRAIN = {"actuator_model": True, "randomization": AGGRESSIVE_RANDOMIZATION}
 CONFIGS = {"moderate": {}, "posttrain": POSTTRAIN, "posttrain_torch_actuator": POSTTRAIN}
+WARMUP_STEPS = 100
 
 
 def _sync(device: torch.device) -> None:
@@ -58,7 +59,9 @@ def bench(cfg: EnvConfig, motion, steps: int, torch_actuator: bool = False) -> d
     target = env.target.clone()
     delay = torch.zeros(cfg.num_envs, dtype=torch.int32, device=env.device)
     with torch.inference_mode():
-        for _ in range(5):  # warm-up: kernel compilation, graph capture
+        # Warm-up (kernel compilation, graph capture): long enough for pushes and resets to have run, as
+        # the compiled episode-start function compiles at the first step with one.
+        for _ in range(WARMUP_STEPS):
             b.step(target, target, delay, cfg.decimation)
             obs, *_ = env.step(policy(obs["actor"]))
         _sync(env.device)
