@@ -10,6 +10,9 @@ overrides:
   expert.log_every: 5
   expert.checkpoint_every: 25
   expert.torch_threads: 2
-variants:
+variants:  # the learning-speed options, each switched from the profile's choice in turn (issue 15's steps-to-success runs)
   prior_on: {expert.action_prior: true}
+  no_adaptive: {expert.adaptive_sampling: false}
+  curriculum_on: {expert.termination_curriculum_iterations: 100}
+  init_std_1: {expert.init_noise_std: 1.0}
   finetune: {expert.init: shipped}  # from the shipped expert's weights, after its reference moved
