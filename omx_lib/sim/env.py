@@ -181,7 +181,8 @@ class TrackingEnv:
         self._steps_since_check = 0
         self.termination_scale = 1.0  # > 1 relaxes the thresholds (termination curriculum)
         compiled = (lambda fn: torch.compile(fn, dynamic=False)) if cfg.compile else (lambda fn: fn)
-        self._step_terms, self._observation_groups = compiled(step_terms), compiled(observation_groups)
+        self._step_terms, self._observation_groups = compiled(current_step_terms), compiled(current_observation_groups)
+        self._frame_observation_groups = compiled(observation_groups)
         self._restart_worlds = compiled(restart_worlds)
         if cfg.randomize:
             self._randomize_startup()
@@ -290,8 +291,7 @@ class TrackingEnv:
         diverged = self.backend.step(self.target, prev_target, self.delay_substeps, self.cfg.decimation).to(self.device)
         self.episode_length_buf += 1
         self.frame += 1
-        f = self.tracking_frame()
-        reward, terms, errors, too_fast = self._step_terms(self, f)
+        f, reward, terms, errors, too_fast = self._step_terms(self)
         diverged = diverged | too_fast
         self.last_step_state = (f.robot, f.ref)
         reward = torch.where(diverged, torch.zeros_like(reward), reward)
@@ -333,7 +333,7 @@ class TrackingEnv:
 
     def observations(self, frame: mdp.TrackingFrame | None = None) -> dict[str, torch.Tensor]:
         """Actor and critic observations of the current state (`frame`, when given, is that state)."""
-        actor, critic = self._observation_groups(self, frame or self.tracking_frame())
+        actor, critic = self._frame_observation_groups(self, frame) if frame is not None else self._observation_groups(self)
         if self.cfg.observation_noise:
             actor = actor + _uniform(self.gen, self.num_envs, self.noise_half_width, self.device)
         obs = {"actor": torch.nan_to_num(actor), "critic": torch.nan_to_num(critic)}
@@ -461,6 +461,18 @@ def observation_groups(env: TrackingEnv, f: mdp.TrackingFrame) -> tuple[torch.Te
     """(actor without its noise, critic) observations of the frame."""
     actor = terms.concatenate(terms.ACTOR, env, f)
     return actor, torch.cat([actor, terms.concatenate(terms.CRITIC_EXTRA, env, f)], dim=-1)
+
+
+def current_step_terms(env: TrackingEnv) -> tuple[mdp.TrackingFrame, ...]:
+    """The current state's tracking frame, then `step_terms` of it. The frame is read inside, so that a
+    compiled step reads the physics state and the reference rows in its own graph."""
+    f = env.tracking_frame()
+    return f, *step_terms(env, f)
+
+
+def current_observation_groups(env: TrackingEnv) -> tuple[torch.Tensor, torch.Tensor]:
+    """`observation_groups` of the current state."""
+    return observation_groups(env, env.tracking_frame())
 
 
 def observation_dims() -> tuple[int, int]:
