@@ -291,7 +291,7 @@ class TrackingEnv:
         diverged = self.backend.step(self.target, prev_target, self.delay_substeps, self.cfg.decimation).to(self.device)
         self.episode_length_buf += 1
         self.frame += 1
-        f, reward, terms, errors, too_fast = self._step_terms(self)
+        f, reward, log, errors, too_fast = self._step_terms(self)
         diverged = diverged | too_fast
         self.last_step_state = (f.robot, f.ref)
         reward = torch.where(diverged, torch.zeros_like(reward), reward)
@@ -310,7 +310,7 @@ class TrackingEnv:
         if not unchanged:
             draws = (push_u, self._start_frame_draws(), self._start_noise_draws())
             self.backend.set_state(done | pushed, *self._restart_worlds(self, f, done, pushed, *draws))
-        info = {"log": {f"/reward/{k}": v.mean() for k, v in terms.items()}}
+        info = {"log": log}
         return self.observations(f if unchanged else None), reward, terminated, time_out, info
 
     def _push_draws(self) -> tuple[torch.Tensor, ...]:
@@ -333,10 +333,14 @@ class TrackingEnv:
 
     def observations(self, frame: mdp.TrackingFrame | None = None) -> dict[str, torch.Tensor]:
         """Actor and critic observations of the current state (`frame`, when given, is that state)."""
-        actor, critic = self._frame_observation_groups(self, frame) if frame is not None else self._observation_groups(self)
+        noise_u = None
         if self.cfg.observation_noise:
-            actor = actor + _uniform(self.gen, self.num_envs, self.noise_half_width, self.device)
-        obs = {"actor": torch.nan_to_num(actor), "critic": torch.nan_to_num(critic)}
+            noise_u = torch.rand((self.num_envs, *self.noise_half_width.shape), generator=self.gen, device=self.device)
+        if frame is None:
+            actor, critic = self._observation_groups(self, noise_u)
+        else:
+            actor, critic = self._frame_observation_groups(self, frame, noise_u)
+        obs = {"actor": actor, "critic": critic}
         if self.cfg.history_steps:
             obs["history"] = self.history.advance(proprio(obs["actor"]), self.episode_length_buf == 0)
         return obs
@@ -346,9 +350,9 @@ class TrackingEnv:
 # order (so that the generator advances the same whether `EnvConfig.compile` fuses it or not).
 
 
-def _scaled(u: torch.Tensor, half_width: list[float]) -> torch.Tensor:
+def _scaled(u: torch.Tensor, half_width: list[float] | torch.Tensor) -> torch.Tensor:
     """Uniform [0, 1) draws mapped to [-half_width, half_width)."""
-    return (u * 2.0 - 1.0) * torch.tensor(half_width, dtype=torch.float32, device=u.device)
+    return (u * 2.0 - 1.0) * torch.as_tensor(half_width, dtype=torch.float32, device=u.device)
 
 
 def _push_interval_s(env: TrackingEnv, u: torch.Tensor) -> torch.Tensor:
@@ -457,22 +461,30 @@ def step_terms(
     return reward, values, errors, too_fast
 
 
-def observation_groups(env: TrackingEnv, f: mdp.TrackingFrame) -> tuple[torch.Tensor, torch.Tensor]:
-    """(actor without its noise, critic) observations of the frame."""
+def observation_groups(
+    env: TrackingEnv, f: mdp.TrackingFrame, noise_u: torch.Tensor | None = None
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """(actor, critic) observations of the frame, NaN as 0; the actor's with the uniform noise of the
+    [0, 1) draws `noise_u` (none when None), the critic's without."""
     actor = terms.concatenate(terms.ACTOR, env, f)
-    return actor, torch.cat([actor, terms.concatenate(terms.CRITIC_EXTRA, env, f)], dim=-1)
+    critic = torch.cat([actor, terms.concatenate(terms.CRITIC_EXTRA, env, f)], dim=-1)
+    if noise_u is not None:
+        actor = actor + _scaled(noise_u, env.noise_half_width)
+    return torch.nan_to_num(actor), torch.nan_to_num(critic)
 
 
 def current_step_terms(env: TrackingEnv) -> tuple[mdp.TrackingFrame, ...]:
-    """The current state's tracking frame, then `step_terms` of it. The frame is read inside, so that a
-    compiled step reads the physics state and the reference rows in its own graph."""
+    """The current state's tracking frame, then `step_terms` of it with each reward term's mean over
+    the worlds (the step's log) in place of the terms. The frame is read inside, so that a compiled
+    step reads the physics state and the reference rows in its own graph."""
     f = env.tracking_frame()
-    return f, *step_terms(env, f)
+    reward, values, errors, too_fast = step_terms(env, f)
+    return f, reward, {f"/reward/{k}": v.mean() for k, v in values.items()}, errors, too_fast
 
 
-def current_observation_groups(env: TrackingEnv) -> tuple[torch.Tensor, torch.Tensor]:
+def current_observation_groups(env: TrackingEnv, noise_u: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """`observation_groups` of the current state."""
-    return observation_groups(env, env.tracking_frame())
+    return observation_groups(env, env.tracking_frame(), noise_u)
 
 
 def observation_dims() -> tuple[int, int]:
