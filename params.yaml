@@ -69,7 +69,7 @@ expert:
   log_every: 10
   checkpoint_every: 25
   torch_threads: 1
-  compile_env: false  # true: torch.compile the env's reward/termination/observation terms (~1 min to compile; benchmarks/RESULTS.md)
+  compile_env: false  # true: torch.compile the env's per-step tensor work (state read, rewards, terminations, observations, episode starts; ~1 min to compile; benchmarks/RESULTS.md)
   # BeyondMimic starts at 1.0; on the CPU budget that exploration noise makes the action-rate
   # penalty outweigh the tracking reward and episodes shrink (benchmarks/RESULTS.md), so the
   # CPU default starts quieter. The GPU profile (profiles/gpu.yaml) uses 0.5.
