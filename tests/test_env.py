@@ -237,7 +237,9 @@ def test_compiled_terms_give_the_eager_env_s_trajectory(walk):
     draws (the draws themselves stay eager)."""
 
     def run(compile: bool) -> tuple[torch.Tensor, ...]:
-        env = TrackingEnv(EnvConfig(num_envs=8, seed=3, compile=compile), [walk])
+        # Pushes every 0.1-0.3 s, so that the 40 steps (0.8 s) have some (the default waits 1-3 s).
+        often = replace(EnvConfig().randomization, push_interval_s=(0.1, 0.3))
+        env = TrackingEnv(EnvConfig(num_envs=8, seed=3, compile=compile, randomization=often), [walk])
         obs = env.reset()
         out = []
         for i in range(40):
@@ -247,6 +249,8 @@ def test_compiled_terms_give_the_eager_env_s_trajectory(walk):
 
     eager, compiled = run(False), run(True)
     assert eager[3].any()  # the trajectory has terminations (and so resets) to agree on
+    # and pushes: a push restarts its world's timer, as does an episode start
+    assert (eager[5].diff(dim=0) > 0).sum() >= (eager[3] | eager[4]).sum() + 10
     for e, c in zip(eager[:3] + eager[5:6], compiled[:3] + compiled[5:6], strict=True):
         torch.testing.assert_close(c, e, rtol=1e-5, atol=1e-5)
     assert all(torch.equal(e, c) for e, c in zip(eager[3:5] + eager[6:], compiled[3:5] + compiled[6:], strict=True))
