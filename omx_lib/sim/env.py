@@ -442,8 +442,9 @@ def restart_worlds(
     return torch.where(col, start_qpos, f.robot.qpos), torch.where(col, start_qvel, qvel)
 
 
-# The env's per-step tensor work after the physics, as two functions of the env and the frame that
-# `EnvConfig.compile` hands to torch.compile (random draws stay outside: they advance the env's generator).
+# The env's per-step tensor work after the physics. `EnvConfig.compile` hands torch.compile the functions
+# `restart_worlds` (above), `current_step_terms`, `current_observation_groups` and `observation_groups`
+# (below); the random draws stay outside, where they advance the env's generator.
 
 
 def step_terms(
