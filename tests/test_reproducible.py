@@ -3,6 +3,7 @@ with another PYTHONHASHSEED, write identical checkpoints, curves, metrics and ON
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -50,3 +51,19 @@ def test_expert_dagger_round_and_evaluation_are_bit_identical_across_processes(w
         for name in names:
             first, second = (c / folder / name for c in copies)
             assert first.read_bytes() == second.read_bytes(), f"{folder}/{name} differs between the two runs"
+
+
+def test_a_stage_process_runs_the_avx2_kernels_of_numpy_and_scipys_openblas():
+    # OpenBLAS reads OPENBLAS_CORETYPE once, when numpy or scipy first loads it: the pin must come first.
+    # On a host whose OpenBLAS would pick its AVX-512 (SkylakeX) kernels, this fails without the pin.
+    probe = (
+        "import pipeline, ctypes, glob, os, numpy, scipy.linalg\n"
+        "for pkg, pattern, name in ((numpy, 'numpy.libs/libscipy_openblas64_*.so', 'scipy_openblas_get_corename64_'),"
+        " (scipy, 'scipy.libs/libscipy_openblas-*.so', 'scipy_openblas_get_corename')):\n"
+        "    lib = ctypes.CDLL(glob.glob(os.path.join(os.path.dirname(pkg.__file__), '..', pattern))[0])\n"
+        "    getattr(lib, name).restype = ctypes.c_char_p\n"
+        "    print(getattr(lib, name)().decode())\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "OPENBLAS_CORETYPE"}
+    out = subprocess.run([sys.executable, "-c", probe], env=env, capture_output=True, text=True, check=True).stdout
+    assert out.split() == ["Haswell", "Haswell"]

@@ -119,12 +119,6 @@ class MotionLibrary:
         return mdp.Reference(*fields)
 
 
-def _uniform(gen: torch.Generator, n: int, half_width: torch.Tensor | float, device: torch.device) -> torch.Tensor:
-    hw = torch.as_tensor(half_width, dtype=torch.float32, device=device)
-    shape = (n, *hw.shape)
-    return (torch.rand(shape, generator=gen, device=device) * 2.0 - 1.0) * hw
-
-
 class TrackingEnv:
     """Batched tracking env: `reset()`, then `step(actions)` -> (obs, reward, terminated, time_out, info);
     worlds that end are reset inside `step`."""
@@ -195,8 +189,9 @@ class TrackingEnv:
         lo, hi = r.friction_range
         feet = foot_geom_ids(self.backend.model)
         self.backend.set_friction(ids, feet, lo + (hi - lo) * torch.rand(n, generator=self.gen, device=dev))
-        half = torch.tensor([r.com_offset_x_m, r.com_offset_yz_m, r.com_offset_yz_m], device=dev)
-        self.backend.set_body_com(ids, self.torso_body_id, self.torso_com_nominal + _uniform(self.gen, n, half, dev))
+        com_half_width_m = [r.com_offset_x_m, r.com_offset_yz_m, r.com_offset_yz_m]
+        com_offset_m = _scaled(torch.rand((n, 3), generator=self.gen, device=dev), com_half_width_m)
+        self.backend.set_body_com(ids, self.torso_body_id, self.torso_com_nominal + com_offset_m)
         lo, hi = r.restitution_range
         if hi > 0:
             restitution = lo + (hi - lo) * torch.rand(n, generator=self.gen, device=dev)
