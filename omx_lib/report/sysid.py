@@ -120,7 +120,10 @@ def sysid_markdown(logs: list[tuple[str, bool, Identification, list[Proposal], d
         ]
         lines += [f"| {model} | {pos[model]:.2f} | {vel[model]:.3f} |" for model in pos]
         if "injected" in pos:
-            lines.append("(`injected`: the plant the synthetic log was generated with, i.e. the floor a perfect fit reaches.)")
+            lines.append(
+                "(`injected`: the plant the synthetic log was generated with, i.e. what a perfect fit would reproduce;"
+                " not a lower bound: on these short windows a fitted model can replay slightly closer than it.)"
+            )
         lines += ["", f"![residuals](figures/sysid_{name.removesuffix('.mcap')}.png)", ""]
     return "\n".join(lines) + "\n"
 
