@@ -32,7 +32,7 @@ from omx_lib.policy.export import FlowWithResidual, export_residual_onnx
 from omx_lib.policy.flow import FlowSampler
 from omx_lib.policy.loaders import load_flow
 from omx_lib.policy.metadata import RESIDUAL_INPUTS, policy_metadata
-from omx_lib.sim.actuator import ActuatorParams, identified_params
+from omx_lib.sim.actuator import ActuatorParams, identified_params, proposed_effects
 from omx_lib.sim.config import POSTTRAIN_EVAL_CONDITIONS, EnvConfig, post_training
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_runner, train_residual
@@ -73,10 +73,9 @@ def actuator(cfg: PosttrainStageConfig) -> tuple[ActuatorParams | None, float]:
     records = yaml.safe_load(IDENTIFIED.read_text())["logs"]
     proposed = cfg.actuator == "identified_with_proposed"
     if proposed:
-        for record in records:
-            for e in record.get("proposed_effects", []):
-                what = "adopted" if e.get("position_lookup") else "not adopted (not a lookup in the joint angle)"
-                print(f"{Path(record['log']).name}: proposed effect on {e['joint']}, {e['formula']}: {what}")
+        for log, e, adopted in proposed_effects(records):
+            what = "adopted" if adopted else "not adopted (not a lookup in the joint angle)"
+            print(f"{Path(log).name}: proposed effect on {e['joint']}, {e['formula']}: {what}")
     return identified_params(records, cfg.device, proposed)
 
 

@@ -16,7 +16,7 @@ from omx_lib.robot import g1
 from omx_lib.sim import mdp
 from omx_lib.sim.backends import RobotState
 from omx_lib.sim.config import EnvConfig
-from omx_lib.sim.env import CRITIC_EXTRA_TERMS, TrackingEnv, observation_dims, step_terms
+from omx_lib.sim.env import CRITIC_EXTRA_TERMS, TrackingEnv, observation_dims, step_terms, terminated_by
 from omx_lib.sim.obs_layout import ACTOR_TERMS
 from omx_lib.sim.tmath import quat_apply_inverse, quat_from_rotvec, quat_mul
 
@@ -24,7 +24,7 @@ QUIET = EnvConfig(num_envs=4, randomize=False, observation_noise=False, adaptive
 
 
 def terminated(env: TrackingEnv, f: mdp.TrackingFrame) -> torch.Tensor:
-    return env._terminated(step_terms(env, f)[2])
+    return terminated_by(step_terms(env, f)[2], env.termination_thresholds)
 
 
 @pytest.fixture(scope="module")
@@ -236,19 +236,22 @@ def test_compiled_terms_give_the_eager_env_s_trajectory(walk):
     push arithmetic: same resets, same observations and rewards up to float rounding, the same generator
     draws (the draws themselves stay eager)."""
 
-    def run(compile: bool) -> tuple[torch.Tensor, ...]:
+    def run(compile: bool, tightened_scale: float = 0.7) -> tuple[torch.Tensor, ...]:
         # Pushes every 0.1-0.3 s, so that the 40 steps (0.8 s) have some (the default waits 1-3 s).
         often = replace(EnvConfig().randomization, push_interval_s=(0.1, 0.3))
         env = TrackingEnv(EnvConfig(num_envs=8, seed=3, compile=compile, randomization=often), [walk])
         obs = env.reset()
         out = []
         for i in range(40):
+            if i == 20:  # the curriculum moves the thresholds mid-run: a compiled step must not keep the old ones
+                env.termination_scale = tightened_scale
             obs, reward, terminated, time_out, _ = env.step(0.4 * torch.sin(torch.arange(29) + 0.3 * i).expand(8, -1))
             out.append((obs["actor"], obs["critic"], reward, terminated, time_out, env.push_timer_s, env.frame))
-        return *(torch.stack(x) for x in zip(*out, strict=True)), env.gen.get_state()
+        return *(torch.stack(x) for x in zip(*out, strict=True)), env.failures, env.gen.get_state()
 
     eager, compiled = run(False), run(True)
     assert eager[3].any()  # the trajectory has terminations (and so resets) to agree on
+    assert not torch.equal(eager[3], run(False, tightened_scale=1.0)[3])  # and the tighter scale moved them
     # and pushes: a push restarts its world's timer, as does an episode start
     assert (eager[5].diff(dim=0) > 0).sum() >= (eager[3] | eager[4]).sum() + 10
     for e, c in zip(eager[:3] + eager[5:6], compiled[:3] + compiled[5:6], strict=True):

@@ -226,10 +226,12 @@ def test_cogging_is_proposed_as_sin_n_q_and_no_library_effect_soaks_it_up():
     # Adopted by choice (posttrain.actuator: identified_with_proposed), the simulated actuator applies it.
     import torch
 
-    from omx_lib.sim.actuator import ActuatorModel, identified_params
+    from omx_lib.sim.actuator import ActuatorModel, identified_params, proposed_effects
 
     lookups = [{"joint": j, "position_lookup": position_lookup(p.fit.params)} for j, p in proposals.items()]
-    records = [{"accepted_effects": [], "proposed_effects": lookups}]
+    velocity_term = {"joint": KNEE, "position_lookup": position_lookup({"qdot": 0.3})}  # proposed, not adoptable
+    records = [{"log": "bench.mcap", "accepted_effects": [], "proposed_effects": [*lookups, velocity_term]}]
+    assert [adopted for _, _, adopted in proposed_effects(records)] == [True] * len(lookups) + [False]
     q = torch.tensor(g1.DEFAULT_JOINT_POS, dtype=torch.float32).repeat(64, 1)
     for j in cogging:
         q[:, g1.JOINT_NAMES.index(j)] = torch.linspace(-0.6, 1.2, 64)

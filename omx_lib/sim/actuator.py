@@ -170,10 +170,16 @@ def identified_params(
                 armature[j] += v["dI_kg_m2"]
             elif e["effect"] == "delay":
                 delay_ms = max(delay_ms, 1000.0 * v["d_samples"] / rate_hz)
-    lookups = [(g1.JOINT_NAMES.index(e["joint"]), e["position_lookup"]) for r in records for e in r.get("proposed_effects", [])
-               if proposed and e.get("position_lookup")]  # fmt: skip
+    lookups = [(g1.JOINT_NAMES.index(e["joint"]), e["position_lookup"]) for _, e, adopted in proposed_effects(records)
+               if proposed and adopted]  # fmt: skip
     position = _position_torque(lookups, device) if lookups else None
     return replace(p, **fields, torque_gain=gain, armature_kg_m2=armature, position_torque=position), delay_ms
+
+
+def proposed_effects(records: list[dict]) -> list[tuple[str, dict, bool]]:
+    """(log, effect, adopted) of each proposed new effect of `identified.yaml`'s log records: adopted
+    when it is a lookup in the joint angle, the one kind the simulated actuator can take."""
+    return [(r["log"], e, bool(e.get("position_lookup"))) for r in records for e in r.get("proposed_effects", [])]
 
 
 def _position_torque(lookups: list[tuple[int, dict]], device: torch.device | str) -> PositionTorque:

@@ -173,13 +173,26 @@ class TrackingEnv:
         self.nan_resets = torch.zeros((), dtype=torch.long, device=dev)  # worlds reset after a divergence
         self._bad_actions = torch.zeros((), dtype=torch.bool, device=dev)
         self._steps_since_check = 0
-        self.termination_scale = 1.0  # > 1 relaxes the thresholds (termination curriculum)
+        self.termination_scale = 1.0
         compiled = (lambda fn: torch.compile(fn, dynamic=False)) if cfg.compile else (lambda fn: fn)
-        self._step_terms, self._observation_groups = compiled(current_step_terms), compiled(current_observation_groups)
+        self._step_outcome, self._observation_groups = compiled(step_outcome), compiled(current_observation_groups)
         self._frame_observation_groups = compiled(observation_groups)
         self._restart_worlds = compiled(restart_worlds)
         if cfg.randomize:
             self._randomize_startup()
+
+    @property
+    def termination_scale(self) -> float:
+        """> 1 relaxes the termination thresholds (the termination curriculum)."""
+        return self._termination_scale
+
+    @termination_scale.setter
+    def termination_scale(self, scale: float) -> None:
+        # A tensor, so that a compiled step takes a new scale without recompiling.
+        self._termination_scale = scale
+        t = self.cfg.terminations
+        thresholds = [scale * t.anchor_z_m, scale * t.anchor_gravity, scale * t.end_effector_z_m]
+        self.termination_thresholds = torch.tensor(thresholds, dtype=torch.float32, device=self.device)
 
     # ---- episode start -------------------------------------------------------------------------
 
@@ -284,21 +297,10 @@ class TrackingEnv:
         prev_target = self.target
         self.target = self._pd_target(self.action)
         diverged = self.backend.step(self.target, prev_target, self.delay_substeps, self.cfg.decimation).to(self.device)
-        self.episode_length_buf += 1
-        self.frame += 1
-        f, reward, log, errors, too_fast = self._step_terms(self)
-        diverged = diverged | too_fast
+        f, reward, log, terminated, time_out, pushed = self._step_outcome(self, diverged, self.termination_thresholds)
         self.last_step_state = (f.robot, f.ref)
-        reward = torch.where(diverged, torch.zeros_like(reward), reward)
-        terminated = self._terminated(errors) | diverged
-        time_out = ((self.episode_length_buf >= self.cfg.max_episode_steps) | (self.frame >= self.stop_frame)) & ~terminated
         done = terminated | time_out
-        self.failures.index_put_((self.motion_id, self._bin()), terminated.float(), accumulate=True)
-        self.nan_resets += diverged.sum()
-        pushed, push_u = torch.zeros_like(done), ()
-        if self.cfg.randomize:
-            self.push_timer_s = self.push_timer_s - self.cfg.control_dt_s
-            pushed, push_u = self.push_timer_s <= 0, self._push_draws()
+        push_u = self._push_draws() if self.cfg.randomize else ()
         # A host sync is free on the CPU, and skipping the reset work there when nothing ended pays;
         # then the step's frame is still the current state (and no push timer ran out).
         unchanged = self.device.type == "cpu" and not (done | pushed).any()
@@ -317,12 +319,6 @@ class TrackingEnv:
             torch.rand((n, 3), generator=gen, device=dev),
             torch.rand(n, generator=gen, device=dev),
         )
-
-    def _terminated(self, errors: tuple[torch.Tensor, torch.Tensor, torch.Tensor]) -> torch.Tensor:
-        """Any of `step_terms`' three tracking errors beyond its threshold (scaled by the curriculum)."""
-        t, s = self.cfg.terminations, self.termination_scale
-        anchor_z, anchor_gravity, end_effector_z = errors
-        return (anchor_z > s * t.anchor_z_m) | (anchor_gravity > s * t.anchor_gravity) | (end_effector_z > s * t.end_effector_z_m)
 
     # ---- observations --------------------------------------------------------------------------
 
@@ -438,7 +434,7 @@ def restart_worlds(
 
 
 # The env's per-step tensor work after the physics. `EnvConfig.compile` hands torch.compile the functions
-# `restart_worlds` (above), `current_step_terms`, `current_observation_groups` and `observation_groups`
+# `restart_worlds` (above), `step_outcome`, `current_observation_groups` and `observation_groups`
 # (below); the random draws stay outside, where they advance the env's generator.
 
 
@@ -469,13 +465,33 @@ def observation_groups(
     return torch.nan_to_num(actor), torch.nan_to_num(critic)
 
 
-def current_step_terms(env: TrackingEnv) -> tuple[mdp.TrackingFrame, ...]:
-    """The current state's tracking frame, then `step_terms` of it with each reward term's mean over
-    the worlds (the step's log) in place of the terms. The frame is read inside, so that a compiled
-    step reads the physics state and the reference rows in its own graph."""
+def terminated_by(errors: tuple[torch.Tensor, ...], thresholds: torch.Tensor) -> torch.Tensor:
+    """(N,) any of `step_terms`' three tracking errors beyond its threshold in the (3,) `thresholds`."""
+    anchor_z, anchor_gravity, end_effector_z = errors
+    return (anchor_z > thresholds[0]) | (anchor_gravity > thresholds[1]) | (end_effector_z > thresholds[2])
+
+
+def step_outcome(env: TrackingEnv, diverged: torch.Tensor, termination_thresholds: torch.Tensor) -> tuple:
+    """After the physics of a step that diverged in the (N,) `diverged` worlds: advance the clocks,
+    read the state, and return (its tracking frame, reward (N,), the reward terms' means over the
+    worlds (the step's log), terminated (N,), timed out (N,), pushed (N,)). The state and reference
+    rows are read inside, so that a compiled step reads them in its own graph; the failures of the
+    adaptive sampling, the divergence count and the push timers are updated in place."""
+    env.episode_length_buf += 1
+    env.frame += 1
     f = env.tracking_frame()
     reward, values, errors, too_fast = step_terms(env, f)
-    return f, reward, {f"/reward/{k}": v.mean() for k, v in values.items()}, errors, too_fast
+    diverged = diverged | too_fast
+    reward = torch.where(diverged, torch.zeros_like(reward), reward)
+    terminated = terminated_by(errors, termination_thresholds) | diverged
+    time_out = ((env.episode_length_buf >= env.cfg.max_episode_steps) | (env.frame >= env.stop_frame)) & ~terminated
+    env.failures.index_put_((env.motion_id, env._bin()), terminated.float(), accumulate=True)
+    env.nan_resets += diverged.sum()
+    pushed = torch.zeros_like(terminated)
+    if env.cfg.randomize:
+        env.push_timer_s = env.push_timer_s - env.cfg.control_dt_s
+        pushed = env.push_timer_s <= 0
+    return f, reward, {f"/reward/{k}": v.mean() for k, v in values.items()}, terminated, time_out, pushed
 
 
 def current_observation_groups(env: TrackingEnv, noise_u: torch.Tensor | None = None) -> tuple[torch.Tensor, torch.Tensor]:
