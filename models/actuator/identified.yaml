@@ -1,4 +1,4 @@
-commit: 74f28f02ba55b3dcec96af4eb674b0855c65ea62
+commit: 826b80fa833eedd5e6e21cab39376b4cc5c75146
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
