@@ -231,15 +231,18 @@ def test_same_seed_same_trajectory_on_the_cpu_backend(walk):
     assert not torch.allclose(first, other)
 
 
-def test_compiled_terms_give_the_eager_env_s_trajectory(walk):
+@pytest.mark.parametrize("backend", ["batch", "warp"])
+def test_compiled_terms_give_the_eager_env_s_trajectory(walk, backend):
     """EnvConfig.compile fuses the reward, termination and observation terms and the episode-start and
     push arithmetic: same resets, same observations and rewards up to float rounding, the same generator
-    draws (the draws themselves stay eager)."""
+    draws (the draws themselves stay eager). On both backends: the compiled graphs read the Warp
+    backend's state through its own (Warp-allocated) buffers, on Warp's CPU device here."""
 
     def run(compile: bool, tightened_scale: float = 0.7) -> tuple[torch.Tensor, ...]:
         # Pushes every 0.1-0.3 s, so that the 40 steps (0.8 s) have some (the default waits 1-3 s).
         often = replace(EnvConfig().randomization, push_interval_s=(0.1, 0.3))
-        env = TrackingEnv(EnvConfig(num_envs=8, seed=3, compile=compile, randomization=often), [walk])
+        cfg = EnvConfig(num_envs=8, seed=3, compile=compile, randomization=often, backend=backend, device="cpu")
+        env = TrackingEnv(cfg, [walk])
         obs = env.reset()
         out = []
         for i in range(40):
@@ -254,8 +257,11 @@ def test_compiled_terms_give_the_eager_env_s_trajectory(walk):
     assert not torch.equal(eager[3], run(False, tightened_scale=1.0)[3])  # and the tighter scale moved them
     # and pushes: a push restarts its world's timer, as does an episode start
     assert (eager[5].diff(dim=0) > 0).sum() >= (eager[3] | eager[4]).sum() + 10
+    # Warp keeps the state in float32: a one-ulp difference of the compiled start arithmetic (~1e-7 in a
+    # restarted world's qpos, measured) reaches the velocity observations at up to ~5e-5 within the 40 steps.
+    atol = 1e-4 if backend == "warp" else 1e-5
     for e, c in zip(eager[:3] + eager[5:6], compiled[:3] + compiled[5:6], strict=True):
-        torch.testing.assert_close(c, e, rtol=1e-5, atol=1e-5)
+        torch.testing.assert_close(c, e, rtol=1e-5, atol=atol)
     assert all(torch.equal(e, c) for e, c in zip(eager[3:5] + eager[6:], compiled[3:5] + compiled[6:], strict=True))
 
 
