@@ -170,8 +170,8 @@ def identified_params(
                 armature[j] += v["dI_kg_m2"]
             elif e["effect"] == "delay":
                 delay_ms = max(delay_ms, 1000.0 * v["d_samples"] / rate_hz)
-    lookups = [(g1.JOINT_NAMES.index(e["joint"]), e["position_lookup"]) for _, e, adopted in proposed_effects(records)
-               if proposed and adopted]  # fmt: skip
+    adopted = [e for _, e, is_lookup in proposed_effects(records) if is_lookup] if proposed else []
+    lookups = [(g1.JOINT_NAMES.index(e["joint"]), e["position_lookup"]) for e in adopted]
     position = _position_torque(lookups, device) if lookups else None
     return replace(p, **fields, torque_gain=gain, armature_kg_m2=armature, position_torque=position), delay_ms
 
