@@ -1,4 +1,4 @@
-commit: 826b80fa833eedd5e6e21cab39376b4cc5c75146
+commit: 3933e960c6619b07461c4df3db664f99639a5f33
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
