@@ -65,7 +65,8 @@ expert:
   action_prior: false  # true: PD target q_ref + alpha a (learns faster, not the paper's q0 + alpha a)
   adaptive_sampling: true
   seed: 0
-  eval_rollouts: 10
+  # 10 rollouts cannot tell 0.9 from 0.99: at 100 the 95 % interval of a 0.99 rate is 0.95-1.00
+  eval_rollouts: 100
   log_every: 10
   checkpoint_every: 25
   torch_threads: 1

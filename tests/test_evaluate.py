@@ -91,12 +91,14 @@ def test_table1_marks_empty_sets_an_unmatched_budget_and_all_failing_policies():
     evals = {p: _eval_record(p, 0.0, False) for p in ("scratch", "mlp_unified")}
     md = table1_markdown(evals, {"env_steps": 1000, "experts_env_steps": 100_000}, True, ["flow_walk.gif"])
     assert "Every policy in this report fails every evaluation episode" in md
-    assert "| scratch | 50.00 | 5.00 | 2.00 | 0.0 (0/20) | – | – | – | – | 50.00 | 0.0 (0/20) |" in md
+    assert "| scratch | 50.00 | 5.00 | 2.00 | 0.0 (0/20; 0-16) | – | – | – | – | 50.00 | 0.0 (0/20; 0-16) |" in md
     assert "not the paper's matched budget" in md and "synthetic" in md
     assert "| *paper: OmniXtreme (pretrain + post-train)* | 30.93 |" in md and "(videos/flow_walk.gif)" in md
     assert all_fail_banner([0.0, 0.0]) and not all_fail_banner([0.0, 0.1]) and not all_fail_banner([])  # no policy, no claim
     working = table1_markdown({"flow": _eval_record("flow", 0.9, True)}, {"env_steps": 10, "experts_env_steps": 10}, False, [])
-    assert "fails every evaluation episode" not in working and "| flow | 50.00 | 5.00 | 2.00 | 90.0 (18/20) | 50.00 |" in working
+    assert "fails every evaluation episode" not in working and "| flow | 50.00 | 5.00 | 2.00 | 90.0 (18/20; 70-97) | 50.00 |" in (
+        working
+    )
 
 
 def test_video_frames_show_the_robot_moving_and_its_ghost(walk):

@@ -90,3 +90,24 @@ def test_a_policy_that_falls_at_the_first_step_counts_in_every_episode():
     metrics = evaluate_episodes(motion, lambda obs: torch.zeros(obs["actor"].shape[0], 29), cfg, rollouts=5, seed=0).metrics
     assert metrics.episodes == 5 and metrics.success_rate == 0.0
     assert np.isfinite(metrics.mpjpe_mm) and np.isnan(metrics.dacc_mm_per_frame2)
+
+
+def test_success_interval_is_the_wilson_score_interval():
+    """The Wilson interval at z = 1.96, worked by hand: 10/10 -> 0.722-1, 9/10 -> 0.596-0.982."""
+    from omx_lib.report.common import success_interval
+
+    assert success_interval(1.0, 10) == pytest.approx((0.7225, 1.0), abs=1e-4)
+    assert success_interval(0.9, 10) == pytest.approx((0.5958, 0.9821), abs=1e-4)
+    assert success_interval(0.0, 10) == pytest.approx((0.0, 0.2775), abs=1e-4)
+    low, high = success_interval(0.99, 200)
+    assert low < 0.99 < high and high - low < 0.05
+
+
+def test_the_experts_report_states_the_rollouts_and_the_interval_it_measured():
+    from omx_lib.report.experts import experts_markdown
+
+    record = {"motion": "walk", "iterations": 5, "env_steps": 100, "success_rate": 0.99, "mpjpe_mm": 34.0,
+              "dvel_mm_per_frame": 8.0, "dacc_mm_per_frame2": 2.8, "episodes": 200, "clips": 2}  # fmt: skip
+    report = experts_markdown([record], synthetic=True)
+    assert "with 100 rollouts" in report
+    assert "| 0.99 (0.96-1.00) | 34.0 |" in report

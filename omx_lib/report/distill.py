@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
-from omx_lib.report.common import header
+from omx_lib.report.common import header, success_cell
 
 METRICS = ("success_rate", "mpjpe_mm", "dvel_mm_per_frame", "dacc_mm_per_frame2", "episodes")
 
 
 def _row(motion: str, policy: str, m: dict) -> str:
     return (
-        f"| {motion} | {policy} | {m['success_rate']:.2f} | {m['mpjpe_mm']:.1f} | {m['dvel_mm_per_frame']:.2f} "
-        f"| {m['dacc_mm_per_frame2']:.2f} | {m['episodes']} |"
+        f"| {motion} | {policy} | {success_cell(m['success_rate'], m['episodes'])} | {m['mpjpe_mm']:.1f} "
+        f"| {m['dvel_mm_per_frame']:.2f} | {m['dacc_mm_per_frame2']:.2f} | {m['episodes']} |"
     )
 
 
@@ -27,9 +27,10 @@ def distill_markdown(experts: dict[str, dict], students: dict[str, dict], curves
         "Students learn from every expert by DAgger (Alg. 1: the student acts, each visited state is labelled",
         "by its motion's expert). `flow`: the flow-matching policy (Transformer state encoder, 5 Euler steps);",
         "`mlp_unified`: the MSE MLP of Table 1 with the flow policy's parameter count. All rows: every 10 s",
-        "clip of the motion, the same rollouts, seeds, noise and base randomization as the experts' evaluation.",
+        "clip of the motion, the same noise and base randomization as the experts' evaluation (the experts'",
+        "rollouts per clip are `expert.eval_rollouts`, the students' `dagger.eval_rollouts`: see the episodes).",
         "",
-        "| motion | policy | success | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | episodes |",
+        "| motion | policy | success (95 % interval) | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | episodes |",
         "|---|---|---|---|---|---|---|",
     ]
     for motion, expert in experts.items():

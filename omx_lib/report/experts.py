@@ -2,23 +2,27 @@
 
 from __future__ import annotations
 
-from omx_lib.report.common import header
+from omx_lib.report.common import header, success_cell
 
 
 def experts_markdown(records: list[dict], synthetic: bool) -> str:
     lines = header("Tracking experts", synthetic, [r["success_rate"] for r in records])
+    rollouts = sorted({r["episodes"] // max(r["clips"], 1) for r in records})
     lines += [
         "One PPO expert per motion (rsl-rl, actor/critic MLP [512, 256, 128]), evaluated on every 10 s clip of",
-        "its motion with 10 rollouts under the training noise and base randomization; success = the episode",
-        "ran to its time-out under the training terminations. MPJPE is root-relative after torso alignment.",
+        f"its motion with {' / '.join(map(str, rollouts))} rollouts under the training noise and base randomization;",
+        "success = the episode ran to its time-out under the training terminations. MPJPE is root-relative after",
+        "torso alignment.",
+        "Success: the share of episodes, and in brackets its 95 % Wilson score interval over the episodes.",
         "",
         "| motion | source | iterations | env steps | success | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | episodes |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in records:
         lines.append(
-            f"| {r['motion']} | {r.get('source', 'trained')} | {r['iterations']} | {r['env_steps']:,} | {r['success_rate']:.2f} "
-            f"| {r['mpjpe_mm']:.1f} | {r['dvel_mm_per_frame']:.2f} | {r['dacc_mm_per_frame2']:.2f} | {r['episodes']} |"
+            f"| {r['motion']} | {r.get('source', 'trained')} | {r['iterations']} | {r['env_steps']:,} "
+            f"| {success_cell(r['success_rate'], r['episodes'])} | {r['mpjpe_mm']:.1f} | {r['dvel_mm_per_frame']:.2f} "
+            f"| {r['dacc_mm_per_frame2']:.2f} | {r['episodes']} |"
         )
     return "\n".join(lines + _shipped_notes(records)) + "\n"
 

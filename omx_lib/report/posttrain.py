@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-from omx_lib.report.common import header
+from omx_lib.report.common import header, success_cell
 from omx_lib.sim.config import POSTTRAIN_EVAL_CONDITIONS
 
 METRICS_HEADER = (
-    "| success | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | torque clipped (% substeps) "
+    "| success (95 % interval) | MPJPE (mm) | Δvel (mm/frame) | Δacc (mm/frame²) | torque clipped (% substeps) "
     "| knee braking (% steps) | episodes |"
 )
 CONDITIONS = {name: c.label for name, c in POSTTRAIN_EVAL_CONDITIONS.items()}
@@ -14,7 +14,8 @@ CONDITIONS = {name: c.label for name, c in POSTTRAIN_EVAL_CONDITIONS.items()}
 
 def metrics_cells(m: dict) -> str:
     return (
-        f"| {m['success_rate']:.2f} | {m['mpjpe_mm']:.1f} | {m['dvel_mm_per_frame']:.2f} | {m['dacc_mm_per_frame2']:.2f} "
+        f"| {success_cell(m['success_rate'], int(m['episodes']))} | {m['mpjpe_mm']:.1f} | {m['dvel_mm_per_frame']:.2f} "
+        f"| {m['dacc_mm_per_frame2']:.2f} "
         f"| {100 * m['torque_clipped_share']:.2f} | {100 * m['knee_braking_share']:.2f} | {m['episodes']:.0f} |"
     )
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 from omx_lib.eval.test_sets import TEST_SETS
-from omx_lib.report.common import header
+from omx_lib.report.common import header, success_interval
 
 # The paper's Table 1 (LaFAN1+XtremeMotion / XtremeMotion / unseen AMASS clips): MPJPE (mm), Δvel,
 # Δacc, success (%); the unseen set has MPJPE and success only.
@@ -42,7 +42,9 @@ def _fmt(v: float | None, digits: int) -> str:
 def _cells(agg: dict | None, unseen: bool) -> list[str]:
     if agg is None:
         return ["–"] * (2 if unseen else 4)
-    succ = _fmt(100.0 * agg["success_rate"], 1) + f" ({round(agg['success_rate'] * agg['episodes'])}/{agg['episodes']})"
+    low, high = success_interval(agg["success_rate"], agg["episodes"])
+    count = f"{round(agg['success_rate'] * agg['episodes'])}/{agg['episodes']}"
+    succ = _fmt(100.0 * agg["success_rate"], 1) + f" ({count}; {100 * low:.0f}-{100 * high:.0f})"
     if unseen:
         return [_fmt(agg["mpjpe_mm"], 2), succ]
     return [_fmt(agg["mpjpe_mm"], 2), _fmt(agg["dvel_mm_per_frame"], 2), _fmt(agg["dacc_mm_per_frame2"], 2), succ]
@@ -62,7 +64,8 @@ def table1_markdown(evals: dict[str, dict], scratch_budget: dict, synthetic: boo
         f"Every method in the same conditions: {ev['rollouts']} rollouts of every 10 s clip of each motion, seed {ev['seed']},",
         f"the training observation noise and base randomization, the paper's termination thresholds, {condition};",
         "every episode counts. Metrics are averaged over the set's episodes (the paper's protocol); success is",
-        "the share of episodes that reached the clip's end (successes/episodes).",
+        "the share of episodes that reached the clip's end (successes/episodes; its 95 % Wilson interval in %:",
+        "two methods whose intervals overlap are not told apart by this many episodes).",
         "Per-episode rows: `reports/metrics/<policy>.parquet`.",
         "",
     ]
