@@ -265,6 +265,31 @@ def test_compiled_terms_give_the_eager_env_s_trajectory(walk, backend):
     assert all(torch.equal(e, c) for e, c in zip(eager[3:5] + eager[6:], compiled[3:5] + compiled[6:], strict=True))
 
 
+@pytest.mark.parametrize(("backend", "compile"), [("batch", False), ("warp", False), ("warp", True)])
+def test_the_gpu_step_restarting_empty_masks_leaves_the_worlds_as_the_cpu_step_does(walk, backend, compile):
+    """On a GPU the step does not look whether anything ended: every step restarts its masked worlds,
+    most steps none (`skip_idle_restarts` off). Forced on the CPU, it must leave the same states,
+    observations and rewards as the step that skips the restart, while no world ends (with neither
+    randomization nor observation noise, the restart's unused draws feed nothing else). Warp is the
+    GPU backend, run on its CPU device here."""
+
+    def run(skip_idle_restarts: bool) -> list[torch.Tensor]:
+        env = TrackingEnv(replace(QUIET, seed=3, compile=compile, backend=backend, device="cpu"), [walk])
+        env.skip_idle_restarts = skip_idle_restarts
+        env.termination_scale = 10.0  # no world ends within the 25 steps
+        obs, out = env.reset(), []
+        for i in range(25):
+            obs, reward, terminated, time_out, _ = env.step(0.4 * torch.sin(torch.arange(29) + 0.3 * i).expand(4, -1))
+            assert not (terminated | time_out).any()
+            state = env.backend.state()
+            out += [obs["actor"], obs["critic"], reward, state.qpos, state.qvel]
+        return out
+
+    skipping, restarting = run(True), run(False)
+    for s, r in zip(skipping, restarting, strict=True):
+        torch.testing.assert_close(r, s, rtol=1e-6, atol=1e-6)
+
+
 def test_termination_scale_relaxes_every_threshold(walk):
     from omx_lib.train.expert import ExpertStageConfig, termination_scale
 

@@ -174,6 +174,9 @@ class TrackingEnv:
         self._bad_actions = torch.zeros((), dtype=torch.bool, device=dev)
         self._steps_since_check = 0
         self.termination_scale = 1.0
+        # A host sync is free on the CPU, and skipping the reset work there when nothing ended pays; on
+        # a GPU every step restarts its masked worlds (an empty mask changes nothing) rather than wait.
+        self.skip_idle_restarts = self.device.type == "cpu"
         compiled = (lambda fn: torch.compile(fn, dynamic=False)) if cfg.compile else (lambda fn: fn)
         self._step_outcome, self._observation_groups = compiled(step_outcome), compiled(current_observation_groups)
         self._frame_observation_groups = compiled(observation_groups)
@@ -301,9 +304,8 @@ class TrackingEnv:
         self.last_step_state = (f.robot, f.ref)
         done = terminated | time_out
         push_u = self._push_draws() if self.cfg.randomize else ()
-        # A host sync is free on the CPU, and skipping the reset work there when nothing ended pays;
-        # then the step's frame is still the current state (and no push timer ran out).
-        unchanged = self.device.type == "cpu" and not (done | pushed).any()
+        # Nothing ended and no push is due: the step's frame is still the current state.
+        unchanged = self.skip_idle_restarts and not (done | pushed).any()
         if not unchanged:
             draws = (push_u, self._start_frame_draws(), self._start_noise_draws())
             self.backend.set_state(done | pushed, *self._restart_worlds(self, f, done, pushed, *draws))
