@@ -65,7 +65,7 @@ def table1_markdown(evals: dict[str, dict], scratch_budget: dict, synthetic: boo
         f"the training observation noise and base randomization, the paper's termination thresholds, {condition};",
         "every episode counts. Metrics are averaged over the set's episodes (the paper's protocol); success is",
         "the share of episodes that reached the clip's end (successes/episodes; its 95 % Wilson interval in %:",
-        "two methods whose intervals overlap are not told apart by this many episodes).",
+        "two methods whose intervals do not overlap differ beyond the noise of this many episodes).",
         "Per-episode rows: `reports/metrics/<policy>.parquet`.",
         "",
     ]
