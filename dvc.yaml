@@ -133,6 +133,7 @@ stages:
       - omx_lib/motion/clips.py
       - omx_lib/motion/quat.py
       - omx_lib/policy/__init__.py
+      - omx_lib/policy/export.py
       - omx_lib/policy/metadata.py
       - omx_lib/robot/__init__.py
       - omx_lib/robot/g1.py
@@ -308,6 +309,7 @@ stages:
     - omx_lib/motion/canonical.py
     - omx_lib/motion/quat.py
     - omx_lib/policy/__init__.py
+    - omx_lib/policy/export.py
     - omx_lib/policy/metadata.py
     - omx_lib/robot/__init__.py
     - omx_lib/robot/g1.py

@@ -21,9 +21,9 @@ from omx_lib.eval.rollout import evaluate_episodes
 from omx_lib.io import write_csv, write_json
 from omx_lib.layout import EXPERTS_DIR, SHIPPED_EXPERTS_DIR
 from omx_lib.motion.canonical import load_canonical
+from omx_lib.policy.export import export_actor_onnx
 from omx_lib.policy.metadata import EXPERT_INPUTS, policy_metadata
 from omx_lib.train.expert import ExpertStageConfig, inference_policy, load_shipped, train
-from omx_lib.train.ppo import export_onnx
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 
@@ -56,7 +56,7 @@ def main() -> None:
         motion, inference_policy(expert), expert.env_cfg, rollouts=cfg.eval_rollouts, seed=cfg.seed + 1
     ).metrics
     meta = policy_metadata("expert", expert.env_cfg, EXPERT_INPUTS, {"expert": asdict(cfg)})
-    export_onnx(expert.runner, out / "policy.onnx", meta)
+    export_actor_onnx(expert.runner, out / "policy.onnx", meta)
     write_csv(out / "curve.csv", expert.curve)
     ppo = cfg.ppo_config()
     config = {"stage": asdict(cfg), "env": asdict(expert.env_cfg), "ppo": asdict(ppo), "motion": str(motion_file)}

@@ -19,9 +19,9 @@ from omx_lib.errors import InputError
 from omx_lib.io import write_csv, write_json
 from omx_lib.layout import SCRATCH_DIR
 from omx_lib.motion.canonical import load_canonical
+from omx_lib.policy.export import export_actor_onnx
 from omx_lib.policy.metadata import EXPERT_INPUTS, policy_metadata
 from omx_lib.train.expert import ScratchStageConfig, experts_env_steps, train
-from omx_lib.train.ppo import export_onnx
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 
@@ -44,7 +44,7 @@ def main() -> None:
     SCRATCH_DIR.mkdir(parents=True, exist_ok=True)
     trained = train(cfg, "scratch", [load_canonical(f) for f in motion_files], motion_files, SCRATCH_DIR)
     meta = policy_metadata("scratch", trained.env_cfg, EXPERT_INPUTS, {"scratch": asdict(cfg)})
-    export_onnx(trained.runner, SCRATCH_DIR / "policy.onnx", meta)
+    export_actor_onnx(trained.runner, SCRATCH_DIR / "policy.onnx", meta)
     write_csv(SCRATCH_DIR / "curve.csv", trained.curve)
     ppo = cfg.ppo_config()
     config = {"stage": asdict(cfg), "env": asdict(trained.env_cfg), "ppo": asdict(ppo), "motions": motions}

@@ -10,6 +10,7 @@ import torch
 from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
+from omx_lib.policy.export import export_actor_onnx
 from omx_lib.policy.loaders import load_expert
 from omx_lib.policy.mlp import MlpPolicy, MlpPolicyConfig
 from omx_lib.sim.config import EnvConfig
@@ -27,7 +28,7 @@ from omx_lib.train.dagger_data import (
     round_files,
     write_round,
 )
-from omx_lib.train.ppo import PpoConfig, export_onnx, make_runner, save_checkpoint
+from omx_lib.train.ppo import PpoConfig, make_runner, save_checkpoint
 
 
 def _random_rows(n: int, seed: int) -> Rows:
@@ -127,7 +128,7 @@ def test_collected_round_stores_expert_labels_and_the_env_history(squat, tmp_pat
     runner, _ = make_runner(expert_env, PpoConfig(num_steps_per_env=8))
     runner.learn(1)
     save_checkpoint(runner, tmp_path / "checkpoint.pt", {})
-    export_onnx(runner, tmp_path / "expert.onnx")
+    export_actor_onnx(runner, tmp_path / "expert.onnx")
     expert = load_expert(tmp_path)
 
     torch.manual_seed(0)

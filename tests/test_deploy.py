@@ -14,12 +14,13 @@ from omx_lib.eval.rollout import evaluate_episodes
 from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
+from omx_lib.policy.export import export_actor_onnx
 from omx_lib.policy.metadata import EXPERT_INPUTS, policy_metadata
 from omx_lib.robot import g1
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.train.expert import TrainedExpert, inference_policy
-from omx_lib.train.ppo import PpoConfig, export_onnx, make_runner
+from omx_lib.train.ppo import PpoConfig, make_runner
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +36,7 @@ def test_metadata_round_trips_and_the_deploy_loop_matches_the_evaluation(squat, 
     runner, _ = make_runner(TrackingEnv(cfg, [squat]), PpoConfig(num_steps_per_env=8, init_noise_std=0.3))
     runner.learn(2)
     path = tmp_path / "policy.onnx"
-    export_onnx(runner, path, policy_metadata("expert", cfg, EXPERT_INPUTS, {"expert": {"seed": 0}}))
+    export_actor_onnx(runner, path, policy_metadata("expert", cfg, EXPERT_INPUTS, {"expert": {"seed": 0}}))
 
     meta = onnx_metadata(path)
     assert meta["joint_names"] == list(g1.JOINT_NAMES) and meta["action_prior"] is action_prior
@@ -67,7 +68,7 @@ def test_the_deploy_loop_follows_the_action_convention_its_metadata_claims(squat
     runner, _ = make_runner(TrackingEnv(cfg, [squat]), PpoConfig(num_steps_per_env=8, init_noise_std=0.3))
     runner.learn(2)
     path = tmp_path / "policy.onnx"
-    export_onnx(runner, path, policy_metadata("expert", cfg, EXPERT_INPUTS, {}))
+    export_actor_onnx(runner, path, policy_metadata("expert", cfg, EXPERT_INPUTS, {}))
     right = run_expert(path, squat)
     model = onnx.load(str(path))
     for prop in model.metadata_props:

@@ -74,14 +74,15 @@ def test_train_expert_writes_outputs_exports_onnx_and_resumes(workdir, tmp_path)
 
 
 def test_onnx_policy_matches_the_torch_policy(tmp_path):
+    from omx_lib.policy.export import export_actor_onnx
     from omx_lib.sim.config import EnvConfig
     from omx_lib.sim.env import TrackingEnv
-    from omx_lib.train.ppo import export_onnx, make_runner
+    from omx_lib.train.ppo import make_runner
 
     motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
     runner, vec = make_runner(TrackingEnv(EnvConfig(num_envs=4), [motion]), PpoConfig())
     runner.learn(1)
-    export_onnx(runner, tmp_path / "p.onnx")
+    export_actor_onnx(runner, tmp_path / "p.onnx")
     import onnxruntime as ort
 
     obs = vec.get_observations()
@@ -89,8 +90,9 @@ def test_onnx_policy_matches_the_torch_policy(tmp_path):
     with torch.inference_mode():
         expected = policy(obs).numpy()
     session = ort.InferenceSession(str(tmp_path / "p.onnx"))
-    got = np.concatenate([session.run(None, {"obs": obs["actor"][i : i + 1].numpy()})[0] for i in range(4)])
-    assert got == pytest.approx(expected, abs=1e-4)
+    one_by_one = np.concatenate([session.run(None, {"obs": obs["actor"][i : i + 1].numpy()})[0] for i in range(4)])
+    batched = session.run(None, {"obs": obs["actor"].numpy()})[0]  # the batch axis is dynamic
+    assert one_by_one == pytest.approx(expected, abs=1e-4) and batched == pytest.approx(expected, abs=1e-4)
 
 
 def test_a_stale_checkpoint_does_not_change_what_the_same_seed_trains(tmp_path):

@@ -1,14 +1,20 @@
-"""ONNX export of the distilled students: one self-contained graph with a dynamic batch axis."""
+"""ONNX export of the policies (experts, students, the post-trained residual): one self-contained
+graph with a dynamic batch axis."""
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import torch
 from torch import nn
 
 from omx_lib.io import write_atomic
 from omx_lib.sim.obs_layout import COMMAND_DIM, HISTORY_STEPS, PROPRIO_DIM
+
+if TYPE_CHECKING:
+    from rsl_rl.runners import OnPolicyRunner
 
 
 def export_onnx_module(
@@ -19,17 +25,35 @@ def export_onnx_module(
     from omx_lib.policy.metadata import embed
 
     args = tuple(torch.zeros(2, *shape) for shape in inputs.values())
-    batch = torch.export.Dim("batch")
     module = module.eval()
 
     def write(path: Path) -> None:
-        torch.onnx.export(
-            module, args, str(path), input_names=list(inputs), output_names=outputs, dynamo=True,
-            dynamic_shapes=tuple({0: batch} for _ in args), external_data=False, verbose=False,
-        )  # fmt: skip
+        # The TorchScript exporter (deprecated since torch 2.9, kept in the pinned 2.13) traces these
+        # feed-forward graphs in ~0.2 s; the torch.export one spends ~10 s per process compiling.
+        # It has no ONNX form for the Transformer's fused inference kernel, hence the unfused path;
+        # its trace warns that attention's key/value shape check is fixed, which holds (self-attention).
+        fastpath = torch.backends.mha.get_fastpath_enabled()
+        torch.backends.mha.set_fastpath_enabled(False)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", DeprecationWarning)
+                warnings.simplefilter("ignore", torch.jit.TracerWarning)
+                torch.onnx.export(
+                    module, args, str(path), input_names=list(inputs), output_names=outputs, dynamo=False,
+                    dynamic_axes={name: {0: "batch"} for name in [*inputs, *outputs]}, opset_version=18,
+                )  # fmt: skip
+        finally:
+            torch.backends.mha.set_fastpath_enabled(fastpath)
 
     write_atomic(dest, write)
     embed(dest, metadata or {})
+
+
+def export_actor_onnx(runner: OnPolicyRunner, dest: Path, metadata: dict[str, str] | None = None) -> None:
+    """A PPO runner's deterministic actor (observation normalizer, MLP, mean action), `obs` ->
+    `actions`."""
+    actor = runner.alg.get_policy().as_onnx(verbose=False).cpu()
+    export_onnx_module(actor, dest, {"obs": (actor.input_size,)}, ["actions"], metadata)
 
 
 def export_student_onnx(

@@ -144,23 +144,3 @@ def load_checkpoint(runner: OnPolicyRunner, path: Path) -> dict:
     runner.alg.load(state, load_cfg=None, strict=True)
     runner.current_learning_iteration = state["iter"]
     return state["extra"]
-
-
-def export_onnx(runner: OnPolicyRunner, dest: Path, metadata: dict[str, str] | None = None) -> None:
-    """The actor's deterministic policy as one self-contained ONNX file (rsl-rl's exporter writes
-    the weights beside it as external data; they are folded back in), with `metadata`
-    (`omx_lib.policy.metadata`) in its metadata_props."""
-    import tempfile
-
-    import onnx
-
-    from omx_lib.io import write_atomic
-
-    with tempfile.TemporaryDirectory() as tmp:
-        runner.export_policy_to_onnx(tmp, "policy.onnx")
-        model = onnx.load(str(Path(tmp) / "policy.onnx"))
-    for node in model.graph.node:  # exporter debugging records: source paths of this checkout
-        del node.metadata_props[:]
-    for key, value in (metadata or {}).items():
-        model.metadata_props.add(key=key, value=value)
-    write_atomic(dest, lambda p: onnx.save_model(model, str(p), save_as_external_data=False))
