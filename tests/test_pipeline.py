@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import json
 import os
+import runpy
 import shutil
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import pytest
@@ -110,75 +112,76 @@ def test_unknown_params_key_is_refused(workdir, tmp_path):
     assert "params.yaml: retarget: unknown keys ['iterations']" in proc.stderr
 
 
-@pytest.mark.parametrize(
-    ("stage", "args", "section", "values", "message", "output"),
-    [
-        ("evaluate", ["flow"], "evaluate", {"rollouts": 0}, "evaluate.rollouts must be at least 1, not 0", "reports/metrics"),
-        ("videos", [], "videos", {"seconds": 3.0, "fps": 0}, "(the control rate), not 3.0 and 0", "reports/videos"),
-        ("train_scratch", [], "scratch", {"env_steps": -1}, "scratch.env_steps must be >= 0", "models/scratch"),
-        ("train_scratch", [], "scratch", {"iterations": 5}, "scratch.iterations: the from-scratch baseline", "models/scratch"),
-        (
-            "experiment",
-            ["scalability", "3"],
-            "scalability",
-            {},
-            "scalability: library size '3' must be 1..2",
-            "models/experiments",
-        ),
-        (
-            "experiment",
-            ["scalability", "2"],
-            "scalability",
-            {"eval_motions": 3},
-            "scalability.eval_motions must be 1..2",
-            "reports/metrics",
-        ),
-        (
-            "experiment",
-            ["scalability", "1"],
-            "scalability",
-            {"methods": ["flow", "ppo"]},
-            "methods: ['ppo'] not among",
-            "models/experiments",
-        ),
-        ("experiment", ["capacity", "huge"], "capacity", {}, "capacity.sizes: no mapping for size 'huge'", "models/experiments"),
-        (
-            "experiment",
-            ["capacity", "small"],
-            "experiments",
-            {"seeds": [1, 1]},
-            "experiments.seeds must be a list of distinct",
-            "reports/metrics",
-        ),
-        (
-            "experiment",
-            ["capacity", "small"],
-            "experiments",
-            {"dagger": {"roundz": 2}},
-            "experiments.dagger: unknown keys ['roundz']",
-            "models/experiments",
-        ),
-        (
-            "experiment",
-            ["capacity", "small"],
-            "experiments",
-            {"scratch": {"env_steps": -5}},
-            "experiments.scratch.env_steps must be >= 0",
-            "models/experiments",
-        ),
-        ("sysid", [], "sysid", {"fit_window_s": 0.0}, "sysid.fit_window_s = 0.0 is out of range", "models/actuator"),
-    ],
-)
-def test_evaluation_and_experiment_stages_refuse_bad_params_in_one_line(
-    workdir, tmp_path, stage, args, section, values, message, output
-):
+# (stage, args, params section, values set there, the message, the output that must not appear)
+REFUSALS = [
+    ("evaluate", ["flow"], "evaluate", {"rollouts": 0}, "evaluate.rollouts must be at least 1, not 0", "reports/metrics"),
+    ("videos", [], "videos", {"seconds": 3.0, "fps": 0}, "(the control rate), not 3.0 and 0", "reports/videos"),
+    ("train_scratch", [], "scratch", {"env_steps": -1}, "scratch.env_steps must be >= 0", "models/scratch"),
+    ("experiment", ["scalability", "3"], "scalability", {}, "scalability: library size '3' must be 1..2", "models/experiments"),
+    ("sysid", [], "sysid", {"fit_window_s": 0.0}, "sysid.fit_window_s = 0.0 is out of range", "models/actuator"),
+]
+# More refusals of the stages above: the same path, run in this process (the stage's imports, already
+# checked for stray output by REFUSALS' processes, cost ~4 s per process).
+REFUSALS_HERE = [
+    ("train_scratch", [], "scratch", {"iterations": 5}, "scratch.iterations: the from-scratch baseline", "models/scratch"),
+    ("experiment", ["scalability", "2"], "scalability", {"eval_motions": 3},
+     "scalability.eval_motions must be 1..2", "reports/metrics"),
+    ("experiment", ["scalability", "1"], "scalability", {"methods": ["flow", "ppo"]},
+     "methods: ['ppo'] not among", "models/experiments"),
+    ("experiment", ["capacity", "huge"], "capacity", {}, "capacity.sizes: no mapping for size 'huge'", "models/experiments"),
+    ("experiment", ["capacity", "small"], "experiments", {"seeds": [1, 1]},
+     "experiments.seeds must be a list of distinct", "reports/metrics"),
+    ("experiment", ["capacity", "small"], "experiments", {"dagger": {"roundz": 2}},
+     "experiments.dagger: unknown keys ['roundz']", "models/experiments"),
+    ("experiment", ["capacity", "small"], "experiments", {"scratch": {"env_steps": -5}},
+     "experiments.scratch.env_steps must be >= 0", "models/experiments"),
+]  # fmt: skip
+
+
+def _set_params(workdir: Path, section: str, values: dict) -> None:
     params = yaml.safe_load((workdir / "params.yaml").read_text())
     params[section] |= values
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
-    proc = _stage(stage, *args, cwd=workdir, tmp=tmp_path)
-    assert proc.returncode == 2 and proc.stderr.count("\n") == 1, proc.stderr
-    assert proc.stderr.startswith("error: params.yaml: ") and message in proc.stderr
+
+
+def _assert_refused(code: int, stderr: str, message: str, workdir: Path, output: str) -> None:
+    assert code == 2 and stderr.count("\n") == 1, stderr
+    assert stderr.startswith("error: params.yaml: ") and message in stderr
     assert not (workdir / output).exists()
+
+
+@pytest.mark.parametrize(("stage", "args", "section", "values", "message", "output"), REFUSALS)
+def test_evaluation_and_experiment_stages_refuse_bad_params_in_one_line(
+    workdir, tmp_path, stage, args, section, values, message, output
+):
+    _set_params(workdir, section, values)
+    proc = _stage(stage, *args, cwd=workdir, tmp=tmp_path)
+    _assert_refused(proc.returncode, proc.stderr, message, workdir, output)
+
+
+def _refused_here(stage: str, args: list[str], workdir: Path, monkeypatch, capsys) -> tuple[int, str]:
+    """`python -m pipeline.<stage> <args>` in `workdir`, run in this process, for a stage that must
+    exit: its exit code and stderr."""
+    import torch
+
+    threads = torch.get_num_threads()
+    monkeypatch.chdir(workdir)
+    monkeypatch.setattr(sys, "argv", [f"pipeline/{stage}.py", *args])
+    try:
+        with pytest.raises(SystemExit) as exited, warnings.catch_warnings():
+            # A stage module imported by another one runs again as __main__, as `python -m` would.
+            warnings.filterwarnings("ignore", "'pipeline.", RuntimeWarning)
+            runpy.run_module(f"pipeline.{stage}", run_name="__main__")
+    finally:
+        torch.set_num_threads(threads)
+    return exited.value.code, capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("stage", "args", "section", "values", "message", "output"), REFUSALS_HERE)
+def test_more_bad_params_are_refused_in_one_line(workdir, monkeypatch, capsys, stage, args, section, values, message, output):
+    _set_params(workdir, section, values)
+    code, stderr = _refused_here(stage, args, workdir, monkeypatch, capsys)
+    _assert_refused(code, stderr, message, workdir, output)
 
 
 def _stages_run(output: str) -> set[str]:
@@ -354,8 +357,9 @@ def test_dvc_repro_default_library(workdir, tmp_path):
     assert "| extreme |" in report and "| standard |" in report
 
 
-def test_an_unseen_motion_is_refused_by_every_training_stage(workdir, tmp_path):
-    """The held-out set never reaches an expert, the DAgger data or post-training."""
+def test_an_unseen_motion_is_refused_by_every_training_stage(workdir, tmp_path, monkeypatch, capsys):
+    """The held-out set never reaches an expert, the DAgger data or post-training (the first
+    stage in its own process, the others in this one)."""
     params = yaml.safe_load((workdir / "params.yaml").read_text())
     params["expert_motions"] = ["walk", "unseen_00"]
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
@@ -368,10 +372,13 @@ def test_an_unseen_motion_is_refused_by_every_training_stage(workdir, tmp_path):
         ("experiment", ["scalability", "1"]),
         ("experiment", ["capacity", "small"]),
     )
-    for stage, args in stages:
-        proc = _stage(stage, *args, cwd=workdir, tmp=tmp_path)
-        assert proc.returncode == 2, (stage, proc.stderr)
-        assert "expert_motions: ['unseen_00'] belong to the held-out 'unseen' set" in proc.stderr
+    first, first_args = stages[0]
+    proc = _stage(first, *first_args, cwd=workdir, tmp=tmp_path)
+    refusals = [(proc.returncode, proc.stderr)]
+    refusals += [_refused_here(stage, args, workdir, monkeypatch, capsys) for stage, args in stages[1:]]
+    for (stage, _), (code, stderr) in zip(stages, refusals, strict=True):
+        assert code == 2, (stage, stderr)
+        assert "expert_motions: ['unseen_00'] belong to the held-out 'unseen' set" in stderr
     assert not (workdir / "data" / "dagger").exists() and not (workdir / "models" / "experts").exists()
 
 
