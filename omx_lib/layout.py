@@ -15,6 +15,13 @@ SCRATCH_DIR = Path("models/scratch")
 RESIDUAL_DIR = Path("models/residual")
 # Per-policy evaluation on the test sets: <policy>.parquet (one row per episode) and <policy>.json.
 EVAL_DIR = Path("reports/metrics")
+# The evaluated policies (the evaluate@ stage keys) -> the paper's row labels, in Table 1's row order.
+TABLE1_METHODS: dict[str, str] = {
+    "scratch": "From-scratch RL",
+    "mlp_unified": "Specialist→Unified MLP",
+    "flow": "OmniXtreme (pretrain only)",
+    "flow_posttrain": "OmniXtreme (pretrain + post-train)",
+}
 VIDEOS_DIR = Path("reports/videos")
 # The scaling experiments' runs (Q2 scalability, Q3 capacity): <experiment>/<point>/<method>-seed<k>/.
 EXPERIMENTS_DIR = Path("models/experiments")

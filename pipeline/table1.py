@@ -5,9 +5,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from omx_lib.eval.policies import TABLE1_METHODS
 from omx_lib.io import write_text
-from omx_lib.layout import EVAL_DIR, SCRATCH_DIR, VIDEOS_DIR
+from omx_lib.layout import EVAL_DIR, SCRATCH_DIR, TABLE1_METHODS, VIDEOS_DIR
 from omx_lib.report.table1 import table1_markdown
 from pipeline.common import experts_are_synthetic, load_params, main_guard
 

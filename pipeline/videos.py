@@ -19,10 +19,10 @@ from pathlib import Path
 import torch
 
 from omx_lib.errors import InputError
-from omx_lib.eval.policies import TABLE1_METHODS, EvaluateStageConfig, load_policy
+from omx_lib.eval.policies import EvaluateStageConfig, load_policy
 from omx_lib.eval.test_sets import TEST_SETS, evaluation_sets
 from omx_lib.eval.video import record_rollout, render_frames, write_gif
-from omx_lib.layout import VIDEOS_DIR
+from omx_lib.layout import TABLE1_METHODS, VIDEOS_DIR
 from omx_lib.motion.canonical import load_canonical
 from pipeline.common import PARAMS_FILE, load_params, main_guard, motion_set_labels, section, training_motions, typed_config
 

@@ -9,21 +9,13 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from omx_lib.eval.rollout import Policy
-from omx_lib.layout import RESIDUAL_DIR, SCRATCH_DIR, STUDENT_DIRS
+from omx_lib.layout import RESIDUAL_DIR, SCRATCH_DIR, STUDENT_DIRS, TABLE1_METHODS
 from omx_lib.motion.canonical import Motion
 from omx_lib.policy.loaders import load_actor, load_expert, load_flow, load_student
 from omx_lib.sim.config import EnvConfig, distillation
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import student_inputs
 from omx_lib.train.posttrain import RESIDUAL_ACTOR_DIM, RESIDUAL_PPO, ResidualEnv
-
-# Policy name (the evaluate@ stage key) -> the paper's row label, in the paper's row order.
-TABLE1_METHODS: dict[str, str] = {
-    "scratch": "From-scratch RL",
-    "mlp_unified": "Specialist→Unified MLP",
-    "flow": "OmniXtreme (pretrain only)",
-    "flow_posttrain": "OmniXtreme (pretrain + post-train)",
-}
 
 
 @dataclass(frozen=True)
