@@ -1,4 +1,4 @@
-commit: 3933e960c6619b07461c4df3db664f99639a5f33
+commit: 6588a19e1fe41eedda777ce7017ab61daabe997d
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
@@ -227,7 +227,7 @@ logs:
       identified: 0.04469238730797969
       injected: 0.020001455163602386
 - log: data/measured/tracking_synthetic_walk.mcap
-  sha256: 6b14917938446c9fa450bdb8f3f67d1465d0e46df599059e42094acac43f00ad
+  sha256: 18ac797af0bffc394af1b3630d78fe5283f09609f3eae952625d4317523bc33c
   synthetic: true
   control_rate_hz: 50.0
   gains: the log's
@@ -238,62 +238,62 @@ logs:
   - effect: encoder_bias
     joint: left_hip_roll_joint
     params:
-      b_rad: 0.007987245818020551
+      b_rad: 0.006531863780992634
     ci95:
       b_rad:
-      - 0.007181306986369206
-      - 0.008540169010412713
-    heldout_rmse_before: 0.9755184647461573
-    heldout_rmse_after: 0.2937600466179516
+      - 0.005617523899409933
+      - 0.007279204367557608
+    heldout_rmse_before: 0.936217446780892
+    heldout_rmse_after: 0.36682648888482966
     drop_ci95:
-    - 0.6503022449373336
-    - 0.7098624867885482
-    bic_before: -77.56593888611353
-    bic_after: -553.2689077244208
+    - 0.5445781281589732
+    - 0.592565233555771
+    bic_before: -143.39742752056827
+    bic_after: -480.50741237254465
     accepted: true
-    diagnostic: 0.10279774099053618
+    diagnostic: 0.06477186237848287
     why_rejected: ''
     rejected_by: ''
   - effect: torque_gain
     joint: left_knee_joint
     params:
-      g: 0.15091883643382895
+      g: 0.15070112151191237
     ci95:
       g:
-      - 0.14966311987295167
-      - 0.15255197457921962
-    heldout_rmse_before: 1.3574355554034858
-    heldout_rmse_after: 0.22930954640546525
+      - 0.14955525597802502
+      - 0.15250996710169656
+    heldout_rmse_before: 1.381889416564699
+    heldout_rmse_after: 0.2295943396953743
     drop_ci95:
-    - 0.813447394946092
-    - 1.5144889495942027
-    bic_before: 292.365352461024
-    bic_after: -793.0718224892076
+    - 0.8288956914068852
+    - 1.5363507033204167
+    bic_before: 330.98999600088416
+    bic_after: -781.0368438671865
     accepted: true
-    diagnostic: 0.6023514829722085
+    diagnostic: 0.6389796194455195
     why_rejected: ''
     rejected_by: ''
   - effect: friction
     joint: left_hip_pitch_joint
     params:
-      Fc_nm: 1.4893635542138721
-      Fv_nm_s_rad: -0.003622088626630664
+      Fc_nm: 1.5144122167036527
+      Fv_nm_s_rad: -0.014112027134095081
     ci95:
       Fc_nm:
-      - 1.4278347474729363
-      - 1.531547328861445
+      - 1.4682045843302305
+      - 1.5494971670444484
       Fv_nm_s_rad:
-      - -0.019358172914444454
-      - 0.030630072480411386
-    heldout_rmse_before: 1.1303445907611225
-    heldout_rmse_after: 0.8121145242282907
+      - -0.03309378458549935
+      - 0.014689809947964413
+    heldout_rmse_before: 1.1562027825385213
+    heldout_rmse_after: 0.8182518685110733
     drop_ci95:
-    - 0.05912694697813085
-    - 0.6280852797364641
-    bic_before: 147.60308612156794
-    bic_after: -353.09875571029227
+    - 0.04043524590868813
+    - 0.6595285899757336
+    bic_before: 143.61746043021677
+    bic_after: -276.5711900600682
     accepted: true
-    diagnostic: 0.29487986392641274
+    diagnostic: 0.24791177711823942
     why_rejected: ''
     rejected_by: ''
   rounds: 3
@@ -307,165 +307,139 @@ logs:
     - effect: backlash
       joint: left_hip_roll_joint
       params:
-        b_rad: 0.002
+        b_rad: 0.0025
       test: drop interval
       why: the held-out drop's 95 % interval reaches 0
     - effect: friction
-      joint: right_hip_pitch_joint
+      joint: right_ankle_pitch_joint
       params:
-        Fc_nm: -0.018104714393457157
-        Fv_nm_s_rad: 0.003733146110842966
+        Fc_nm: -0.01435036436141762
+        Fv_nm_s_rad: 0.005296760741842343
       test: BIC
       why: the BIC does not improve
     - effect: backlash
       joint: left_hip_roll_joint
       params:
-        b_rad: 0.002
+        b_rad: 0.0025
       test: drop interval
       why: the held-out drop's 95 % interval reaches 0
     - effect: friction
-      joint: right_hip_pitch_joint
+      joint: right_ankle_pitch_joint
       params:
-        Fc_nm: -0.018104714393457157
-        Fv_nm_s_rad: 0.003733146110842966
+        Fc_nm: -0.01435036436141762
+        Fv_nm_s_rad: 0.005296760741842343
       test: BIC
       why: the BIC does not improve
-  proposed_effects:
-  - joint: left_hip_roll_joint
-    formula: 0.286 sin(30 q - 2.71)
-    terms:
-      sin(30 q): -0.25988152656903724
-      cos(30 q): -0.11863805795746235
-    ci95:
-      sin(30 q):
-      - -0.28236670500049127
-      - -0.2162757455663544
-      cos(30 q):
-      - -0.1509852077263334
-      - -0.07821466478146627
-    heldout_rmse_nm:
-    - 0.2937600466179516
-    - 0.22619343040587472
-    drop_ci95:
-    - 0.031111201121128706
-    - 0.1013348209803598
-    position_lookup:
-      harmonics:
-      - 30
-      sin_nm:
-      - -0.25988152656903724
-      cos_nm:
-      - -0.11863805795746235
-      spring_nm_rad: 0.0
+  proposed_effects: []
   heldout_rmse_nm:
     nominal:
       actuator:
-        left_hip_pitch_joint: 1.1303445907611225
-        left_hip_roll_joint: 0.9755184647461573
-        left_hip_yaw_joint: 0.12727560089127357
-        left_knee_joint: 1.3574355554034858
-        left_ankle_pitch_joint: 0.122591100701169
-        left_ankle_roll_joint: 0.12743043510210747
-        right_hip_pitch_joint: 0.2047224983595419
-        right_hip_roll_joint: 0.2068637292691705
-        right_hip_yaw_joint: 0.14073066953993812
-        right_knee_joint: 0.227766487365826
-        right_ankle_pitch_joint: 0.12033842384611083
-        right_ankle_roll_joint: 0.11848565621883238
+        left_hip_pitch_joint: 1.1562027825385213
+        left_hip_roll_joint: 0.936217446780892
+        left_hip_yaw_joint: 0.12734425350642173
+        left_knee_joint: 1.381889416564699
+        left_ankle_pitch_joint: 0.12172941505149763
+        left_ankle_roll_joint: 0.12807122316495023
+        right_hip_pitch_joint: 0.20442454411990865
+        right_hip_roll_joint: 0.20577904431187777
+        right_hip_yaw_joint: 0.13882385427663083
+        right_knee_joint: 0.2315069661415035
+        right_ankle_pitch_joint: 0.11985530659598335
+        right_ankle_roll_joint: 0.1187068131610699
     identified:
       actuator:
-        left_hip_pitch_joint: 0.8121145242282907
-        left_hip_roll_joint: 0.2937600466179516
-        left_hip_yaw_joint: 0.12727560089127357
-        left_knee_joint: 0.22930954640546525
-        left_ankle_pitch_joint: 0.122591100701169
-        left_ankle_roll_joint: 0.12743043510210747
-        right_hip_pitch_joint: 0.2047224983595419
-        right_hip_roll_joint: 0.2068637292691705
-        right_hip_yaw_joint: 0.14073066953993812
-        right_knee_joint: 0.227766487365826
-        right_ankle_pitch_joint: 0.12033842384611083
-        right_ankle_roll_joint: 0.11848565621883238
+        left_hip_pitch_joint: 0.8182518685110733
+        left_hip_roll_joint: 0.36682648888482966
+        left_hip_yaw_joint: 0.12734425350642173
+        left_knee_joint: 0.2295943396953743
+        left_ankle_pitch_joint: 0.12172941505149763
+        left_ankle_roll_joint: 0.12807122316495023
+        right_hip_pitch_joint: 0.20442454411990865
+        right_hip_roll_joint: 0.20577904431187777
+        right_hip_yaw_joint: 0.13882385427663083
+        right_knee_joint: 0.2315069661415035
+        right_ankle_pitch_joint: 0.11985530659598335
+        right_ankle_roll_joint: 0.1187068131610699
   unexplained:
     actuator:
       left_hip_pitch_joint:
-        rmse_over_noise_floor: 1.2851508420179143
-        lag1_autocorr: 0.35705467286779935
-        corr_q: 0.08550109883653642
-        corr_qdot: 0.03480476582008424
-        corr_tau: 0.019668472231675612
+        rmse_over_noise_floor: 1.4229823904982744
+        lag1_autocorr: 0.43689842247453536
+        corr_q: 0.05116488207299932
+        corr_qdot: 0.03738505549791877
+        corr_tau: 0.09736045176125926
       left_hip_roll_joint:
-        rmse_over_noise_floor: 1.4212216171521055
-        lag1_autocorr: 0.4765134487654153
-        corr_q: 0.5988507543730331
-        corr_qdot: 0.03937140957137696
-        corr_tau: 0.3006225089986646
+        rmse_over_noise_floor: 1.692377678923298
+        lag1_autocorr: 0.6153827249197863
+        corr_q: 0.7465980876156264
+        corr_qdot: 0.04481016794613584
+        corr_tau: 0.43001017520453766
       left_hip_yaw_joint:
-        rmse_over_noise_floor: 1.0065444044319851
-        lag1_autocorr: -0.017602759122685628
-        corr_q: 0.016903894961383014
-        corr_qdot: 0.033170511648544995
-        corr_tau: 0.08184336940137305
+        rmse_over_noise_floor: 1.0145733453108152
+        lag1_autocorr: -0.010656989405092172
+        corr_q: 0.004570808053124909
+        corr_qdot: 0.020683053508957935
+        corr_tau: 0.10903237049159212
       left_knee_joint:
-        rmse_over_noise_floor: 0.9510020783229698
-        lag1_autocorr: -0.04820903801745608
-        corr_q: 0.047609424382949
-        corr_qdot: 0.08816296768548808
-        corr_tau: 0.02330116413671568
+        rmse_over_noise_floor: 0.9436820288642848
+        lag1_autocorr: -0.057117512815276376
+        corr_q: 0.03703067972524263
+        corr_qdot: 0.08613022694808681
+        corr_tau: 0.03079469312166953
       left_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9869137380807792
-        lag1_autocorr: -0.038240700327142205
-        corr_q: 0.04812274806641361
-        corr_qdot: 0.030249797956788244
-        corr_tau: 0.09243828749952092
+        rmse_over_noise_floor: 0.9899730972150804
+        lag1_autocorr: -0.034893523781448235
+        corr_q: 0.059718336938494196
+        corr_qdot: 0.07490964051430105
+        corr_tau: 0.09736327306537496
       left_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9717912038544612
-        lag1_autocorr: -0.0661065022386395
-        corr_q: 0.06449569991568366
-        corr_qdot: 0.007647637203952501
-        corr_tau: 0.024153323699647625
+        rmse_over_noise_floor: 0.9684007275846134
+        lag1_autocorr: -0.07104932363687977
+        corr_q: 0.027960824650991912
+        corr_qdot: 0.03782814377959586
+        corr_tau: 0.03800888837870241
       right_hip_pitch_joint:
-        rmse_over_noise_floor: 0.9683336874525648
-        lag1_autocorr: -0.05995430952617836
-        corr_q: 0.06241931385979949
-        corr_qdot: 0.04752615009436305
-        corr_tau: 0.01749868903178882
+        rmse_over_noise_floor: 0.9807788044740592
+        lag1_autocorr: -0.04181238368262465
+        corr_q: 0.05250558616249447
+        corr_qdot: 0.04620233085945077
+        corr_tau: 0.02288491746009748
       right_hip_roll_joint:
-        rmse_over_noise_floor: 0.973595504296138
-        lag1_autocorr: -0.026310013456658
-        corr_q: 0.052859934938684745
-        corr_qdot: 0.06262818180846648
-        corr_tau: 0.04598017891460548
+        rmse_over_noise_floor: 0.9677466255580224
+        lag1_autocorr: -0.03268374430109119
+        corr_q: 0.03602589139119854
+        corr_qdot: 0.025009698972581058
+        corr_tau: 0.06043551931879386
       right_hip_yaw_joint:
-        rmse_over_noise_floor: 0.9672103552769808
-        lag1_autocorr: -0.07369774083859097
-        corr_q: 0.024367861765188507
-        corr_qdot: 0.05518236096882357
-        corr_tau: 0.058028606265688294
+        rmse_over_noise_floor: 0.9716749453590224
+        lag1_autocorr: -0.06686447515371007
+        corr_q: 0.026070370372717568
+        corr_qdot: 0.033313553409331544
+        corr_tau: 0.08649450556371159
       right_knee_joint:
-        rmse_over_noise_floor: 1.0138950853839028
-        lag1_autocorr: -0.006981735179314498
-        corr_q: 0.05237855486571684
-        corr_qdot: 0.04374143436070335
-        corr_tau: 0.03717315916819702
+        rmse_over_noise_floor: 1.015650054088045
+        lag1_autocorr: -0.002198354932461562
+        corr_q: 0.042877346468195285
+        corr_qdot: 0.033109796808751354
+        corr_tau: 0.04894454009081386
       right_ankle_pitch_joint:
-        rmse_over_noise_floor: 0.9826636910516197
-        lag1_autocorr: -0.025835593469272524
-        corr_q: 0.023718504887714313
-        corr_qdot: 0.05915684322182338
-        corr_tau: 0.03766914107562846
+        rmse_over_noise_floor: 0.9843331459801052
+        lag1_autocorr: -0.021146381836601655
+        corr_q: 0.05066870605612955
+        corr_qdot: 0.019199592703214696
+        corr_tau: 0.0348703777896364
       right_ankle_roll_joint:
-        rmse_over_noise_floor: 0.9491726559269248
-        lag1_autocorr: -0.0718778129083855
-        corr_q: 0.019160345903133296
-        corr_qdot: 0.09817457499581392
-        corr_tau: 0.041817874771208324
+        rmse_over_noise_floor: 0.9509639389530263
+        lag1_autocorr: -0.0702617749062085
+        corr_q: 0.05316160948330357
+        corr_qdot: 0.0010422263670428955
+        corr_tau: 0.024614543181452554
   replay_rmse:
     position_mrad:
-      nominal: 8.348885500634015
-      identified: 7.067548253289359
-      injected: 7.55193957717289
+      nominal: 8.205271212622671
+      identified: 7.422313490401757
+      injected: 7.356930976061977
     velocity_rad_s:
-      nominal: 0.39632563646405994
-      identified: 0.3956758860195116
-      injected: 0.401994521690656
+      nominal: 0.34222204910973353
+      identified: 0.32341938292390066
+      injected: 0.3293149691999706
