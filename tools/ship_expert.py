@@ -27,16 +27,7 @@ from omx_lib.motion.canonical import load_canonical
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.fingerprint import env_fingerprint
 from omx_lib.train.expert import config_from_record
-
-
-def steps_to(curve: list[dict], row_wall_s: list[float], share: float, sustained: int = 3) -> dict | None:
-    """First logged iteration from which the training success stays at `share` or above for
-    `sustained` logged rows (one row alone can be a few episodes started near the clip's end)."""
-    success = [float(row["success"]) for row in curve]
-    for i, row in enumerate(curve[: len(curve) - sustained + 1]):
-        if all(s >= share for s in success[i : i + sustained]):
-            return {"iteration": int(row["iteration"]), "env_steps": int(row["env_steps"]), "wall_s": row_wall_s[i]}
-    return None
+from omx_lib.train.progress import steps_to_success
 
 
 def main() -> None:
@@ -74,7 +65,7 @@ def main() -> None:
         "env_steps_per_iteration": config["stage"]["num_envs"] * config["ppo"]["num_steps_per_env"],
         "trained_metrics": metrics,  # its evaluation where it was trained
         "timing": timing,
-        "steps_to_success": {f"{s:.0%}": steps_to(curve, timing["row_wall_s"], s) for s in (0.5, 0.9)},
+        "steps_to_success": {f"{s:.0%}": steps_to_success(curve, timing["row_wall_s"], s) for s in (0.5, 0.9)},
         "env_fingerprint": env_fingerprint(env, reference),
     }
     dest = SHIPPED_EXPERTS_DIR / motion
