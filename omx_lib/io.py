@@ -110,6 +110,26 @@ def commit() -> str:
     return proc.stdout.strip() if proc.returncode == 0 else "unknown"
 
 
+def loaded_code() -> dict:
+    """The project's source files imported by this process (omx_lib/, pipeline/), each as 16 hex digits
+    of its bytes, and one digest over them all: which code produced an output. Unlike a commit hash it
+    names the code itself (a dirty tree included), and a commit that leaves these files alone leaves
+    the output's bytes alone, so an unchanged stage rerun at a later commit changes nothing downstream."""
+    import hashlib
+    import sys
+
+    root = Path(__file__).resolve().parent.parent
+    packages = (root / "omx_lib", root / "pipeline")
+    files = {}
+    for module in list(sys.modules.values()):
+        path = getattr(module, "__file__", None)
+        if path and any(Path(path).resolve().is_relative_to(p) for p in packages):
+            rel = Path(path).resolve().relative_to(root).as_posix()
+            files[rel] = hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+    files = dict(sorted(files.items()))
+    return {"digest": digest(files), "files": files}
+
+
 def write_parquet(path: str | Path, rows: list[dict]) -> None:
     """Rows of plain values as one Parquet table, the columns in the first row's key order."""
     import pyarrow as pa

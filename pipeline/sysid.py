@@ -18,7 +18,7 @@ import numpy as np
 import yaml
 
 from omx_lib.errors import InputError
-from omx_lib.io import commit, write_text
+from omx_lib.io import loaded_code, write_text
 from omx_lib.report.sysid import proposal_figure, residual_figure, sysid_markdown
 from omx_lib.robot import g1
 from omx_lib.sim.actuator import ActuatorParams
@@ -73,7 +73,7 @@ def main() -> None:
         report, record = study_log(path, cfg, params)
         reports.append(report)
         records.append(record)
-    text = yaml.safe_dump({"commit": commit(), "nominal": "paper actuator table", "logs": records}, sort_keys=False)
+    text = yaml.safe_dump({"code": loaded_code()["digest"], "nominal": "paper actuator table", "logs": records}, sort_keys=False)
     write_text(OUT, text)
     write_text(REPORT, sysid_markdown(reports))
 

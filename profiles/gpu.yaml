@@ -6,7 +6,7 @@ overrides:
   expert.device: cuda:0
   expert.num_envs: 4096
   expert.iterations: 100000  # the time budget (max_train_minutes) stops training
-  expert.init_noise_std: 0.5  # BeyondMimic: 1.0; at 1.0 the action-rate penalty of the noise (-5.8/s) outweighs the tracking reward (<= 5/s) and PPO first learns to end episodes (benchmarks/RESULTS.md)
+  expert.init_noise_std: 0.5  # BeyondMimic: 1.0; on the CPU budget 1.0's action-rate penalty (-5.8/s) outweighs the tracking reward (<= 5/s) and PPO first learns to end episodes; on one H200 walk reached 90 % at 15.7 M steps with either (one seed, RESULTS session 18)
   expert.log_every: 5
   expert.checkpoint_every: 25
   expert.torch_threads: 2

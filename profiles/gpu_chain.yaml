@@ -17,7 +17,7 @@ overrides:
   motions.take_102: {source: ../shared/fixtures/motions/G1_Take_102.bvh_60hz.npz, format: npz, fps: 0, set: real}
   expert_motions: [walk, jog, turn_in_place, squat, side_step, arm_dance, jump, spin_jump, kick, cartwheel,
     forward_roll, kip_up, cmu_walk, lafan_dance, lafan_fight, gangnam, take_102]
-  expert.source: train
+  expert.source: shipped  # walk, squat and jump have shipped experts trained under profiles/gpu.yaml (this profile's expert keys): the chain evaluates them instead of training them again
   expert.backend: warp
   expert.device: cuda:0
   expert.num_envs: 4096

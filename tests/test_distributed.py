@@ -12,6 +12,7 @@ from omx_lib.errors import InputError
 from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
+from omx_lib.policy.flow import FlowPolicy, FlowPolicyConfig
 from omx_lib.policy.mlp import MlpPolicy, MlpPolicyConfig
 from omx_lib.sim.config import EnvConfig
 from omx_lib.sim.env import TrackingEnv
@@ -110,3 +111,28 @@ def test_distillation_in_two_processes_writes_a_part_each_and_resumes(squat, tmp
 def test_worlds_that_do_not_split_evenly_are_refused():
     with pytest.raises(InputError, match="num_envs 5 is not a multiple of processes 2"):
         distill_config({"num_envs": 5, "processes": 2})
+
+
+def _flow_distill(motion, root, rounds: int) -> tuple[DistillResult, bytes]:
+    torch.set_num_threads(1)
+    torch.manual_seed(0)  # as the stage does once per process, before building the student
+    expert = torch.nn.Sequential(torch.nn.Linear(ACTOR_DIM, 29), torch.nn.Tanh())
+    student = FlowPolicy(FlowPolicyConfig(token_mlp=(16, 16), embed_dim=32, head_mlp=(32,), transformer_heads=2))
+    env = TrackingEnv(EnvConfig(num_envs=2, history_steps=HISTORY_STEPS), [motion])
+    cfg = DaggerConfig(rounds=rounds, steps_per_round=20, epochs=1, batch_size=32)
+    result = distill(env, student, ExpertPanel([expert]), ["squat"], cfg, root / "data", root / "ck.pt", "fp", "test")
+    return result, (root / "ck.pt").read_bytes()
+
+
+def test_a_resumed_distillation_is_the_uninterrupted_one(squat, tmp_path):
+    """Stopped after round 2 and resumed in a new env and student (a new process's), the rounds after it
+    are those of a run that was never stopped: the flow's sampling noise, the env's random draws and
+    its adaptive-sampling counts carry over through the checkpoint."""
+    straight, straight_ck = _flow_distill(squat, tmp_path / "straight", 3)
+    _flow_distill(squat, tmp_path / "resumed", 2)
+    resumed, resumed_ck = _flow_distill(squat, tmp_path / "resumed", 3)
+    assert repr(resumed.curve) == repr(straight.curve)  # repr: a round without ended episodes has a NaN mean length
+    assert resumed_ck == straight_ck
+    for r in range(3):
+        paths = [partition_path(tmp_path / run / "data", r, "squat", 0) for run in ("straight", "resumed")]
+        assert paths[0].read_bytes() == paths[1].read_bytes(), f"round {r} differs"

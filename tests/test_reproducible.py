@@ -1,8 +1,10 @@
-"""Same seed, same bytes: stages rerun in separate processes, one beside a CPU-burning process and
-with another PYTHONHASHSEED, write identical checkpoints, curves, metrics and ONNX files."""
+"""Same seed, same bytes: stages rerun in separate processes, one beside a CPU-burning process, with
+another PYTHONHASHSEED and at a git commit, write identical checkpoints, curves, metrics and ONNX files,
+whose metadata names the code that made them."""
 
 from __future__ import annotations
 
+import hashlib
 import os
 import shutil
 import subprocess
@@ -11,10 +13,15 @@ from pathlib import Path
 
 import yaml
 
+from omx_lib.deploy import onnx_metadata
 from omx_lib.motion.bvh import human_from_clip
 from omx_lib.motion.retarget import RetargetConfig, retarget_human
 from omx_lib.motion.synthetic import generate
-from tests.test_pipeline import _env, workdir  # noqa: F401  (fixture)
+from tests.conftest import REPO
+from tests.test_pipeline import _env, _run, workdir  # noqa: F401  (fixture)
+
+sys.path.insert(0, str(REPO / "tools"))
+import stage_deps
 
 COMPARED = {
     "models/experts/squat": ("checkpoint.pt", "policy.onnx", "curve.csv", "metrics.json", "config.json"),
@@ -38,6 +45,9 @@ def test_expert_dagger_round_and_evaluation_are_bit_identical_across_processes(w
     (workdir / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     copies = [workdir, tmp_path / "second"]
     shutil.copytree(workdir, copies[1])
+    # Only the second copy is at a commit: an output recording the commit would differ.
+    _run(["git", "add", "-A"], copies[1], tmp_path)
+    _run(["git", "commit", "-qm", "a commit"], copies[1], tmp_path)
     for work, hash_seed in zip(copies, ("0", "4242"), strict=True):
         # The second copy runs while another process keeps a core busy.
         burner = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if hash_seed != "0" else None
@@ -51,6 +61,12 @@ def test_expert_dagger_round_and_evaluation_are_bit_identical_across_processes(w
         for name in names:
             first, second = (c / folder / name for c in copies)
             assert first.read_bytes() == second.read_bytes(), f"{folder}/{name} differs between the two runs"
+    for folder, stage in (("models/experts/squat", "pipeline.train_expert"), ("models/mlp_unified", "pipeline.distill")):
+        code = onnx_metadata(workdir / folder / "policy.onnx")["code"]
+        closure = stage_deps.import_closure(stage, workdir)
+        assert set(code["files"]) == {p.relative_to(workdir).as_posix() for p in closure}, f"{folder}: not the stage's imports"
+        for rel, file_digest in code["files"].items():
+            assert file_digest == hashlib.sha256((workdir / rel).read_bytes()).hexdigest()[:16], rel
 
 
 def test_a_stage_process_runs_the_avx2_kernels_of_numpy_and_scipys_openblas():

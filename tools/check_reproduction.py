@@ -4,9 +4,9 @@ hashes of the workspace's dvc.lock with those of the committed one (HEAD's, by d
     git clone <repo> fresh && cd fresh && bash tools/setup.sh && .venv/bin/dvc repro
     .venv/bin/python tools/check_reproduction.py        # exit 1 and list every output that differs
 
-Clone the commit whose dvc.lock is compared: the ONNX files embed their producing commit in their
-metadata, so a clone of a later commit (even one that changes no stage) differs in those files only.
-Every output of the default CPU run is expected to be the same bytes on the same machine kind
+The exported policies and the identified actuator record the code that made them as digests of its
+source files, not as a commit, so a clone of any commit whose stages' files are unchanged reproduces
+them too. Every output of the default CPU run is expected to be the same bytes on the same machine kind
 (2-core CPU VM, the pinned packages, AVX2 code paths: pipeline/__init__.py), except the wall-clock
 records `timing.json`, which are listed as not compared. Stages run on a GPU (MuJoCo Warp) are
 reproducible only within noise and are not part of the default run.

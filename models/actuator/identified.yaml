@@ -1,4 +1,4 @@
-commit: 6588a19e1fe41eedda777ce7017ab61daabe997d
+code: e34fa89650106aff
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap

@@ -5,7 +5,7 @@ pose q0 (rad), action scale alpha (rad per unit action), PD gains kp (N m/rad) a
 control rate (Hz) and physics step (s), whether the PD target is q_ref + alpha a (`action_prior`)
 or q0 + alpha a, the inputs with their observation terms (name, size) in order, and, for replaying
 the evaluation, the anchor, tracked and end-effector bodies and the termination thresholds; then
-the producing commit and the stage's params.
+the producing code (a digest of each project source file the stage imported) and the stage's params.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import json
 from dataclasses import asdict
 from pathlib import Path
 
-from omx_lib.io import commit
+from omx_lib.io import loaded_code
 from omx_lib.robot import g1
 from omx_lib.sim.config import END_EFFECTORS, TRACKED_BODIES, EnvConfig
 from omx_lib.sim.obs_layout import ACTOR_TERMS, COMMAND_TERMS, HISTORY_STEPS, PROPRIO_TERMS
@@ -44,7 +44,7 @@ def policy_metadata(kind: str, env: EnvConfig, inputs: list[tuple[str, list[str]
         "tracked_bodies": list(TRACKED_BODIES),
         "end_effector_bodies": list(END_EFFECTORS),
         "terminations": asdict(env.terminations),
-        "commit": commit(),
+        "code": loaded_code(),
         "params": params,
     }
     return {k: json.dumps(v) for k, v in entries.items()}
@@ -65,11 +65,3 @@ def embed(path: Path, metadata: dict[str, str]) -> None:
     for key, value in metadata.items():
         model.metadata_props.add(key=key, value=value)
     write_atomic(path, lambda p: onnx.save_model(model, str(p)))
-
-
-def read_metadata(path: Path) -> dict:
-    """The decoded metadata of an exported policy (ONNX Runtime only, no torch)."""
-    import onnxruntime as ort
-
-    meta = ort.InferenceSession(str(path), providers=["CPUExecutionProvider"]).get_modelmeta().custom_metadata_map
-    return {k: json.loads(v) for k, v in meta.items()}

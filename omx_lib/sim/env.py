@@ -197,6 +197,16 @@ class TrackingEnv:
         thresholds = [scale * t.anchor_z_m, scale * t.anchor_gravity, scale * t.end_effector_z_m]
         self.termination_thresholds = torch.tensor(thresholds, dtype=torch.float32, device=self.device)
 
+    def sampling_state(self) -> dict[str, torch.Tensor]:
+        """What the env's later episodes depend on beyond its config and the policy: its generator
+        and the adaptive-sampling counts (a run resumed from a checkpoint restores them)."""
+        return {"generator": self.gen.get_state(), "failures": self.failures.clone(), "starts": self.starts.clone()}
+
+    def load_sampling_state(self, state: dict[str, torch.Tensor]) -> None:
+        self.gen.set_state(state["generator"])
+        self.failures.copy_(state["failures"])
+        self.starts.copy_(state["starts"])
+
     # ---- episode start -------------------------------------------------------------------------
 
     def _randomize_startup(self) -> None:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -196,6 +197,22 @@ class DistillResult:
     timing: dict  # collect_s and train_s per round, over every call (machine-dependent, kept apart)
 
 
+def _random_state(env: TrackingEnv) -> dict:
+    """The random streams the next rounds draw from: torch's default generators (the flow's sampling
+    and training noise) and the env's own, so that a resumed run continues the uninterrupted one."""
+    state = {"torch": torch.get_rng_state(), "env": env.sampling_state()}
+    if env.device.type == "cuda":
+        state["cuda"] = torch.cuda.get_rng_state(env.device)
+    return state
+
+
+def _load_random_state(env: TrackingEnv, state: dict) -> None:
+    torch.set_rng_state(state["torch"])
+    env.load_sampling_state(state["env"])
+    if "cuda" in state:
+        torch.cuda.set_rng_state(state["cuda"], env.device)
+
+
 def distill(
     env: TrackingEnv,
     student: nn.Module,
@@ -211,7 +228,7 @@ def distill(
 ) -> DistillResult:
     """Alg. 1 for `cfg.rounds` rounds: collect a round with the student acting (the expert with
     probability beta), write it to `data_dir` as Parquet, train on the last `keep_rounds` rounds,
-    checkpoint. A checkpoint whose `fingerprint` matches resumes after its last round; rounds of
+    checkpoint. A checkpoint whose `fingerprint` matches resumes after its last round, its random streams restored; rounds of
     another configuration, or one interrupted before its checkpoint, are deleted first. With
     several processes, rank 0 deletes, checkpoints and logs, and each process writes its own part.
     With `timing_file`, the rounds' wall-clock times are kept there (extended on resume) rather than
@@ -225,10 +242,14 @@ def distill(
     start_round = 0
     if checkpoint.exists():
         state = read_torch(checkpoint, next(student.parameters()).device)
-        if state["fingerprint"] == fingerprint:
+        if state["fingerprint"] == fingerprint and "random" in state:  # one without its random state: start over
             student.load_state_dict(state["student"])
             optimizer.load_state_dict(state["optimizer"])
-            start_round, curve = state["rounds_done"], state["curve"]
+            _load_random_state(env, state["random"])
+            start_round = state["rounds_done"]
+            # The keys as the same (interned) strings that new rows use, so that the pickled checkpoint
+            # is the bytes of an uninterrupted run's (pickle refers back to a string it has seen).
+            curve = [{sys.intern(k): v for k, v in row.items()} for row in state["curve"]]
             kept = json.loads(timing_file.read_text()) if timing_file and timing_file.exists() else {}
             if kept.get("round") == list(range(1, start_round + 1)):
                 timing = kept
@@ -265,7 +286,7 @@ def distill(
             flush=True,
         )
         state = {"fingerprint": fingerprint, "rounds_done": r + 1, "curve": curve}
-        state |= {"student": student.state_dict(), "optimizer": optimizer.state_dict()}
+        state |= {"student": student.state_dict(), "optimizer": optimizer.state_dict(), "random": _random_state(env)}
         write_torch(checkpoint, state)
         if timing_file:
             write_json(timing_file, timing)
