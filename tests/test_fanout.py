@@ -24,6 +24,8 @@ ITEMS = ["a", "b", "c"]
 
 # Each work stage takes `steps` steps of a running checksum, checkpointing after each (a persist
 # output, so a rerun resumes), and logs the step each invocation started at (outside DVC's view).
+# The checkpoint is written to a temporary file and renamed, as omx_lib.io writes the real ones: a
+# stage killed with its worker must leave the last whole checkpoint, not a truncated one.
 STEP_PY = """
 import json, os, sys, time
 from pathlib import Path
@@ -37,7 +39,8 @@ while state["step"] < steps:
     state["acc"] = (state["acc"] * 31 + state["step"] + ord(item)) % 1000003
     state["step"] += 1
     ck.parent.mkdir(exist_ok=True)
-    ck.write_text(json.dumps(state))
+    Path(f"{ck}.tmp").write_text(json.dumps(state))
+    os.replace(f"{ck}.tmp", ck)
     time.sleep(delay)
 Path("out").mkdir(exist_ok=True)
 Path("out", f"{item}.txt").write_text(f"{state['acc']}\\n")
