@@ -23,6 +23,10 @@ variants=("$@")
 [ ${#variants[@]} -gt 0 ] || variants=(pt-mc pt-mc-adr pt-full pt-identified)
 git diff --quiet HEAD -- . ':(exclude)reports/ablation' || {
   echo "tools/ablation.sh: the workspace has uncommitted changes (commit or stash them first)" >&2; exit 2; }
+# `dvc exp run` checks out a detached HEAD while an experiment runs: if one is stopped mid-run, put the
+# branch back, or the next commits land on no branch.
+branch=$(git symbolic-ref -q --short HEAD) || { echo "tools/ablation.sh: HEAD is detached (check out a branch first)" >&2; exit 2; }
+trap '[ "$(git symbolic-ref -q --short HEAD)" = "$branch" ] || git checkout -q "$branch"' EXIT
 for variant in "${variants[@]}"; do
   [ -n "${FLAGS[$variant]:-}" ] || { echo "tools/ablation.sh: unknown variant $variant (use ${!FLAGS[*]})" >&2; exit 2; }
 done
