@@ -127,6 +127,51 @@ def test_bvh_skeletons_units_and_rates():
     assert np.linalg.norm(np.diff(cmu.keypoint_pos_w, axis=0), axis=-1).max() < 0.05
 
 
+def _under_root(clip: bvh.BvhClip, x_rotation_deg: np.ndarray, metres_per_unit: float, namespace: str) -> bvh.BvhClip:
+    """The clip as another exporter might write it: under an extra root turned about X by
+    `x_rotation_deg` in each frame (90: Z-up, as Blender's armatures are), in another unit, its joints
+    behind a namespace."""
+    sk = clip.skeleton
+    joints = bvh.keypoint_joints(sk, bvh.detect_skeleton("clip", sk))
+    scale = bvh.BVH_UNITS_M[bvh.file_unit("clip", bvh.leg_length(sk, joints))] / metres_per_unit
+    is_position = np.array([c.endswith("position") for channels in sk.channels for c in channels])
+    skeleton = bvh.BvhSkeleton(
+        ["Armature", *(namespace + n for n in sk.names)],
+        [-1, *(p + 1 if p >= 0 else 0 for p in sk.parents)],
+        np.vstack([np.zeros(3), sk.offsets * scale]),
+        [["Xrotation"], *sk.channels],
+    )
+    frames = np.where(is_position, clip.frames * scale, clip.frames)
+    return bvh.BvhClip(skeleton, np.hstack([x_rotation_deg[:, None], frames]), clip.frame_time_s)
+
+
+@pytest.mark.parametrize(("path", "unit", "namespace"), [(LAFAN, "m", "mixamorig:"), (CMU, "cm", "Armature|"), (CMU, "mm", "")])
+def test_a_bvh_in_another_unit_and_up_axis_gives_the_same_keypoints(tmp_path, path, unit, namespace):
+    """Unit and up axis come from the file (its leg's length, the axis it stands along), not from the
+    skeleton's joint names: the real clips re-exported Z-up in another unit read as they are."""
+    original = bvh.read_bvh(fixture_file(path))
+    z_up = np.full(len(original.frames), 90.0)
+    bvh.write_bvh(tmp_path / "reexported.bvh", _under_root(original, z_up, bvh.BVH_UNITS_M[unit], namespace))
+    moved = bvh.load_human_bvh(tmp_path / "reexported.bvh")
+    human = bvh.human_from_clip(original, path)
+    assert (moved.unit, moved.up_axis, human.up_axis) == (unit, "+Z", "+Y")
+    assert moved.skeleton == human.skeleton and moved.fps == human.fps
+    # Written with 5 decimals: the same keypoints to a tenth of a millimetre.
+    assert np.abs(moved.keypoint_pos_w - human.keypoint_pos_w).max() < 1e-4
+
+
+def test_a_bvh_of_no_human_size_or_upright_along_no_axis_is_refused(tmp_path):
+    clip = bvh.read_bvh(fixture_file(CMU))
+    sk = clip.skeleton
+    tiny = bvh.BvhClip(bvh.BvhSkeleton(sk.names, sk.parents, sk.offsets * 1e-3, sk.channels), clip.frames, clip.frame_time_s)
+    with pytest.raises(InputError, match=r"no unit of .* makes it a human's"):
+        bvh.human_from_clip(tiny, tmp_path / "tiny.bvh")
+    # Turning head over heels once through the clip, it stands along each axis for under half of it.
+    tumbling = _under_root(clip, np.linspace(0.0, 360.0, len(clip.frames)), bvh.BVH_UNITS_M["cmu"], "")
+    with pytest.raises(InputError, match="upright along no axis in most frames"):
+        bvh.human_from_clip(tumbling, tmp_path / "tumbling.bvh")
+
+
 def _lines(path):
     return fixture_file(path).read_text().splitlines()
 

@@ -1,5 +1,7 @@
 """Human BVH -> G1 retargeting on the real LAFAN1 and CMU fixtures."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -14,7 +16,7 @@ CFG = RetargetConfig(progress=False)
 
 def _crop(human: bvh.HumanMotion, seconds: float) -> bvh.HumanMotion:
     n = int(seconds * human.fps)
-    return bvh.HumanMotion(human.fps, human.keypoint_pos_w[:n], human.skeleton, human.source)
+    return replace(human, keypoint_pos_w=human.keypoint_pos_w[:n])
 
 
 @pytest.fixture(scope="module", params=["lafan1_dance1_subject2__bvhtools_test2.bvh", "cmu_12_01_walk.bvh"])
@@ -149,7 +151,7 @@ def test_one_bad_target_stretch_cannot_throw_a_joint_faster_than_its_motor():
     foot = pos[mid : mid + 5, toe] - pos[mid : mid + 5, ankle]
     foot[:, :2] *= -1.0
     pos[mid : mid + 5, toe] = pos[mid : mid + 5, ankle] + foot
-    glitched = bvh.HumanMotion(human.fps, pos, human.skeleton, human.source)
+    glitched = replace(human, keypoint_pos_w=pos)
 
     def speed_over_limit(cfg: RetargetConfig) -> np.ndarray:
         motion, _ = retarget_human(glitched, cfg)
@@ -166,7 +168,7 @@ def test_a_human_standing_still_retargets_to_a_robot_standing_still_from_the_fir
     starts at the first frame, so that swing was a kick at every start."""
     human = _crop(bvh.load_human_bvh(fixture_file("cmu_12_01_walk.bvh")), 1.0)
     still = np.repeat(human.keypoint_pos_w[:1], human.keypoint_pos_w.shape[0], axis=0)
-    motion, _ = retarget_human(bvh.HumanMotion(human.fps, still, human.skeleton, human.source), CFG)
+    motion, _ = retarget_human(replace(human, keypoint_pos_w=still), CFG)
     assert np.abs(motion.joint_vel).max() < 0.05
     assert np.abs(motion.joint_pos - motion.joint_pos[-1]).max() < 0.01
 
@@ -175,7 +177,7 @@ def _tilted(human: bvh.HumanMotion, slope: tuple[float, float]) -> bvh.HumanMoti
     """The same capture on a floor z = slope . xy (a shear of the heights, as a tilted capture frame)."""
     pos = human.keypoint_pos_w.copy()
     pos[..., 2] += pos[..., :2] @ np.asarray(slope)
-    return bvh.HumanMotion(human.fps, pos, human.skeleton, human.source)
+    return replace(human, keypoint_pos_w=pos)
 
 
 def test_a_capture_on_a_tilted_floor_is_levelled_so_the_planted_soles_touch_it():
@@ -219,9 +221,7 @@ def test_a_limb_stuck_on_its_joint_limits_is_solved_afresh_and_blended_into_at_m
     default pose reaches the targets within a millimetre. Such a frame is now solved afresh, and the
     joints blend into the fresh solution without exceeding any motor's no-load speed."""
     human = bvh.load_human_bvh(fixture_file("lafan1_dance1_subject2__bvhtools_test2.bvh"))
-    clip = bvh.HumanMotion(
-        human.fps, human.keypoint_pos_w[int(33 * human.fps) : int(50 * human.fps)], human.skeleton, human.source
-    )
+    clip = replace(human, keypoint_pos_w=human.keypoint_pos_w[int(33 * human.fps) : int(50 * human.fps)])
     _, stuck = retarget_human(clip, RetargetConfig(progress=False, reseed_error_m=0.0))
     motion, freed = retarget_human(clip, CFG)
     assert stuck.keypoint_error_mean_mm > 30.0  # the failure, reproduced
@@ -235,7 +235,7 @@ def _moved_keypoints(human: bvh.HumanMotion, names: tuple[str, ...], dz_m: np.nd
     pos = human.keypoint_pos_w.copy()
     for name in names:
         pos[:, bvh.KEYPOINTS.index(name), 2] += dz_m
-    return bvh.HumanMotion(human.fps, pos, human.skeleton, human.source)
+    return replace(human, keypoint_pos_w=pos)
 
 
 def _planted_sole_heights_m(human: bvh.HumanMotion, motion) -> np.ndarray:

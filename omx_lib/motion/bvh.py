@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -31,10 +32,10 @@ class BvhClip:
 
 @dataclass(frozen=True)
 class HumanSkeletonKind:
-    """A known mocap skeleton: how to recognise it, its units, and where its keypoints are."""
+    """A joint-naming convention of mocap skeletons: how to recognise it and where its keypoints are.
+    Units and up axis are not part of it: they are read from each file (`file_unit`, `up_axis`)."""
 
     name: str
-    unit_m: float  # metres per file unit
     keypoints: dict[str, str]  # canonical keypoint -> joint name in the file
 
 
@@ -46,15 +47,30 @@ _LIMBS = {
     "right_shoulder": "RightArm", "right_elbow": "RightForeArm", "right_wrist": "RightHand",
 }  # fmt: skip
 
-# Both are Y-up. LAFAN1 is in cm; the CMU (cgspeed) conversion uses ~0.0564 m per unit.
+# "cmu" also names Mixamo's skeleton (the same joint names, behind a "mixamorig:" namespace).
 SKELETONS: tuple[HumanSkeletonKind, ...] = (
-    HumanSkeletonKind("lafan1", 0.01, {**_LIMBS, "chest": "Spine2", "left_toe": "LeftToe", "right_toe": "RightToe"}),
-    HumanSkeletonKind("cmu", 0.056444, {**_LIMBS, "chest": "Spine1", "left_toe": "LeftToeBase", "right_toe": "RightToeBase"}),
+    HumanSkeletonKind("lafan1", {**_LIMBS, "chest": "Spine2", "left_toe": "LeftToe", "right_toe": "RightToe"}),
+    HumanSkeletonKind("cmu", {**_LIMBS, "chest": "Spine1", "left_toe": "LeftToeBase", "right_toe": "RightToeBase"}),
 )
 KEYPOINTS: tuple[str, ...] = tuple(SKELETONS[0].keypoints)
 
-# Y-up (x, y, z) -> Z-up (x, -z, y), as GMR's LAFAN1 loader does.
-Y_UP_TO_Z_UP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
+# Metres per file unit of the BVH files met in practice: LAFAN1 and Mixamo are in cm, the CMU
+# database's cgspeed conversion in the ASF's unit (inch / 0.45, ~0.0564 m).
+BVH_UNITS_M: dict[str, float] = {"m": 1.0, "cm": 0.01, "mm": 0.001, "inch": 0.0254, "foot": 0.3048, "cmu": 0.056444}
+ADULT_LEG_M = 0.85  # thigh + shank of a ~1.75 m adult; a file's unit is the one that gives its leg the nearest length
+LEG_RANGE_M = (0.4, 1.3)  # outside this, no unit makes the skeleton a human's
+
+# A rotation taking each up axis a file may use to +Z. Y-up (x, y, z) -> Z-up (x, -z, y) is GMR's
+# LAFAN1 loader's; the others are the same kind of quarter or half turn.
+UP_TO_Z_UP: dict[str, np.ndarray] = {
+    "+Y": np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]),
+    "-Y": np.array([[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]),
+    "+Z": np.eye(3),
+    "-Z": np.array([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]]),
+    "+X": np.array([[0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]]),
+    "-X": np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]]),
+}
+UPRIGHT_HEAD_LEGS = 0.5  # a frame is upright along an axis when the head is this many leg lengths above the ankles
 
 
 def _tokens(path: Path) -> list[str]:
@@ -218,15 +234,60 @@ def forward_kinematics(clip: BvhClip) -> tuple[np.ndarray, np.ndarray]:
     return pos, rot
 
 
+def _bare(name: str) -> str:
+    """A joint name without its exporter's namespace ("mixamorig:Hips", "Armature|Hips" -> "Hips")."""
+    return re.split(r"[:|]", name)[-1]
+
+
 def detect_skeleton(path: str | Path, skeleton: BvhSkeleton) -> HumanSkeletonKind:
-    names = set(skeleton.names)
+    names = {_bare(n) for n in skeleton.names}
     for kind in SKELETONS:
         if set(kind.keypoints.values()) <= names:
             return kind
     raise InputError(
         path,
-        f"unknown BVH skeleton: its joints match neither LAFAN1 nor CMU (first joints: {', '.join(skeleton.names[:6])})",
+        f"unknown BVH skeleton: its joints match neither LAFAN1 nor CMU/Mixamo names "
+        f"(first joints: {', '.join(skeleton.names[:6])})",
     )
+
+
+def keypoint_joints(skeleton: BvhSkeleton, kind: HumanSkeletonKind) -> list[int]:
+    """The file's joint index of every keypoint, in KEYPOINTS order."""
+    bare = [_bare(n) for n in skeleton.names]
+    return [bare.index(kind.keypoints[k]) for k in KEYPOINTS]
+
+
+def leg_length(skeleton: BvhSkeleton, joints: list[int]) -> float:
+    """The left leg's thigh + shank in file units (bone lengths: the rest pose's bend does not matter)."""
+    knee, ankle = joints[KEYPOINTS.index("left_knee")], joints[KEYPOINTS.index("left_ankle")]
+    return float(np.linalg.norm(skeleton.offsets[knee]) + np.linalg.norm(skeleton.offsets[ankle]))
+
+
+def file_unit(path: str | Path, leg: float) -> str:
+    """The unit (a key of BVH_UNITS_M) that makes a leg of `leg` file units an adult's."""
+    if not leg > 0:
+        raise InputError(path, "BVH skeleton has a zero-length leg: cannot tell its unit")
+    unit = min(BVH_UNITS_M, key=lambda u: abs(np.log(leg * BVH_UNITS_M[u] / ADULT_LEG_M)))
+    leg_m = leg * BVH_UNITS_M[unit]
+    if not LEG_RANGE_M[0] <= leg_m <= LEG_RANGE_M[1]:
+        raise InputError(path, f"BVH leg is {leg:g} file units long: no unit of {sorted(BVH_UNITS_M)} makes it a human's")
+    return unit
+
+
+def up_axis(path: str | Path, pos: np.ndarray, joints: list[int], leg: float) -> str:
+    """The axis (a key of UP_TO_Z_UP) along which the head is above the ankles (by half of a leg of
+    `leg` file units) in the most frames: the up of a motion upright for most of it, however its
+    rest pose lies (LAFAN1's points along -X)."""
+    head = pos[:, joints[KEYPOINTS.index("head")]]
+    ankles = pos[:, [joints[KEYPOINTS.index("left_ankle")], joints[KEYPOINTS.index("right_ankle")]]].mean(axis=1)
+    rise = (head - ankles) / leg
+    upright = {axis: float((rise[:, "XYZ".index(axis[1])] * (1.0 if axis[0] == "+" else -1.0) > UPRIGHT_HEAD_LEGS).mean())
+               for axis in UP_TO_Z_UP}  # fmt: skip
+    axis = max(upright, key=upright.get)
+    if upright[axis] < 0.5:
+        best = f"{axis}, {upright[axis]:.0%} of frames"
+        raise InputError(path, f"BVH motion is upright along no axis in most frames (best: {best}): cannot tell its up axis")
+    return axis
 
 
 @dataclass
@@ -237,6 +298,8 @@ class HumanMotion:
     keypoint_pos_w: np.ndarray  # (T, K, 3) in KEYPOINTS order
     skeleton: str
     source: str
+    unit: str  # the file's, a key of BVH_UNITS_M
+    up_axis: str  # the file's, a key of UP_TO_Z_UP
 
     def keypoint(self, name: str) -> np.ndarray:
         return self.keypoint_pos_w[:, KEYPOINTS.index(name)]
@@ -259,12 +322,15 @@ def _frame_rate(frame_time_s: float) -> float:
 
 
 def human_from_clip(clip: BvhClip, source: str | Path) -> HumanMotion:
-    """Keypoints of a clip of a known skeleton, in Z-up metres."""
+    """Keypoints of a clip of a known skeleton, in Z-up metres (its unit and up axis read from it)."""
     kind = detect_skeleton(source, clip.skeleton)
+    joints = keypoint_joints(clip.skeleton, kind)
+    leg = leg_length(clip.skeleton, joints)
+    unit = file_unit(source, leg)
     pos, _ = forward_kinematics(clip)
-    idx = [clip.skeleton.names.index(kind.keypoints[k]) for k in KEYPOINTS]
-    keypoints = _drop_leading_pose_jumps(pos[:, idx] * kind.unit_m @ Y_UP_TO_Z_UP.T)
-    return HumanMotion(_frame_rate(clip.frame_time_s), keypoints, kind.name, str(source))
+    axis = up_axis(source, pos, joints, leg)
+    keypoints = _drop_leading_pose_jumps(pos[:, joints] * BVH_UNITS_M[unit] @ UP_TO_Z_UP[axis].T)
+    return HumanMotion(_frame_rate(clip.frame_time_s), keypoints, kind.name, str(source), unit, axis)
 
 
 def load_human_bvh(path: str | Path) -> HumanMotion:
