@@ -53,3 +53,16 @@ overrides:
     small: {preset: small}
     medium: {preset: small, token_mlp: [256, 256], embed_dim: 512, head_mlp: [1024, 1024]}
     paper: {preset: paper}
+variants:
+  # The chain sized for one session's device time (~25 minutes of one GPU): the default synthetic
+  # library without the real clips (../shared does not travel to the GPU machine), the three motions
+  # with shipped GPU experts (standard walk and squat, extreme jump), short training budgets.
+  three_shipped:
+    motions.cmu_walk: null
+    motions.lafan_dance: null
+    motions.lafan_fight: null
+    motions.gangnam: null
+    motions.take_102: null
+    expert_motions: [walk, squat, jump]
+    scratch.max_train_minutes: 3.0
+    posttrain.max_train_minutes: 4.0

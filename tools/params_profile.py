@@ -1,7 +1,7 @@
 """Apply a params profile to params.yaml in place, so that `dvc repro` (or `dvc exp run`) runs under it.
 
-A profile (profiles/*.yaml) holds `overrides`, dotted params keys and their values, and optional
-`variants`, named sets of more overrides. Each key's top-level section must exist in params.yaml (a
+A profile (profiles/*.yaml) holds `overrides`, dotted params keys and their values (null removes
+the key), and optional `variants`, named sets of more overrides. Each key's top-level section must exist in params.yaml (a
 misspelt section is refused here; a misspelt key inside a section is refused by the stage reading it).
 
     python tools/params_profile.py profiles/gpu_chain.yaml && dvc repro   # git checkout params.yaml undoes it
@@ -24,12 +24,15 @@ class ProfileError(ValueError):
 
 
 def set_dotted(params: dict, key: str, value: object) -> None:
-    """params['a']['b'] = value for key 'a.b'."""
+    """params['a']['b'] = value for key 'a.b'; a value of None removes the key (e.g. a motion)."""
     *parents, leaf = key.split(".")
     node = params
     for p in parents:
         node = node.setdefault(p, {})
-    node[leaf] = value
+    if value is None:
+        node.pop(leaf, None)
+    else:
+        node[leaf] = value
 
 
 def profile_overrides(profile: dict, variant: str | None = None) -> dict:

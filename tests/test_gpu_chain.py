@@ -1,0 +1,83 @@
+"""tools/gpu_chain.py: the project's stages run without DVC on the GPU machine, resumable across calls."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+import tarfile
+import time
+
+import pytest
+import yaml
+
+from tests.conftest import REPO
+
+sys.path.insert(0, str(REPO / "tools"))  # gpu_chain imports params_profile as a sibling, as when run as a script
+_spec = importlib.util.spec_from_file_location("gpu_chain", REPO / "tools" / "gpu_chain.py")
+gpu_chain = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(gpu_chain)
+
+DVC = yaml.safe_load((REPO / "dvc.yaml").read_text())
+
+
+def test_stages_resolve_to_their_dvc_commands_under_the_profile():
+    params = gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", "three_shipped")
+    assert params["expert_motions"] == ["walk", "squat", "jump"] and "cmu_walk" not in params["motions"]
+    walk = gpu_chain.resolve_stage(DVC, params, "train_expert@walk")
+    assert walk["cmd"] == "python -m pipeline.train_expert walk"
+    assert "data/retargeted/walk.npz" in walk["deps"]
+    retarget = gpu_chain.resolve_stage(DVC, params, "retarget@jump")
+    assert retarget["cmd"].endswith("jump --source data/raw/synthetic/jump.bvh --format bvh --fps 0 --set extreme")
+    assert gpu_chain.resolve_stage(DVC, params, "posttrain")["cmd"] == "python -m pipeline.posttrain"
+    with pytest.raises(gpu_chain.ChainError, match="no item 'cmu_walk'"):
+        gpu_chain.resolve_stage(DVC, params, "train_expert@cmu_walk")  # removed by the variant
+    with pytest.raises(gpu_chain.ChainError, match="no stage"):
+        gpu_chain.resolve_stage(DVC, params, "trian_expert@walk")
+
+
+def test_only_deps_no_chain_stage_writes_are_linked_from_the_project():
+    params = gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", "three_shipped")
+    stages = [gpu_chain.resolve_stage(DVC, params, s) for s in ("train_expert@walk", "train_expert@squat", "distill@flow")]
+    external = gpu_chain.external_deps(stages)
+    assert "data/retargeted/walk.npz" in external and "models/shipped_experts" in external  # no folder dep here
+    assert "models/experts" not in external  # distill's dep, written by the expert stages
+    assert not [d for d in external if d.endswith(".py")]
+
+
+def test_a_stage_past_the_deadline_is_stopped_and_reported_as_not_done(tmp_path):
+    t0 = time.time()
+    rc, wall_s = gpu_chain.run_stage({"name": "s@x", "cmd": "sleep 60"}, tmp_path, time.time() + 1.0, {})
+    assert rc is None and wall_s < 20 and time.time() - t0 < 30
+    rc, _ = gpu_chain.run_stage({"name": "t", "cmd": "echo hi; exit 3"}, tmp_path, time.time() + 30, {})
+    assert rc == 3 and "hi" in (tmp_path / "logs" / "t.log").read_text()
+
+
+def test_the_pack_leaves_out_links_dagger_data_and_big_files_and_unpacks_to_the_same_tree(tmp_path, monkeypatch):
+    work, out = tmp_path / "work", tmp_path / "out"
+    (work / "models" / "flow").mkdir(parents=True)
+    (work / "data" / "dagger" / "flow").mkdir(parents=True)
+    (work / "models" / "flow" / "metrics.json").write_text('{"success": 1}')
+    (work / "models" / "flow" / "checkpoint.pt").write_bytes(bytes(range(256)) * 4000)  # ~1 MB
+    (work / "models" / "flow" / "huge.onnx").write_bytes(b"x" * 3_000_000)
+    (work / "data" / "dagger" / "flow" / "round-0.parquet").write_bytes(b"p")
+    (work / "data" / "retargeted").symlink_to(tmp_path)  # a linked dep: not packed
+    out.mkdir()
+    monkeypatch.setattr(gpu_chain, "PART_BYTES", 300_000)  # several parts
+    record = gpu_chain.pack(work, out, max_file_bytes=2_000_000)
+    assert sorted(record["packed"]) == ["models/flow/checkpoint.pt", "models/flow/metrics.json"]
+    assert {r.split(" ")[0] for r in record["left_out"]} == {"models/flow/huge.onnx", "data/dagger/flow/round-0.parquet"}
+    parts = sorted(out.glob("chain.tar.*"))
+    assert len(parts) == 4 and all(p.stat().st_size <= 300_000 for p in parts)
+    joined = tmp_path / "joined.tar"
+    joined.write_bytes(b"".join(p.read_bytes() for p in parts))
+    with tarfile.open(joined) as tar:
+        tar.extractall(tmp_path / "back", filter="data")
+    back = tmp_path / "back" / "models" / "flow" / "checkpoint.pt"
+    assert back.read_bytes() == (work / "models" / "flow" / "checkpoint.pt").read_bytes()
+
+
+def test_a_file_dep_inside_a_folder_dep_is_linked_through_the_folder():
+    params = gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", "three_shipped")
+    stages = [gpu_chain.resolve_stage(DVC, params, s) for s in ("train_expert@walk", "train_scratch")]
+    external = gpu_chain.external_deps(stages)
+    assert "data/retargeted" in external and "data/retargeted/walk.npz" not in external
