@@ -21,7 +21,6 @@ import argparse
 import json
 import os
 import re
-import shutil
 import signal
 import subprocess
 import sys
@@ -84,7 +83,7 @@ def resolve_stage(dvc: dict, params: dict, name: str) -> dict:
     items = _substitute(stage["foreach"], params)
     if isinstance(items, str):  # `foreach: ${expert_motions}` resolves to a list only through _lookup
         items = _lookup(params, stage["foreach"][2:-1])
-    keys = list(items) if isinstance(items, dict) else list(items)
+    keys = list(items)
     if item not in [str(k) for k in keys]:
         raise ChainError(f"stage {base!r} has no item {item!r} under these params (items: {keys})")
     value = items[item] if isinstance(items, dict) else item
@@ -230,7 +229,8 @@ def main() -> None:
     record |= {"done": done, "pending": [s["name"] for s in stages if s["name"] not in done],
                "profile": str(args.profile), "variant": args.variant}
     (args.out / "chain.json").write_text(json.dumps(record, indent=1))
-    print(f"done {len(done)}, pending {record['pending']}; packed {len(record['packed'])} files, left out {len(record['left_out'])}")
+    print(f"done {len(done)}, pending {record['pending']};",
+          f"packed {len(record['packed'])} files, left out {len(record['left_out'])}")
     if failed:
         sys.exit(f"error: stage {failed} failed (log above)")
 
