@@ -21,6 +21,7 @@ import argparse
 import json
 import os
 import re
+import shlex
 import signal
 import subprocess
 import sys
@@ -132,11 +133,12 @@ def run_stage(stage: dict, work: Path, deadline: float, env: dict) -> tuple[int 
     """Exit code (None: stopped at the deadline) and wall seconds."""
     log_file = work / "logs" / f"{stage['name'].replace('@', '-')}.log"
     log_file.parent.mkdir(exist_ok=True)
+    cmd = re.sub(r"^python ", shlex.quote(sys.executable) + " ", stage["cmd"])  # the GPU machine has only python3
     t0 = time.time()
     with open(log_file, "a") as log:
         log.write(f"\n=== {time.strftime('%Y-%m-%d %H:%M:%S')} {stage['cmd']}\n")
         log.flush()
-        proc = subprocess.Popen(stage["cmd"], shell=True, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT,
+        proc = subprocess.Popen(cmd, shell=True, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT,
                                 start_new_session=True)
         while proc.poll() is None:
             if time.time() > deadline:
