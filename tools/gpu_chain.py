@@ -3,7 +3,8 @@
 The stages are the project's own (their `cmd` read from dvc.yaml, `foreach` items resolved from the
 params), run in the given order in the folder `--work` (default `.gpu_chain/`), whose `params.yaml` is
 the project's with a profile (and variant) applied. A stage's file deps that no stage of the chain
-writes are linked from the project (e.g. `data/retargeted`, `models/shipped_experts`), and must exist.
+writes are linked from the project (e.g. `data/retargeted`, `models/shipped_experts`), and must exist,
+unless the folder holds them already (the outputs of earlier calls, e.g. the experts for the reports).
 
 Each call runs the stages not yet done until `--minutes` after it began; a stage still running then
 is stopped (SIGTERM) and resumes from its checkpoint in the next call (the stages' `persist` outputs).
@@ -108,7 +109,7 @@ def external_deps(stages: list[dict]) -> list[str]:
     return [d for d in data if not any(d.startswith(e + "/") for e in data)]  # a file inside a linked folder
 
 
-def prepare(work: Path, params: dict, stages: list[dict], state: Path | None) -> None:
+def prepare(work: Path, params: dict, stages: list[dict], state: Path | None, unlinked: list[str]) -> None:
     work.mkdir(parents=True, exist_ok=True)
     if state is not None and (state / "chain.tar.00").exists():
         parts = sorted(state.glob("chain.tar.[0-9][0-9]"))
@@ -120,13 +121,14 @@ def prepare(work: Path, params: dict, stages: list[dict], state: Path | None) ->
             tar.extractall(work, filter="data")
         joined.unlink()
     (work / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
-    for dep in external_deps(stages):
+    for dep in [d for d in external_deps(stages) if d not in unlinked]:
         src, link = ROOT / dep, work / dep
+        if link.exists() or link.is_symlink():  # linked before, or written by this chain's earlier calls
+            continue
         if not src.exists():
             raise ChainError(f"{dep}: a dep of the chain that none of its stages writes is missing here (run its stage first)")
-        if not link.is_symlink():
-            link.parent.mkdir(parents=True, exist_ok=True)
-            link.symlink_to(src)
+        link.parent.mkdir(parents=True, exist_ok=True)
+        link.symlink_to(src)
 
 
 def run_stage(stage: dict, work: Path, deadline: float, env: dict) -> tuple[int | None, float]:
@@ -195,13 +197,15 @@ def main() -> None:
     ap.add_argument("--state", type=Path, help="the parts of an earlier call, to resume on a fresh machine")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--max-file-mib", type=float, default=12.0)
+    ap.add_argument("--unlinked", nargs="*", default=[], help="deps not to link from the project (e.g. reports/videos: "
+                    "the chain's report without the project's videos)")
     args = ap.parse_args()
     deadline = time.time() + 60.0 * args.minutes
     try:
         params = chain_params(args.profile, args.variant)
         dvc = yaml.safe_load((ROOT / "dvc.yaml").read_text())
         stages = [resolve_stage(dvc, params, name) for name in args.stages]
-        prepare(args.work, params, stages, args.state)
+        prepare(args.work, params, stages, args.state, args.unlinked)
     except (ChainError, OSError, yaml.YAMLError) as e:
         sys.exit(f"error: {e}")
     done_file = args.work / "done.json"
