@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import subprocess
 import sys
 import tarfile
 import time
@@ -81,3 +82,45 @@ def test_a_file_dep_inside_a_folder_dep_is_linked_through_the_folder():
     stages = [gpu_chain.resolve_stage(DVC, params, s) for s in ("train_expert@walk", "train_scratch")]
     external = gpu_chain.external_deps(stages)
     assert "data/retargeted" in external and "data/retargeted/walk.npz" not in external
+
+
+def _tiny_profile(tmp_path, stages_extra: dict | None = None):
+    profile = tmp_path / "tiny.yaml"
+    overrides = {"expert_motions": ["walk", "squat"], "expert.eval_rollouts": 2, "dagger.rounds": 1, "dagger.num_envs": 8,
+                 "dagger.steps_per_round": 20, "dagger.epochs": 1, "evaluate.rollouts": 1} | (stages_extra or {})
+    profile.write_text(yaml.safe_dump({"overrides": overrides}))
+    return profile
+
+
+def _chain(*args) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(REPO / "tools" / "gpu_chain.py"), *map(str, args)],
+                          capture_output=True, text=True, cwd=REPO)
+
+
+def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_report(tmp_path):
+    """Call 1 evaluates the shipped walk expert and packs; call 2, in a new folder from those parts (a
+    fresh machine), skips it and runs squat's; the published experts report heads with its provenance."""
+    profile = _tiny_profile(tmp_path)
+    first = _chain("--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w1",
+                   "--out", tmp_path / "o1")
+    assert first.returncode == 0, first.stdout + first.stderr
+    both = ["train_expert@walk", "train_expert@squat"]
+    second = _chain("--profile", profile, "--stages", *both, "--minutes", 5, "--work", tmp_path / "w2",
+                    "--state", tmp_path / "o1", "--out", tmp_path / "o2")
+    assert second.returncode == 0, second.stdout + second.stderr
+    assert "train_expert@walk:" not in second.stdout and "train_expert@squat: exit 0" in second.stdout
+    walk = (tmp_path / "w1" / "models" / "experts" / "walk" / "metrics.json").read_text()
+    assert (tmp_path / "w2" / "models" / "experts" / "walk" / "metrics.json").read_text() == walk
+    record = yaml.safe_load((tmp_path / "o2" / "chain.json").read_text())
+    assert set(record["done"]) == set(both) and record["pending"] == []
+    dest = tmp_path / "published"
+    published = subprocess.run(
+        [sys.executable, str(REPO / "tools" / "publish_chain.py"), "--state", str(tmp_path / "o2"), "--dest", str(dest),
+         "--machine", "test CPU", "--commit", "abc", "--date", "2026-12-22", "--profile", str(profile), "--stages", *both,
+         "--work", str(tmp_path / "w3")], capture_output=True, text=True, cwd=REPO)
+    assert published.returncode == 0, published.stdout + published.stderr
+    report = (dest / "experts.md").read_text()
+    assert report.startswith("> **Measured on one test CPU, 2026-12-22, commit abc**") and "walk" in report
+    assert (dest / "models" / "experts" / "walk" / "metrics.json").read_text() == walk
+    assert "not rendered" in (dest / "README.md").read_text()  # table1 and the others: their stages did not run
+    assert not (dest / "table1.md").exists()
