@@ -251,6 +251,7 @@ def _check_experiments(workdir: Path, tmp_path: Path) -> None:
     assert again.stdout.count("resuming after round 1") == 4 and (metrics / "capacity" / "wide.json").read_bytes() == before
 
 
+@pytest.mark.heavy
 @pytest.mark.parametrize("edits", [pytest.param(True, marks=pytest.mark.slow), False], ids=["with-edits", "default"])
 def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path, edits):
     """Two motions end to end; a second repro is a no-op; an ablation experiment reruns only
