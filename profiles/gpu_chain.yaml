@@ -64,5 +64,5 @@ variants:
     motions.gangnam: null
     motions.take_102: null
     expert_motions: [walk, squat, jump]
-    scratch.max_train_minutes: 3.0
-    posttrain.max_train_minutes: 4.0
+    scratch.max_train_minutes: 2.0
+    posttrain.max_train_minutes: 3.0
