@@ -6,7 +6,9 @@ library:
   num_unseen: 4
 
 # Motions to process. Each entry: source file, format (bvh | g1_csv | npz), fps (G1 CSV only:
-# the file does not store it), set (standard | extreme | unseen | any label for the reports).
+# the file does not store it), set (standard | extreme | unseen | any label for the reports); a BVH
+# entry may add unit (m | cm | mm | inch | foot | cmu) and up_axis (+Y | -Y | +Z | -Z | +X | -X), read
+# from the file when absent (a clip on the floor for most of its frames needs its up_axis given).
 # Point source at your own LAFAN1/AMASS-derived BVH or G1 CSV/npz files to use real data.
 motions:
   walk: {source: data/raw/synthetic/walk.bvh, format: bvh, fps: 0, set: standard}

@@ -5,10 +5,12 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from omx_lib.errors import InputError
 from omx_lib.io import write_json
+from omx_lib.motion.bvh import bvh_reading_problem
 from omx_lib.motion.loading import load_motion_input
 from omx_lib.motion.retarget import RetargetConfig
-from pipeline.common import load_params, main_guard, section, typed_config
+from pipeline.common import PARAMS_FILE, load_params, main_guard, section, typed_config
 
 OUT_DIR = Path("data/retargeted")
 
@@ -22,8 +24,14 @@ def main() -> None:
     ap.add_argument("--set", default="custom", help="label for the reports: standard, extreme, unseen, ...")
     ap.add_argument("--out-dir", type=Path, default=OUT_DIR)
     args = ap.parse_args()
-    cfg = typed_config(RetargetConfig, section(load_params(), "retarget"), "retarget")
-    motion, quality = load_motion_input(args.source, args.format, args.fps, cfg)
+    params = load_params()
+    cfg = typed_config(RetargetConfig, section(params, "retarget"), "retarget")
+    entry = section(params, "motions").get(args.name) or {}
+    unit, axis = str(entry.get("unit", "auto")), str(entry.get("up_axis", "auto"))
+    problem = bvh_reading_problem(unit, axis)
+    if problem:
+        raise InputError(PARAMS_FILE, f"motions.{args.name}: {problem}")
+    motion, quality = load_motion_input(args.source, args.format, args.fps, cfg, unit, axis)
     motion.source = str(args.source)
     record = {"motion": args.name, "source": str(args.source), "format": args.format, "set": args.set}
     record |= {"frames": motion.num_frames, "fps": motion.fps, "duration_s": round(motion.duration_s, 3)}

@@ -15,11 +15,6 @@ REPO = Path(__file__).resolve().parents[1]
 FIXTURES = REPO.parent / "shared" / "fixtures" / "motions"
 
 
-def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
-    """The tests marked heavy first (a stable sort), so that no worker starts a test of minutes last."""
-    items.sort(key=lambda item: item.get_closest_marker("heavy") is None)
-
-
 def fixture_file(name: str) -> Path:
     """Path of a real motion fixture; missing files fail in CI (CI=true) and skip elsewhere."""
     path = FIXTURES / name

@@ -232,7 +232,6 @@ def test_same_seed_same_trajectory_on_the_cpu_backend(walk):
 
 
 @pytest.mark.parametrize("backend", ["batch", "warp"])
-@pytest.mark.heavy
 def test_compiled_terms_give_the_eager_env_s_trajectory(walk, backend):
     """EnvConfig.compile fuses the reward, termination and observation terms and the episode-start and
     push arithmetic: same resets, same observations and rewards up to float rounding, the same generator

@@ -19,10 +19,6 @@ from tests.test_pipeline import _env, _run
 
 pytest.importorskip("ray")
 
-# One worker runs every Ray test (pyproject: --dist loadgroup): two local Ray instances at once compete
-# for ports and /tmp/ray.
-pytestmark = pytest.mark.xdist_group("ray")
-
 FANOUT = Path(__file__).resolve().parent.parent / "tools" / "fanout.py"
 ITEMS = ["a", "b", "c"]
 

@@ -172,6 +172,35 @@ def test_a_bvh_of_no_human_size_or_upright_along_no_axis_is_refused(tmp_path):
         bvh.human_from_clip(tumbling, tmp_path / "tumbling.bvh")
 
 
+def test_a_given_unit_and_up_axis_replace_the_inferred_ones(tmp_path):
+    """A clip whose up axis cannot be read (on the floor or tumbling for most of it) reads with the
+    axis given; given the values the file implies, the keypoints are the inferred reading's."""
+    clip = bvh.read_bvh(fixture_file(CMU))
+    inferred = bvh.human_from_clip(clip, CMU)
+    given = bvh.human_from_clip(clip, CMU, unit=inferred.unit, axis=inferred.up_axis)
+    assert np.array_equal(given.keypoint_pos_w, inferred.keypoint_pos_w)
+    tumbling = _under_root(clip, np.linspace(0.0, 360.0, len(clip.frames)), bvh.BVH_UNITS_M["cmu"], "")
+    read = bvh.human_from_clip(tumbling, tmp_path / "tumbling.bvh", axis="+Y")
+    assert (read.unit, read.up_axis) == ("cmu", "+Y")
+    rise = read.keypoint("head")[:, 2] - read.keypoint("left_ankle")[:, 2]  # Z-up metres
+    assert rise[0] > 1.0 and rise[len(rise) // 2] < -1.0  # upright at the start, head down halfway through
+    in_metres = bvh.human_from_clip(clip, CMU, unit="m")  # a wrong unit given is taken: the body is 18x taller
+    assert in_metres.keypoint("head")[:, 2].max() > 10 * inferred.keypoint("head")[:, 2].max()
+    assert bvh.bvh_reading_problem("auto", "+Z") is None
+    assert "unit 'furlong' is not auto or one of m, cm" in bvh.bvh_reading_problem("furlong", "auto")
+    assert "up_axis 'z' is not auto" in bvh.bvh_reading_problem("auto", "z")
+
+
+def test_a_unit_or_up_axis_for_a_g1_file_is_refused(tmp_path):
+    from omx_lib.motion.loading import load_motion_input
+    from omx_lib.motion.retarget import RetargetConfig
+
+    path = tmp_path / "m.csv"
+    path.write_text("0\n")
+    with pytest.raises(InputError, match="a unit or up_axis is given for a g1_csv motion"):
+        load_motion_input(path, "g1_csv", 50.0, RetargetConfig(progress=False), bvh_up_axis="+Z")
+
+
 def _lines(path):
     return fixture_file(path).read_text().splitlines()
 

@@ -135,6 +135,9 @@ REFUSALS_HERE = [
      "experiments.dagger: unknown keys ['roundz']", "models/experiments"),
     ("experiment", ["capacity", "small"], "experiments", {"scratch": {"env_steps": -5}},
      "experiments.scratch.env_steps must be >= 0", "models/experiments"),
+    ("retarget", ["walk", "--source", "data/raw/synthetic/walk.bvh", "--format", "bvh"], "motions",
+     {"walk": {"source": "data/raw/synthetic/walk.bvh", "format": "bvh", "fps": 0, "set": "standard", "up_axis": "up"}},
+     "motions.walk: up_axis 'up' is not auto or one of +Y, -Y, +Z", "data/retargeted/walk.npz"),
 ]  # fmt: skip
 
 
@@ -251,7 +254,6 @@ def _check_experiments(workdir: Path, tmp_path: Path) -> None:
     assert again.stdout.count("resuming after round 1") == 4 and (metrics / "capacity" / "wide.json").read_bytes() == before
 
 
-@pytest.mark.heavy
 @pytest.mark.parametrize("edits", [pytest.param(True, marks=pytest.mark.slow), False], ids=["with-edits", "default"])
 def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path, edits):
     """Two motions end to end; a second repro is a no-op; an ablation experiment reruns only

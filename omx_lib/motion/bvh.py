@@ -321,20 +321,31 @@ def _frame_rate(frame_time_s: float) -> float:
     return float(round(fps)) if abs(fps - round(fps)) < 1e-3 * fps else fps
 
 
-def human_from_clip(clip: BvhClip, source: str | Path) -> HumanMotion:
-    """Keypoints of a clip of a known skeleton, in Z-up metres (its unit and up axis read from it)."""
+def human_from_clip(clip: BvhClip, source: str | Path, unit: str = "auto", axis: str = "auto") -> HumanMotion:
+    """Keypoints of a clip of a known skeleton, in Z-up metres. Its unit (a key of BVH_UNITS_M) and up
+    axis (of UP_TO_Z_UP) are read from it unless given: a clip lying on the floor for most of its
+    frames has no upright pose to read its up axis from."""
     kind = detect_skeleton(source, clip.skeleton)
     joints = keypoint_joints(clip.skeleton, kind)
     leg = leg_length(clip.skeleton, joints)
-    unit = file_unit(source, leg)
+    unit = file_unit(source, leg) if unit == "auto" else unit
     pos, _ = forward_kinematics(clip)
-    axis = up_axis(source, pos, joints, leg)
+    axis = up_axis(source, pos, joints, leg) if axis == "auto" else axis
     keypoints = _drop_leading_pose_jumps(pos[:, joints] * BVH_UNITS_M[unit] @ UP_TO_Z_UP[axis].T)
     return HumanMotion(_frame_rate(clip.frame_time_s), keypoints, kind.name, str(source), unit, axis)
 
 
-def load_human_bvh(path: str | Path) -> HumanMotion:
-    return human_from_clip(read_bvh(path), path)
+def load_human_bvh(path: str | Path, unit: str = "auto", axis: str = "auto") -> HumanMotion:
+    return human_from_clip(read_bvh(path), path, unit, axis)
+
+
+def bvh_reading_problem(unit: str, axis: str) -> str | None:
+    """What is wrong with a BVH unit / up axis given by the user ('auto': read from the file)."""
+    if unit != "auto" and unit not in BVH_UNITS_M:
+        return f"unit {unit!r} is not auto or one of {', '.join(BVH_UNITS_M)}"
+    if axis != "auto" and axis not in UP_TO_Z_UP:
+        return f"up_axis {axis!r} is not auto or one of {', '.join(UP_TO_Z_UP)}"
+    return None
 
 
 def write_bvh(path: str | Path, clip: BvhClip) -> None:

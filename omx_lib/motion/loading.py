@@ -13,15 +13,20 @@ from omx_lib.motion.retarget import RetargetConfig, RetargetQuality, condition_g
 FORMATS = ("bvh", "g1_csv", "npz")
 
 
-def load_motion_input(path: Path, fmt: str, fps: float | None, cfg: RetargetConfig) -> tuple[Motion, RetargetQuality]:
-    """Canonical motion and quality record of one input file; `fps` is needed for G1 CSV only."""
+def load_motion_input(
+    path: Path, fmt: str, fps: float | None, cfg: RetargetConfig, bvh_unit: str = "auto", bvh_up_axis: str = "auto"
+) -> tuple[Motion, RetargetQuality]:
+    """Canonical motion and quality record of one input file; `fps` is needed for G1 CSV only, the
+    BVH unit and up axis ('auto': read from the file) for BVH only."""
     if not path.is_file():
         raise InputError(path, "motion file not found")
+    if fmt != "bvh" and (bvh_unit, bvh_up_axis) != ("auto", "auto"):
+        raise InputError(path, f"a unit or up_axis is given for a {fmt} motion: they apply to BVH files only")
     if cfg.g1_input_heights not in ("ground", "keep") or cfg.g1_input_joint_limits not in ("clamp", "refuse"):
         choices = "g1_input_heights must be ground|keep, g1_input_joint_limits clamp|refuse"
         raise InputError(Path("params.yaml"), f"retarget: {choices}")
     if fmt == "bvh":
-        return _checked(path, *retarget_human(load_human_bvh(path), cfg), cfg)
+        return _checked(path, *retarget_human(load_human_bvh(path, bvh_unit, bvh_up_axis), cfg), cfg)
     if fmt == "g1_csv":
         motion = read_g1_csv(path, fps)
     elif fmt == "npz":
