@@ -106,7 +106,7 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
     assert first.returncode == 0, first.stdout + first.stderr
     both = ["train_expert@walk", "train_expert@squat"]
     second = _chain("--profile", profile, "--stages", *both, "--minutes", 5, "--work", tmp_path / "w2",
-                    "--state", tmp_path / "o1", "--out", tmp_path / "o2")
+                    "--state", tmp_path / "o1", "--out", tmp_path / "o2", "--max-file-mib", 0.5)  # the report needs no checkpoint
     assert second.returncode == 0, second.stdout + second.stderr
     assert "train_expert@walk:" not in second.stdout and "train_expert@squat: exit 0" in second.stdout
     walk = (tmp_path / "w1" / "models" / "experts" / "walk" / "metrics.json").read_text()
@@ -124,3 +124,18 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
     assert (dest / "models" / "experts" / "walk" / "metrics.json").read_text() == walk
     assert "not rendered" in (dest / "README.md").read_text()  # table1 and the others: their stages did not run
     assert not (dest / "table1.md").exists()
+
+
+def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path):
+    """Packed without its checkpoint (over --max-file-mib), the walk expert's stage is done but not
+    complete on a fresh machine: it runs again there, since distillation would read the checkpoint."""
+    profile = _tiny_profile(tmp_path)
+    first = _chain("--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w1",
+                   "--out", tmp_path / "o1", "--max-file-mib", 0.5)
+    assert first.returncode == 0, first.stdout + first.stderr
+    left_out = yaml.safe_load((tmp_path / "o1" / "chain.json").read_text())["left_out"]
+    assert any(r.startswith("models/experts/walk/checkpoint.pt") for r in left_out)
+    again = _chain("--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w2",
+                   "--state", tmp_path / "o1", "--out", tmp_path / "o2")
+    assert again.returncode == 0 and "train_expert@walk: exit 0" in again.stdout, again.stdout + again.stderr
+    assert (tmp_path / "w2" / "models" / "experts" / "walk" / "checkpoint.pt").exists()

@@ -9,8 +9,11 @@ unless the folder holds them already (the outputs of earlier calls, e.g. the exp
 Each call runs the stages not yet done until `--minutes` after it began; a stage still running then
 is stopped (SIGTERM) and resumes from its checkpoint in the next call (the stages' `persist` outputs).
 `--out` receives the work folder packed as `chain.tar.NN` parts of at most 15 MiB, without the links,
-DAgger datasets and files over `--max-file-mib` (listed in `chain.json`); unpacked from `--state` at
-the start of the next call, they let the chain resume on a fresh machine, except for the files left out.
+DAgger datasets and files over `--max-file-mib` (listed in `chain.json`). Unpacked from `--state` at the
+start of a call on a fresh machine, they resume the chain there: a stage done in an earlier call runs
+again if one of its outputs was left out (e.g. an expert's checkpoint, which distillation reads).
+The device tool takes 64 MiB along with the project tree (~25 MB), so parts meant to travel back need
+a smaller `--max-file-mib` (e.g. 2: metrics, curves, logs and the small policies' checkpoints).
 
     python tools/gpu_chain.py --profile profiles/gpu_chain.yaml --variant three_shipped \
         --stages train_expert@walk distill@flow evaluate@flow --minutes 8.5 --out "$OUT" [--state DIR]
@@ -214,8 +217,8 @@ def main() -> None:
                         "PYTHONUNBUFFERED": "1"}
     failed = None
     for stage in stages:
-        if stage["name"] in done:
-            continue
+        if stage["name"] in done and all((args.work / o).exists() for o in stage_outs(stage)):
+            continue  # a done stage whose outputs were left out of the parts (a fresh machine) runs again
         print(f"{time.strftime('%H:%M:%S')} {stage['name']}: {stage['cmd']}", flush=True)
         rc, wall_s = run_stage(stage, args.work, deadline, env)
         print(f"{time.strftime('%H:%M:%S')} {stage['name']}: {'stopped at the deadline' if rc is None else f'exit {rc}'}"
