@@ -160,6 +160,32 @@ def test_a_bvh_in_another_unit_and_up_axis_gives_the_same_keypoints(tmp_path, pa
     assert np.abs(moved.keypoint_pos_w - human.keypoint_pos_w).max() < 1e-4
 
 
+_CMU_AS = {
+    "bandai_namco": {"Spine1": "Chest", **{f"{s}{a}": f"{b}_{s[0]}" for s in ("Left", "Right") for a, b in (
+        ("Shoulder", "Shoulder"), ("Arm", "UpperArm"), ("ForeArm", "LowerArm"), ("Hand", "Hand"), ("UpLeg", "UpperLeg"),
+        ("Leg", "LowerLeg"), ("Foot", "Foot"), ("ToeBase", "Toes"))}},
+    # CMU's collarbone is a Biovision file's collar, its upper arm the file's shoulder; the chest is the highest Chest<n>
+    "biovision": {"Spine": "Chest", "Spine1": "Chest2", **{f"{s}{a}": f"{s}{b}" for s in ("Left", "Right") for a, b in (
+        ("Shoulder", "Collar"), ("Arm", "Shoulder"), ("ForeArm", "Elbow"), ("Hand", "Wrist"), ("UpLeg", "Hip"),
+        ("Leg", "Knee"), ("Foot", "Ankle"), ("ToeBase", "Toe"))}},
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("kind", sorted(_CMU_AS))
+def test_the_cmu_clip_under_another_naming_reads_the_same_keypoints(tmp_path, kind):
+    """The Bandai Namco and Biovision-style namings: the CMU fixture with its joints renamed (written
+    and read back as a file) is recognised as that kind and gives the CMU reading's keypoints."""
+    clip = bvh.read_bvh(fixture_file(CMU))
+    renamed = [_CMU_AS[kind].get(n, n) for n in clip.skeleton.names]
+    sk = clip.skeleton
+    path = tmp_path / f"{kind}.bvh"
+    skeleton = bvh.BvhSkeleton(renamed, sk.parents, sk.offsets, sk.channels)
+    bvh.write_bvh(path, bvh.BvhClip(skeleton, clip.frames, clip.frame_time_s))
+    human, cmu = bvh.load_human_bvh(path), bvh.human_from_clip(clip, CMU)
+    assert (human.skeleton, cmu.skeleton) == (kind, "cmu")
+    assert np.abs(human.keypoint_pos_w - cmu.keypoint_pos_w).max() < 1e-4
+
+
 def test_a_bvh_of_no_human_size_or_upright_along_no_axis_is_refused(tmp_path):
     clip = bvh.read_bvh(fixture_file(CMU))
     sk = clip.skeleton

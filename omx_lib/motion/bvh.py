@@ -36,7 +36,12 @@ class HumanSkeletonKind:
     Units and up axis are not part of it: they are read from each file (`file_unit`, `up_axis`)."""
 
     name: str
-    keypoints: dict[str, str]  # canonical keypoint -> joint name in the file
+    keypoints: dict[str, str | tuple[str, ...]]  # canonical keypoint -> joint name in the file (the first present of several)
+
+    def joint_name(self, keypoint: str, names: set[str]) -> str | None:
+        """The file's joint for `keypoint` among its (bare) joint `names`, None if it has none."""
+        options = self.keypoints[keypoint]
+        return next((n for n in ((options,) if isinstance(options, str) else options) if n in names), None)
 
 
 _LIMBS = {
@@ -47,11 +52,28 @@ _LIMBS = {
     "right_shoulder": "RightArm", "right_elbow": "RightForeArm", "right_wrist": "RightHand",
 }  # fmt: skip
 
+
+def _sided(names: dict[str, str], left: str, right: str) -> dict[str, str]:
+    """Both sides' keypoints from one side's joint names, `{}` standing for the side's tag."""
+    return {f"{side}_{k}": v.format(tag) for side, tag in (("left", left), ("right", right)) for k, v in names.items()}
+
+
 # "cmu" also names Mixamo's skeleton (the same joint names, behind a "mixamorig:" namespace).
+# "bandai_namco" is the Bandai Namco Research Motiondataset's naming; "biovision" the Collar / Shoulder /
+# Elbow / Wrist and Hip / Knee / Ankle / Toe naming of 100STYLE and other Biovision-style exports, where
+# "LeftShoulder" is the upper arm's joint (CMU's "LeftShoulder" is the collarbone) and the chest is the
+# highest of up to four spine joints (100STYLE's Chest is at the small of the back, its Chest4 below the neck).
 SKELETONS: tuple[HumanSkeletonKind, ...] = (
     HumanSkeletonKind("lafan1", {**_LIMBS, "chest": "Spine2", "left_toe": "LeftToe", "right_toe": "RightToe"}),
     HumanSkeletonKind("cmu", {**_LIMBS, "chest": "Spine1", "left_toe": "LeftToeBase", "right_toe": "RightToeBase"}),
-)
+    HumanSkeletonKind("bandai_namco", {"pelvis": "Hips", "neck": "Neck", "head": "Head", "chest": "Chest", **_sided(
+        {"hip": "UpperLeg_{}", "knee": "LowerLeg_{}", "ankle": "Foot_{}", "toe": "Toes_{}", "shoulder": "UpperArm_{}",
+         "elbow": "LowerArm_{}", "wrist": "Hand_{}"}, "L", "R")}),
+    HumanSkeletonKind("biovision", {"pelvis": "Hips", "neck": "Neck", "head": "Head",
+                                    "chest": ("Chest4", "Chest3", "Chest2", "Chest"), **_sided(
+        {"hip": "{}Hip", "knee": "{}Knee", "ankle": "{}Ankle", "toe": "{}Toe", "shoulder": "{}Shoulder",
+         "elbow": "{}Elbow", "wrist": "{}Wrist"}, "Left", "Right")}),
+)  # fmt: skip
 KEYPOINTS: tuple[str, ...] = tuple(SKELETONS[0].keypoints)
 
 # Metres per file unit of the BVH files met in practice: LAFAN1 and Mixamo are in cm, the CMU
@@ -242,11 +264,11 @@ def _bare(name: str) -> str:
 def detect_skeleton(path: str | Path, skeleton: BvhSkeleton) -> HumanSkeletonKind:
     names = {_bare(n) for n in skeleton.names}
     for kind in SKELETONS:
-        if set(kind.keypoints.values()) <= names:
+        if all(kind.joint_name(k, names) for k in KEYPOINTS):
             return kind
     raise InputError(
         path,
-        f"unknown BVH skeleton: its joints match neither LAFAN1 nor CMU/Mixamo names "
+        f"unknown BVH skeleton: its joints match none of the {', '.join(k.name for k in SKELETONS)} namings "
         f"(first joints: {', '.join(skeleton.names[:6])})",
     )
 
@@ -254,7 +276,7 @@ def detect_skeleton(path: str | Path, skeleton: BvhSkeleton) -> HumanSkeletonKin
 def keypoint_joints(skeleton: BvhSkeleton, kind: HumanSkeletonKind) -> list[int]:
     """The file's joint index of every keypoint, in KEYPOINTS order."""
     bare = [_bare(n) for n in skeleton.names]
-    return [bare.index(kind.keypoints[k]) for k in KEYPOINTS]
+    return [bare.index(kind.joint_name(k, set(bare))) for k in KEYPOINTS]
 
 
 def leg_length(skeleton: BvhSkeleton, joints: list[int]) -> float:
