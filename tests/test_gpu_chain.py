@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import importlib.util
+import shutil
 import subprocess
 import sys
 import tarfile
 import time
+from pathlib import Path
 
 import pytest
 import yaml
@@ -92,20 +94,39 @@ def _tiny_profile(tmp_path, stages_extra: dict | None = None):
     return profile
 
 
-def _chain(*args) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, str(REPO / "tools" / "gpu_chain.py"), *map(str, args)],
+@pytest.fixture(scope="module")
+def project(tmp_path_factory) -> Path:
+    """A project of the repo's params and stages whose walk and squat references are retargeted here
+    from the synthetic library (a fresh clone has no data/retargeted), with the shipped experts."""
+    from omx_lib.motion.bvh import human_from_clip
+    from omx_lib.motion.retarget import RetargetConfig, retarget_human
+    from omx_lib.motion.synthetic import generate
+
+    root = tmp_path_factory.mktemp("project")
+    for name in ("params.yaml", "dvc.yaml"):
+        shutil.copy(REPO / name, root / name)
+    (root / "models").mkdir()
+    (root / "models" / "shipped_experts").symlink_to(REPO / "models" / "shipped_experts")
+    for motion in ("walk", "squat"):
+        retargeted, _ = retarget_human(human_from_clip(generate(motion), motion), RetargetConfig(progress=False))
+        retargeted.save(root / "data" / "retargeted" / f"{motion}.npz")
+    return root
+
+
+def _chain(project: Path, *args) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(REPO / "tools" / "gpu_chain.py"), "--project", str(project), *map(str, args)],
                           capture_output=True, text=True, cwd=REPO)
 
 
-def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_report(tmp_path):
+def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_report(tmp_path, project):
     """Call 1 evaluates the shipped walk expert and packs; call 2, in a new folder from those parts (a
     fresh machine), skips it and runs squat's; the published experts report heads with its provenance."""
     profile = _tiny_profile(tmp_path)
-    first = _chain("--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w1",
+    first = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w1",
                    "--out", tmp_path / "o1")
     assert first.returncode == 0, first.stdout + first.stderr
     both = ["train_expert@walk", "train_expert@squat"]
-    second = _chain("--profile", profile, "--stages", *both, "--minutes", 5, "--work", tmp_path / "w2",
+    second = _chain(project, "--profile", profile, "--stages", *both, "--minutes", 5, "--work", tmp_path / "w2",
                     "--state", tmp_path / "o1", "--out", tmp_path / "o2", "--max-file-mib", 0.5)  # the report needs no checkpoint
     assert second.returncode == 0, second.stdout + second.stderr
     assert "train_expert@walk:" not in second.stdout and "train_expert@squat: exit 0" in second.stdout
@@ -117,7 +138,7 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
     published = subprocess.run(
         [sys.executable, str(REPO / "tools" / "publish_chain.py"), "--state", str(tmp_path / "o2"), "--dest", str(dest),
          "--machine", "test CPU", "--commit", "abc", "--date", "2026-12-22", "--profile", str(profile), "--stages", *both,
-         "--work", str(tmp_path / "w3")], capture_output=True, text=True, cwd=REPO)
+         "--work", str(tmp_path / "w3"), "--project", str(project)], capture_output=True, text=True, cwd=REPO)
     assert published.returncode == 0, published.stdout + published.stderr
     report = (dest / "experts.md").read_text()
     assert report.startswith("> **Measured on one test CPU, 2026-12-22, commit abc**") and "walk" in report
@@ -126,16 +147,16 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
     assert not (dest / "table1.md").exists()
 
 
-def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path):
+def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path, project):
     """Packed without its checkpoint (over --max-file-mib), the walk expert's stage is done but not
     complete on a fresh machine: it runs again there, since distillation would read the checkpoint."""
     profile = _tiny_profile(tmp_path)
-    first = _chain("--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w1",
+    first = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w1",
                    "--out", tmp_path / "o1", "--max-file-mib", 0.5)
     assert first.returncode == 0, first.stdout + first.stderr
     left_out = yaml.safe_load((tmp_path / "o1" / "chain.json").read_text())["left_out"]
     assert any(r.startswith("models/experts/walk/checkpoint.pt") for r in left_out)
-    again = _chain("--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w2",
+    again = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w2",
                    "--state", tmp_path / "o1", "--out", tmp_path / "o2")
     assert again.returncode == 0 and "train_expert@walk: exit 0" in again.stdout, again.stdout + again.stderr
     assert (tmp_path / "w2" / "models" / "experts" / "walk" / "checkpoint.pt").exists()

@@ -46,8 +46,8 @@ class ChainError(ValueError):
     pass
 
 
-def chain_params(profile_file: Path, variant: str | None) -> dict:
-    params = yaml.safe_load((ROOT / "params.yaml").read_text())
+def chain_params(profile_file: Path, variant: str | None, project: Path = ROOT) -> dict:
+    params = yaml.safe_load((project / "params.yaml").read_text())
     try:
         apply_profile(params, profile_overrides(yaml.safe_load(profile_file.read_text()), variant))
     except ProfileError as e:
@@ -112,7 +112,7 @@ def external_deps(stages: list[dict]) -> list[str]:
     return [d for d in data if not any(d.startswith(e + "/") for e in data)]  # a file inside a linked folder
 
 
-def prepare(work: Path, params: dict, stages: list[dict], state: Path | None, unlinked: list[str]) -> None:
+def prepare(work: Path, params: dict, stages: list[dict], state: Path | None, unlinked: list[str], project: Path) -> None:
     work.mkdir(parents=True, exist_ok=True)
     if state is not None and (state / "chain.tar.00").exists():
         parts = sorted(state.glob("chain.tar.[0-9][0-9]"))
@@ -125,7 +125,7 @@ def prepare(work: Path, params: dict, stages: list[dict], state: Path | None, un
         joined.unlink()
     (work / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     for dep in [d for d in external_deps(stages) if d not in unlinked]:
-        src, link = ROOT / dep, work / dep
+        src, link = project / dep, work / dep
         if link.exists() or link.is_symlink():  # linked before, or written by this chain's earlier calls
             continue
         if not src.exists():
@@ -197,6 +197,8 @@ def main() -> None:
     ap.add_argument("--stages", nargs="+", required=True, help="in the order to run, e.g. distill@flow")
     ap.add_argument("--minutes", type=float, required=True, help="stop the running stage this long after the call began")
     ap.add_argument("--work", type=Path, default=ROOT / ".gpu_chain")
+    ap.add_argument("--project", type=Path, default=ROOT, help="where params.yaml, dvc.yaml and the linked deps are "
+                    "(the code is always this checkout's)")
     ap.add_argument("--state", type=Path, help="the parts of an earlier call, to resume on a fresh machine")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--max-file-mib", type=float, default=12.0)
@@ -205,10 +207,10 @@ def main() -> None:
     args = ap.parse_args()
     deadline = time.time() + 60.0 * args.minutes
     try:
-        params = chain_params(args.profile, args.variant)
-        dvc = yaml.safe_load((ROOT / "dvc.yaml").read_text())
+        params = chain_params(args.profile, args.variant, args.project)
+        dvc = yaml.safe_load((args.project / "dvc.yaml").read_text())
         stages = [resolve_stage(dvc, params, name) for name in args.stages]
-        prepare(args.work, params, stages, args.state, args.unlinked)
+        prepare(args.work, params, stages, args.state, args.unlinked, args.project)
     except (ChainError, OSError, yaml.YAMLError) as e:
         sys.exit(f"error: {e}")
     done_file = args.work / "done.json"

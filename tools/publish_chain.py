@@ -49,6 +49,7 @@ def main() -> None:
     ap.add_argument("--variant")
     ap.add_argument("--stages", nargs="+", required=True, help="the chain's stages as run on the GPU")
     ap.add_argument("--work", type=Path, default=ROOT / ".gpu_chain_report")
+    ap.add_argument("--project", type=Path, default=ROOT, help="as tools/gpu_chain.py's")
     args = ap.parse_args()
     chain = json.loads((args.state / "chain.json").read_text())
     if args.work.exists():
@@ -59,7 +60,7 @@ def main() -> None:
     missing = [r for r in REPORT_NEEDS if r not in reports]
     cmd = [sys.executable, str(ROOT / "tools" / "gpu_chain.py"), "--profile", str(args.profile), *variant,
            "--stages", *args.stages, *reports, "--minutes", "10", "--work", str(args.work), "--state", str(args.state),
-           "--out", str(args.work / ".out"), "--unlinked", "reports/videos"]
+           "--out", str(args.work / ".out"), "--unlinked", "reports/videos", "--project", str(args.project)]
     chain_done = set(chain["done"])
     if not set(args.stages) <= chain_done:
         sys.exit(f"error: {args.state}: stages not done in the chain: {sorted(set(args.stages) - chain_done)}")
