@@ -48,3 +48,15 @@ def test_a_missing_or_extra_code_dep_is_reported(tmp_path: Path):
     fixed = stage_deps.rewrite(dvc, tmp_path)
     assert fixed["stages"]["s"]["do"]["deps"] == ["data/in", "pipeline/__init__.py", "pipeline/a.py"]
     assert stage_deps.differences(fixed, tmp_path) == []
+
+
+def test_a_motion_s_retarget_stage_declares_its_own_entry_and_no_other():
+    """The BVH unit and up_axis live in the motion's entry, which the command line does not carry: each
+    retarget stage declares that entry as a param (so DVC reruns it when the entry changes), not the whole
+    `motions` table, which would rerun every motion when one is edited."""
+    declared = yaml.safe_load((REPO / "dvc.yaml").read_text())["stages"]["retarget"]["do"]["params"]
+    assert "motions.${key}" in declared and "motions" not in declared
+    lock = yaml.safe_load((REPO / "dvc.lock").read_text())["stages"]
+    for motion in yaml.safe_load((REPO / "params.yaml").read_text())["motions"]:
+        params = lock[f"retarget@{motion}"]["params"]["params.yaml"]
+        assert [k for k in params if k.startswith("motions")] == [f"motions.{motion}"]
