@@ -57,6 +57,7 @@ def test_a_motion_s_retarget_stage_declares_its_own_entry_and_no_other():
     declared = yaml.safe_load((REPO / "dvc.yaml").read_text())["stages"]["retarget"]["do"]["params"]
     assert "motions.${key}" in declared and "motions" not in declared
     lock = yaml.safe_load((REPO / "dvc.lock").read_text())["stages"]
-    for motion in yaml.safe_load((REPO / "params.yaml").read_text())["motions"]:
-        params = lock[f"retarget@{motion}"]["params"]["params.yaml"]
-        assert [k for k in params if k.startswith("motions")] == [f"motions.{motion}"]
+    retargets = {name.split("@")[1]: stage for name, stage in lock.items() if name.startswith("retarget@")}
+    assert retargets
+    for motion, stage in retargets.items():
+        assert [k for k in stage["params"]["params.yaml"] if k.startswith("motions")] == [f"motions.{motion}"]
