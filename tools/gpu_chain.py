@@ -85,9 +85,8 @@ def resolve_stage(dvc: dict, params: dict, name: str) -> dict:
         if item:
             raise ChainError(f"stage {base!r} is not a foreach stage: {name!r}")
         return {"name": name} | _substitute(stage, params)
-    items = _substitute(stage["foreach"], params)
-    if isinstance(items, str):  # `foreach: ${expert_motions}` resolves to a list only through _lookup
-        items = _lookup(params, stage["foreach"][2:-1])
+    foreach = stage["foreach"]  # `${expert_motions}`, or the items themselves
+    items = _lookup(params, foreach[2:-1]) if isinstance(foreach, str) else foreach
     keys = list(items)
     if item not in [str(k) for k in keys]:
         raise ChainError(f"stage {base!r} has no item {item!r} under these params (items: {keys})")
@@ -134,13 +133,17 @@ def prepare(work: Path, params: dict, stages: list[dict], state: Path | None, un
         link.symlink_to(src)
 
 
+def log_file(work: Path, stage_name: str) -> Path:
+    return work / "logs" / f"{stage_name.replace('@', '-')}.log"
+
+
 def run_stage(stage: dict, work: Path, deadline: float, env: dict) -> tuple[int | None, float]:
     """Exit code (None: stopped at the deadline) and wall seconds."""
-    log_file = work / "logs" / f"{stage['name'].replace('@', '-')}.log"
-    log_file.parent.mkdir(exist_ok=True)
+    log_path = log_file(work, stage["name"])
+    log_path.parent.mkdir(exist_ok=True)
     cmd = re.sub(r"^python ", shlex.quote(sys.executable) + " ", stage["cmd"])  # the GPU machine has only python3
     t0 = time.time()
-    with open(log_file, "a") as log:
+    with open(log_path, "a") as log:
         log.write(f"\n=== {time.strftime('%Y-%m-%d %H:%M:%S')} {stage['cmd']}\n")
         log.flush()
         proc = subprocess.Popen(cmd, shell=True, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT,
@@ -231,7 +234,7 @@ def main() -> None:
             continue
         if rc is not None:
             failed = stage["name"]
-            print((args.work / "logs" / f"{stage['name'].replace('@', '-')}.log").read_text()[-3000:])
+            print(log_file(args.work, stage["name"]).read_text()[-3000:])
         break
     args.out.mkdir(parents=True, exist_ok=True)
     for p in args.out.glob("chain.tar.*"):

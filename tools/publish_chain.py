@@ -52,6 +52,9 @@ def main() -> None:
     ap.add_argument("--project", type=Path, default=ROOT, help="as tools/gpu_chain.py's")
     args = ap.parse_args()
     chain = json.loads((args.state / "chain.json").read_text())
+    not_done = sorted(set(args.stages) - set(chain["done"]))
+    if not_done:
+        sys.exit(f"error: {args.state}: stages not done in the chain: {not_done}")
     if args.work.exists():
         shutil.rmtree(args.work)
     variant = ["--variant", args.variant] if args.variant else []
@@ -61,9 +64,6 @@ def main() -> None:
     cmd = [sys.executable, str(ROOT / "tools" / "gpu_chain.py"), "--profile", str(args.profile), *variant,
            "--stages", *args.stages, *reports, "--minutes", "10", "--work", str(args.work), "--state", str(args.state),
            "--out", str(args.work / ".out"), "--unlinked", "reports/videos", "--project", str(args.project)]
-    chain_done = set(chain["done"])
-    if not set(args.stages) <= chain_done:
-        sys.exit(f"error: {args.state}: stages not done in the chain: {sorted(set(args.stages) - chain_done)}")
     if subprocess.run(cmd).returncode:
         sys.exit("error: a report stage failed (above)")
     if args.dest.exists():
