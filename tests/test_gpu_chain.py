@@ -160,3 +160,22 @@ def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path, project):
                    "--state", tmp_path / "o1", "--out", tmp_path / "o2")
     assert again.returncode == 0 and "train_expert@walk: exit 0" in again.stdout, again.stdout + again.stderr
     assert (tmp_path / "w2" / "models" / "experts" / "walk" / "checkpoint.pt").exists()
+
+
+def test_a_stage_stopped_at_a_deadline_records_its_time_over_every_call(tmp_path):
+    """A stage that spans calls (stopped, then resumed) reports the wall time of all its runs, not of the
+    last call's only: the chain's stage-by-stage wall time is the sum."""
+    project = tmp_path / "project"
+    project.mkdir()
+    (project / "params.yaml").write_text("nap: {seconds: 3}\n")
+    (project / "dvc.yaml").write_text(yaml.safe_dump({"stages": {"nap": {
+        "cmd": "sleep ${nap.seconds} && touch rested", "outs": ["rested"]}}}))  # fmt: skip
+    profile = tmp_path / "none.yaml"
+    profile.write_text("overrides: {}\n")
+    args = ["--profile", profile, "--stages", "nap", "--work", tmp_path / "w", "--out", tmp_path / "o"]
+    stopped = _chain(project, *args, "--minutes", 3 / 60)
+    assert stopped.returncode == 0 and "nap: stopped at the deadline" in stopped.stdout, stopped.stdout + stopped.stderr
+    finished = _chain(project, *args, "--minutes", 1)
+    assert finished.returncode == 0 and "nap: exit 0" in finished.stdout, finished.stdout + finished.stderr
+    wall_s = yaml.safe_load((tmp_path / "o" / "chain.json").read_text())["done"]["nap"]["wall_s"]
+    assert 5.5 <= wall_s < 20.0  # 3 s stopped + 3 s finished (the last call alone: 3-4 s)

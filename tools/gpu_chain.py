@@ -218,6 +218,8 @@ def main() -> None:
         sys.exit(f"error: {e}")
     done_file = args.work / "done.json"
     done = json.loads(done_file.read_text()) if done_file.exists() else {}
+    spent_file = args.work / "spent.json"  # wall seconds per stage over all calls
+    spent = json.loads(spent_file.read_text()) if spent_file.exists() else {}
     env = os.environ | {"PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")])),
                         "PYTHONUNBUFFERED": "1"}
     failed = None
@@ -226,10 +228,12 @@ def main() -> None:
             continue  # a done stage whose outputs were left out of the parts (a fresh machine) runs again
         print(f"{time.strftime('%H:%M:%S')} {stage['name']}: {stage['cmd']}", flush=True)
         rc, wall_s = run_stage(stage, args.work, deadline, env)
+        spent[stage["name"]] = spent.get(stage["name"], 0.0) + wall_s
+        spent_file.write_text(json.dumps(spent, indent=1))
         print(f"{time.strftime('%H:%M:%S')} {stage['name']}: {'stopped at the deadline' if rc is None else f'exit {rc}'}"
               f" after {wall_s:.0f} s", flush=True)
-        if rc == 0:
-            done[stage["name"]] = {"wall_s": round(wall_s, 1), "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+        if rc == 0:  # its wall time: every call's run of it, those stopped at a deadline included
+            done[stage["name"]] = {"wall_s": round(spent[stage["name"]], 1), "finished": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
             done_file.write_text(json.dumps(done, indent=1))
             continue
         if rc is not None:
