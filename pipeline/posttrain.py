@@ -106,7 +106,7 @@ def main() -> None:
     save_checkpoint(runner, OUT_DIR / "checkpoint.pt", {"config": asdict(cfg)})
     deployed = FlowWithResidual(FlowSampler(base), runner.alg.actor.as_onnx(verbose=False))
     meta = policy_metadata("flow_residual", train_cfg, RESIDUAL_INPUTS, {"posttrain": asdict(cfg)})
-    export_residual_onnx(deployed.cpu(), OUT_DIR / "policy.onnx", meta)
+    export_residual_onnx(deployed, OUT_DIR / "policy.onnx", meta)
 
     residual = runner.get_inference_policy(device=cfg.device)
 

@@ -123,3 +123,15 @@ def test_matched_mlp_has_the_flow_policys_parameter_count():
     hidden = matched_hidden(cfg, parameter_count(flow), depth=3)
     n = parameter_count(MlpPolicy(MlpPolicyConfig(hidden=hidden)))
     assert abs(n - parameter_count(flow)) / parameter_count(flow) < 0.02
+
+
+def test_export_leaves_the_callers_module_as_it_was(tmp_path):
+    # The export traces a CPU copy: a trainer's module (on a GPU, in training mode) is still used after it.
+    from omx_lib.policy.export import export_student_onnx
+
+    policy = FlowPolicy(FlowPolicyConfig(embed_dim=64, head_mlp=(64,), transformer_layers=1, euler_steps=2)).train()
+    params_before = {name: (p, p.detach().clone()) for name, p in policy.named_parameters()}
+    export_student_onnx(FlowSampler(policy), tmp_path / "flow.onnx", with_noise=True)
+    assert policy.training
+    for name, p in policy.named_parameters():
+        assert p is params_before[name][0] and torch.equal(p, params_before[name][1])

@@ -3,6 +3,7 @@ graph with a dynamic batch axis."""
 
 from __future__ import annotations
 
+import copy
 import warnings
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -25,7 +26,8 @@ def export_onnx_module(
     from omx_lib.policy.metadata import embed
 
     args = tuple(torch.zeros(2, *shape) for shape in inputs.values())
-    module = module.eval()
+    # Traced on the CPU from a copy: the module may live on a GPU and stays there for its caller.
+    module = copy.deepcopy(module).cpu().eval()
 
     def write(path: Path) -> None:
         # The TorchScript exporter (deprecated since torch 2.9, kept in the pinned 2.13) traces these
@@ -52,7 +54,7 @@ def export_onnx_module(
 def export_actor_onnx(runner: OnPolicyRunner, dest: Path, metadata: dict[str, str] | None = None) -> None:
     """A PPO runner's deterministic actor (observation normalizer, MLP, mean action), `obs` ->
     `actions`."""
-    actor = runner.alg.get_policy().as_onnx(verbose=False).cpu()
+    actor = runner.alg.get_policy().as_onnx(verbose=False)
     export_onnx_module(actor, dest, {"obs": (actor.input_size,)}, ["actions"], metadata)
 
 

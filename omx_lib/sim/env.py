@@ -203,7 +203,7 @@ class TrackingEnv:
         return {"generator": self.gen.get_state(), "failures": self.failures.clone(), "starts": self.starts.clone()}
 
     def load_sampling_state(self, state: dict[str, torch.Tensor]) -> None:
-        self.gen.set_state(state["generator"])
+        self.gen.set_state(state["generator"].cpu())  # a generator state is a CPU byte tensor
         self.failures.copy_(state["failures"])
         self.starts.copy_(state["starts"])
 

@@ -207,10 +207,11 @@ def _random_state(env: TrackingEnv) -> dict:
 
 
 def _load_random_state(env: TrackingEnv, state: dict) -> None:
-    torch.set_rng_state(state["torch"])
+    # The checkpoint is loaded onto the env's device; generator states must be CPU byte tensors.
+    torch.set_rng_state(state["torch"].cpu())
     env.load_sampling_state(state["env"])
     if "cuda" in state:
-        torch.cuda.set_rng_state(state["cuda"], env.device)
+        torch.cuda.set_rng_state(state["cuda"].cpu(), env.device)
 
 
 def distill(
