@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 import csv
 import json
 from pathlib import Path
@@ -16,11 +17,16 @@ FIGURE = Path("reports/figures/distill_curves.png")
 
 
 def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--students", nargs="+", choices=list(STUDENT_DIRS), default=list(STUDENT_DIRS),
+                    help="the students to show (default: all; a partial GPU chain publishes those that ran)")
+    args = ap.parse_args()
     params = load_params()
     names = params.get("expert_motions") or []
     experts = {n: json.loads((EXPERTS_DIR / n / "metrics.json").read_text()) for n in names}
     students, curves = {}, {}
-    for name, folder in STUDENT_DIRS.items():
+    for name in args.students:
+        folder = STUDENT_DIRS[name]
         record = json.loads((folder / "metrics.json").read_text())
         record["parameters"] = json.loads((folder / "config.json").read_text())["parameters"]
         students[name] = record

@@ -120,31 +120,36 @@ def _chain(project: Path, *args) -> subprocess.CompletedProcess:
 
 def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_report(tmp_path, project):
     """Call 1 evaluates the shipped walk expert and packs; call 2, in a new folder from those parts (a
-    fresh machine), skips it and runs squat's; the published experts report heads with its provenance."""
+    fresh machine), skips it and runs squat's and the flow student's; the published experts report heads
+    with its provenance, and the distillation report shows the one student that ran."""
     profile = _tiny_profile(tmp_path)
     first = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w1",
                    "--out", tmp_path / "o1")
     assert first.returncode == 0, first.stdout + first.stderr
     both = ["train_expert@walk", "train_expert@squat"]
-    second = _chain(project, "--profile", profile, "--stages", *both, "--minutes", 5, "--work", tmp_path / "w2",
+    second = _chain(project, "--profile", profile, "--stages", *both, "distill@flow", "--minutes", 5, "--work", tmp_path / "w2",
                     "--state", tmp_path / "o1", "--out", tmp_path / "o2", "--max-file-mib", 0.5)  # the report needs no checkpoint
     assert second.returncode == 0, second.stdout + second.stderr
     assert "train_expert@walk:" not in second.stdout and "train_expert@squat: exit 0" in second.stdout
     walk = (tmp_path / "w1" / "models" / "experts" / "walk" / "metrics.json").read_text()
     assert (tmp_path / "w2" / "models" / "experts" / "walk" / "metrics.json").read_text() == walk
     record = yaml.safe_load((tmp_path / "o2" / "chain.json").read_text())
-    assert set(record["done"]) == set(both) and record["pending"] == []
+    assert set(record["done"]) == {*both, "distill@flow"} and record["pending"] == []
     dest = tmp_path / "published"
     published = subprocess.run(
         [sys.executable, str(REPO / "tools" / "publish_chain.py"), "--state", str(tmp_path / "o2"), "--dest", str(dest),
          "--machine", "test CPU", "--commit", "abc", "--date", "2026-12-22", "--profile", str(profile), "--stages", *both,
-         "--work", str(tmp_path / "w3"), "--project", str(project)], capture_output=True, text=True, cwd=REPO)
+         "distill@flow", "--work", str(tmp_path / "w3"), "--project", str(project)], capture_output=True, text=True, cwd=REPO)
     assert published.returncode == 0, published.stdout + published.stderr
+    assert "train_expert@squat:" not in published.stdout  # done on the "GPU": not rerun though its checkpoint stayed there
     report = (dest / "experts.md").read_text()
     assert report.startswith("> **Measured on one test CPU, 2026-12-22, commit abc**") and "walk" in report
     assert (dest / "models" / "experts" / "walk" / "metrics.json").read_text() == walk
-    assert "not rendered" in (dest / "README.md").read_text()  # table1 and the others: their stages did not run
-    assert not (dest / "table1.md").exists()
+    distill = (dest / "distill.md").read_text()
+    assert distill.startswith("> **Measured on one test CPU") and "| walk | flow |" in distill and "mlp_unified |" not in distill
+    readme = (dest / "README.md").read_text()
+    assert "shows only flow" in readme and "not rendered" in readme  # table1 and the others: their stages did not run
+    assert not (dest / "table1.md").exists() and not (dest / "models" / "mlp_unified").exists()
 
 
 def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path, project):

@@ -133,6 +133,12 @@ def prepare(work: Path, params: dict, stages: list[dict], state: Path | None, un
         link.symlink_to(src)
 
 
+def stage_env() -> dict[str, str]:
+    """The environment a stage's command runs in: this checkout's code first on the import path."""
+    return os.environ | {"PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")])),
+                         "PYTHONUNBUFFERED": "1"}
+
+
 def log_file(work: Path, stage_name: str) -> Path:
     return work / "logs" / f"{stage_name.replace('@', '-')}.log"
 
@@ -205,6 +211,8 @@ def main() -> None:
     ap.add_argument("--state", type=Path, help="the parts of an earlier call, to resume on a fresh machine")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--max-file-mib", type=float, default=12.0)
+    ap.add_argument("--keep-done", action="store_true", help="a done stage stays done though outputs of it were left "
+                    "out of the parts (rendering reports from what came back, without rerunning a GPU stage)")
     ap.add_argument("--unlinked", nargs="*", default=[], help="deps not to link from the project (e.g. reports/videos: "
                     "the chain's report without the project's videos)")
     args = ap.parse_args()
@@ -220,11 +228,10 @@ def main() -> None:
     done = json.loads(done_file.read_text()) if done_file.exists() else {}
     spent_file = args.work / "spent.json"  # wall seconds per stage over all calls
     spent = json.loads(spent_file.read_text()) if spent_file.exists() else {}
-    env = os.environ | {"PYTHONPATH": os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")])),
-                        "PYTHONUNBUFFERED": "1"}
+    env = stage_env()
     failed = None
     for stage in stages:
-        if stage["name"] in done and all((args.work / o).exists() for o in stage_outs(stage)):
+        if stage["name"] in done and (args.keep_done or all((args.work / o).exists() for o in stage_outs(stage))):
             continue  # a done stage whose outputs were left out of the parts (a fresh machine) runs again
         print(f"{time.strftime('%H:%M:%S')} {stage['name']}: {stage['cmd']}", flush=True)
         rc, wall_s = run_stage(stage, args.work, deadline, env)

@@ -5,6 +5,8 @@ the report stages run there on this machine (the project's videos are not linked
 reports, the evaluation and training metrics, curves, stage logs, the params and the stages' wall
 times are copied to `--dest` (e.g. reports/gpu/), each markdown report headed by where and when it
 was measured. A report's numbers are regenerable only on a GPU, with the commands in dest/README.md.
+A chain that stopped part-way publishes the done stages given in `--stages` (not rerun here, though
+outputs of them stayed on the GPU machine), and the distillation report with the students that ran.
 
     python tools/publish_chain.py --state gpu_parts/ --dest reports/gpu --machine "NVIDIA H100 80GB HBM3" \
         --commit abc1234 --date 2026-12-22 --profile profiles/gpu_chain.yaml --variant three_shipped \
@@ -20,15 +22,19 @@ import subprocess
 import sys
 from pathlib import Path
 
+import yaml
+from gpu_chain import log_file, resolve_stage, stage_env, stage_outs
+
 ROOT = Path(__file__).resolve().parent.parent
 # Each report stage and the chain stages it reads (a name ending in @: every item of that stage).
 REPORT_NEEDS = {"experts_report": ["train_expert@"], "distill_report": ["distill@flow", "distill@mlp_unified"],
                 "posttrain_report": ["posttrain"],
                 "table1": ["evaluate@scratch", "evaluate@mlp_unified", "evaluate@flow", "evaluate_posttrain", "train_scratch"]}
+# Students a partial chain's distillation report shows when not every student ran (its dvc stage needs all).
+STUDENT_STAGES = {"flow": "distill@flow", "mlp_unified": "distill@mlp_unified"}
 COPIED = ("reports/*.md", "reports/figures/*.png", "reports/metrics/*.json", "reports/metrics/*.parquet",
           "models/*/metrics.json", "models/*/curve.csv",
-          "models/*/timing.json", "models/*/config.json", "models/experts/*/*.json", "models/experts/*/curve.csv",
-          "logs/*.log", "params.yaml", "done.json")
+          "models/*/timing.json", "models/*/config.json", "models/experts/*/*.json", "models/experts/*/curve.csv")
 MAX_LOG_LINES = 400  # a stage log keeps its last lines (Warp prints a line per loaded module)
 
 
@@ -60,31 +66,47 @@ def main() -> None:
     variant = ["--variant", args.variant] if args.variant else []
     ran = lambda need: any(s == need or (need.endswith("@") and s.startswith(need)) for s in args.stages)  # noqa: E731
     reports = [r for r, needs in REPORT_NEEDS.items() if all(ran(n) for n in needs)]
-    missing = [r for r in REPORT_NEEDS if r not in reports]
+    students = [name for name, stage in STUDENT_STAGES.items() if ran(stage)]
+    partial_distill = "distill_report" not in reports and ran("train_expert@") and bool(students)
+    missing = [r for r in REPORT_NEEDS if r not in reports and not (r == "distill_report" and partial_distill)]
     cmd = [sys.executable, str(ROOT / "tools" / "gpu_chain.py"), "--profile", str(args.profile), *variant,
            "--stages", *args.stages, *reports, "--minutes", "10", "--work", str(args.work), "--state", str(args.state),
-           "--out", str(args.work / ".out"), "--unlinked", "reports/videos", "--project", str(args.project)]
+           "--out", str(args.work / ".out"), "--keep-done", "--unlinked", "reports/videos", "--project", str(args.project)]
     if subprocess.run(cmd).returncode:
         sys.exit("error: a report stage failed (above)")
+    if partial_distill:
+        rc = subprocess.run([sys.executable, "-m", "pipeline.distill_report", "--students", *students], cwd=args.work,
+                            env=stage_env()).returncode
+        if rc:
+            sys.exit("error: the distillation report failed (above)")
     if args.dest.exists():
         shutil.rmtree(args.dest)
     gpu_stages = {s: v for s, v in chain["done"].items() if s in args.stages}
-    for pattern in COPIED:
-        for src in sorted(args.work.glob(pattern)):
-            rel = src.relative_to(args.work)
-            dst = args.dest / (rel.relative_to("reports") if rel.parts[0] == "reports" else rel)  # the reports' links hold
-            dst.parent.mkdir(parents=True, exist_ok=True)
-            if src.suffix == ".md":
-                dst.write_text(header(args.machine, args.date, args.commit, gpu_stages) + src.read_text())
-            elif src.suffix == ".log":
-                dst.write_text("\n".join(src.read_text(errors="replace").splitlines()[-MAX_LOG_LINES:]) + "\n")
-            else:
-                shutil.copyfile(src, dst)
+    dvc = yaml.safe_load((args.project / "dvc.yaml").read_text())
+    params = yaml.safe_load((args.work / "params.yaml").read_text())
+    outs = [o for s in [*args.stages, *reports] for o in stage_outs(resolve_stage(dvc, params, s))]
+    outs += ["reports/distill.md", "reports/figures/distill_curves.png"] if partial_distill else []
+    published = lambda rel: any(rel == o or rel.startswith(o + "/") for o in outs)  # noqa: E731
+    copied = [p for pattern in COPIED for p in sorted(args.work.glob(pattern)) if published(str(p.relative_to(args.work)))]
+    copied += [args.work / "params.yaml", args.work / "done.json"]
+    copied += [p for s in [*args.stages, *reports] if (p := log_file(args.work, s)).exists()]
+    for src in copied:
+        rel = src.relative_to(args.work)
+        dst = args.dest / (rel.relative_to("reports") if rel.parts[0] == "reports" else rel)  # the reports' links hold
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        if src.suffix == ".md":
+            dst.write_text(header(args.machine, args.date, args.commit, gpu_stages) + src.read_text())
+        elif src.suffix == ".log":
+            dst.write_text("\n".join(src.read_text(errors="replace").splitlines()[-MAX_LOG_LINES:]) + "\n")
+        else:
+            shutil.copyfile(src, dst)
     stage_list = " ".join(args.stages)
     (args.dest / "README.md").write_text(
         f"# The chain on one GPU: {args.machine}, {args.date}, commit {args.commit}\n\n"
         f"Stages run on the GPU, in this order, with their wall times (`done.json`):\n\n"
         + "".join(f"- `{s}`: {v['wall_s']:.0f} s\n" for s, v in gpu_stages.items())
+        + (f"\nStages of the chain not finished on the GPU (not published): {', '.join(chain['pending'])}.\n"
+           if chain["pending"] else "")
         + f"\nFiles the GPU calls did not bring back (too large for the device tool, or DAgger data): "
         f"{len(chain['left_out'])}, listed in `left_out.txt`; the students' checkpoints and ONNX files are among them.\n\n"
         f"Not regenerable without a GPU. To regenerate, on a GPU machine with the wheels of ../shared/device/README.md:\n\n"
@@ -93,6 +115,7 @@ def main() -> None:
         f"python tools/publish_chain.py --state <the parts> --dest {args.dest} --machine ... --commit ... --date ... \\\n"
         f"    --profile {args.profile} {' '.join(variant)} --stages {stage_list}\n```\n\n"
         f"The report stages ({', '.join(reports)}) ran on the CPU here from the metrics the GPU calls brought back"
+        + (f"; the distillation report shows only {', '.join(students)}, the students that ran" if partial_distill else "")
         + (f"; not rendered, since a stage they read did not run: {', '.join(missing)}" if missing else "") + ".\n")
     (args.dest / "left_out.txt").write_text("\n".join(chain["left_out"]) + "\n")
     print(f"{args.dest}: {sum(1 for _ in args.dest.rglob('*') if _.is_file())} files")
