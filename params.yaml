@@ -89,6 +89,7 @@ dagger:
   device: cpu
   torch_threads: 2  # the physics is idle while the student trains
   processes: 1  # processes on this host, each with num_envs / processes worlds: one per GPU (cuda:0..P-1, NCCL) or CPU processes (gloo)
+  matmul_precision: highest  # torch.set_float32_matmul_precision: "high" = TF32 matmuls on a GPU (profiles/gpu_chain.yaml)
   eval_rollouts: 10
   min_expert_success: 0.9  # experts below it are distilled anyway, with a warning in the log and reports
   rounds: 6

@@ -2,7 +2,7 @@
 sampler in one graph), and batch throughput in torch on a GPU when there is one.
 
     .venv/bin/python benchmarks/bench_flow.py --preset paper --runs 500
-    python3 benchmarks/bench_flow.py --preset paper --gpu-batch 4096     # on the GPU machine
+    python3 benchmarks/bench_flow.py --preset paper --gpu-batch 4096 --gpu-train-batch 4096   # on the GPU machine
 """
 
 from __future__ import annotations
@@ -88,11 +88,37 @@ def gpu_throughput(policy: FlowPolicy, batch: int, runs: int) -> dict:
     return out
 
 
+def gpu_training(policy: FlowPolicy, batch: int, runs: int) -> dict:
+    """Distillation's training step (flow loss, backward, Adam) at float32 matmul precision "highest"
+    (float32) and "high" (TF32 on tensor cores; `dagger.matmul_precision`), in the same process."""
+    dev = torch.device("cuda")
+    policy = policy.to(dev).train()
+    optimizer = torch.optim.Adam(policy.parameters(), lr=3e-4)
+    x = (torch.randn(batch, PROPRIO_DIM, device=dev), torch.randn(batch, COMMAND_DIM, device=dev))
+    h, target = torch.randn(batch, HISTORY_STEPS, PROPRIO_DIM, device=dev), torch.randn(batch, 29, device=dev)
+    out = {}
+    for precision in ("highest", "high"):
+        torch.set_float32_matmul_precision(precision)
+        for i in range(5 + runs):
+            if i == 5:
+                torch.cuda.synchronize()
+                t0 = time.perf_counter()
+            optimizer.zero_grad()
+            policy.loss(*x, h, target).backward()
+            optimizer.step()
+        torch.cuda.synchronize()
+        s = (time.perf_counter() - t0) / runs
+        out[f"gpu_train_batch{batch}_{precision}_ms"] = round(s * 1e3, 2)
+    torch.set_float32_matmul_precision("highest")
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--preset", choices=["paper", "small"], default="paper")
     ap.add_argument("--runs", type=int, default=500)
     ap.add_argument("--gpu-batch", type=int, default=0, help="also measure torch throughput at this batch on cuda")
+    ap.add_argument("--gpu-train-batch", type=int, default=0, help="also time training steps at this batch on cuda")
     ap.add_argument("--skip-onnx", action="store_true")
     args = ap.parse_args()
     torch.set_num_threads(1)
@@ -106,6 +132,8 @@ def main() -> None:
         result |= onnx_latency(policy, args.runs)
     if args.gpu_batch:
         result |= gpu_throughput(policy, args.gpu_batch, 50)
+    if args.gpu_train_batch:
+        result |= gpu_training(policy, args.gpu_train_batch, 20)
     print(json.dumps(result), flush=True)
 
 

@@ -29,6 +29,7 @@ from omx_lib.train.student import DistillStageConfig, distill_student
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 DATA_DIR = Path("data/dagger")
+MATMUL_PRECISIONS = ("highest", "high", "medium")  # torch.set_float32_matmul_precision's
 
 
 def distill_config(values: dict, where: str = "dagger") -> DistillStageConfig:
@@ -39,6 +40,8 @@ def distill_config(values: dict, where: str = "dagger") -> DistillStageConfig:
     cfg = typed_config(DistillStageConfig, stage, where)
     if cfg.processes < 1 or cfg.num_envs % cfg.processes:
         raise InputError(PARAMS_FILE, f"{where}: num_envs {cfg.num_envs} is not a multiple of processes {cfg.processes}")
+    if cfg.matmul_precision not in MATMUL_PRECISIONS:
+        raise InputError(PARAMS_FILE, f"{where}: matmul_precision {cfg.matmul_precision!r} is not one of {MATMUL_PRECISIONS}")
     return cfg
 
 

@@ -33,6 +33,7 @@ overrides:
   dagger.rounds: 10
   dagger.batch_size: 4096
   dagger.epochs: 5
+  dagger.matmul_precision: high  # TF32: in float32 the flow student's training took 87 % of the distillation (RESULTS, session 22)
   flow.preset: paper
   scratch.backend: warp
   scratch.device: cuda:0

@@ -113,6 +113,11 @@ def test_worlds_that_do_not_split_evenly_are_refused():
         distill_config({"num_envs": 5, "processes": 2})
 
 
+def test_an_unknown_matmul_precision_is_refused():
+    with pytest.raises(InputError, match=r"params.yaml.*matmul_precision 'fast' is not one of"):
+        distill_config({"matmul_precision": "fast"})
+
+
 def _flow_distill(motion, root, rounds: int) -> tuple[DistillResult, bytes]:
     torch.set_num_threads(1)
     torch.manual_seed(0)  # as the stage does once per process, before building the student

@@ -39,7 +39,8 @@ def test_gpu_chain_profile_is_read_by_every_stage_and_holds_the_unseen_set_out()
     params = _applied("gpu_chain.yaml")
     expert = typed_config(ExpertStageConfig, section(params, "expert"), "expert")
     assert (expert.backend, expert.device, expert.source) == ("warp", "cuda:0", "shipped")
-    assert distill_config(section(params, "dagger")).backend == "warp"
+    distill = distill_config(section(params, "dagger"))
+    assert (distill.backend, distill.matmul_precision) == ("warp", "high")
     assert typed_config(ScratchStageConfig, section(params, "scratch"), "scratch").env_steps == 0
     assert typed_config(PosttrainStageConfig, section(params, "posttrain"), "posttrain").max_train_minutes > 0
     assert typed_config(EvaluateStageConfig, section(params, "evaluate"), "evaluate").device == "cuda:0"

@@ -37,6 +37,9 @@ class DistillStageConfig:
     # Experts below this evaluation success are distilled anyway (the CPU demo's are), with a warning
     # here and in the reports: a student of failing experts learns to fail.
     min_expert_success: float = 0.9
+    # torch.set_float32_matmul_precision for the student's rollouts and training: "high" lets a GPU's
+    # tensor cores run float32 matmuls in TF32 (10-bit mantissa); "highest" is float32 throughout.
+    matmul_precision: str = "highest"
     dagger: DaggerConfig = field(default_factory=DaggerConfig)
 
 
@@ -95,7 +98,7 @@ def distill_student(
     with torch.random.fork_rng():
         _, student_cfg = build_student(kind, flow_cfg, mlp_depth)
     keyed = {"student": kind, "student_cfg": student_cfg, "dagger": asdict(cfg.dagger), "env": asdict(env_cfg)}
-    keyed["processes"] = cfg.processes
+    keyed |= {"processes": cfg.processes, "matmul_precision": cfg.matmul_precision}
     # What a checkpoint must match to be resumed: everything but the number of rounds, and rounds
     # on disk this code can read.
     resumable = keyed | {"dagger": asdict(cfg.dagger) | {"rounds": None}, "dagger_schema": DAGGER_SCHEMA_VERSION}
@@ -104,7 +107,7 @@ def distill_student(
     checkpoint = out / "checkpoint.pt"
     job = _Job(
         kind, flow_cfg, mlp_depth, motions, motion_files, env_cfg, cfg.dagger,
-        data_dir, checkpoint, fingerprint, log_name, timing_file,
+        data_dir, checkpoint, fingerprint, log_name, cfg.matmul_precision, timing_file,
     )  # fmt: skip
     if cfg.processes == 1:
         student, result = _distill_rank(Ranks(), job, cfg.torch_threads)
@@ -129,6 +132,7 @@ class _Job:
     checkpoint: Path
     fingerprint: str
     log_name: str
+    matmul_precision: str = "highest"
     timing_file: Path | None = None
 
 
@@ -136,6 +140,7 @@ def _distill_rank(ranks: Ranks, job: _Job, torch_threads: int) -> tuple[nn.Modul
     """One process's distillation, its share of the worlds on its own device: the student (on the
     CPU) and the rounds' result."""
     torch.set_num_threads(torch_threads)
+    torch.set_float32_matmul_precision(job.matmul_precision)
     device = rank_device(job.env_cfg.device, ranks.rank)
     torch.manual_seed(job.dagger.seed)
     library = [load_canonical(f) for f in job.motion_files]
