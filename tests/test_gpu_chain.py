@@ -136,12 +136,16 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
     record = yaml.safe_load((tmp_path / "o2" / "chain.json").read_text())
     assert set(record["done"]) == {*both, "distill@flow"} and record["pending"] == []
     dest = tmp_path / "published"
+    changed_since = tmp_path / "changed"  # the profile edited after the GPU run: the published params stay the run's
+    changed_since.mkdir()
+    changed_profile = _tiny_profile(changed_since, {"evaluate.rollouts": 3})
     published = subprocess.run(
         [sys.executable, str(REPO / "tools" / "publish_chain.py"), "--state", str(tmp_path / "o2"), "--dest", str(dest),
-         "--machine", "test CPU", "--commit", "abc", "--date", "2026-12-22", "--profile", str(profile), "--stages", *both,
+         "--machine", "test CPU", "--commit", "abc", "--date", "2026-12-22", "--profile", str(changed_profile), "--stages", *both,
          "distill@flow", "--work", str(tmp_path / "w3"), "--project", str(project)], capture_output=True, text=True, cwd=REPO)
     assert published.returncode == 0, published.stdout + published.stderr
     assert "train_expert@squat:" not in published.stdout  # done on the "GPU": not rerun though its checkpoint stayed there
+    assert (dest / "params.yaml").read_text() == (tmp_path / "w2" / "params.yaml").read_text()
     report = (dest / "experts.md").read_text()
     assert report.startswith("> **Measured on one test CPU, 2026-12-22, commit abc**") and "walk" in report
     assert (dest / "models" / "experts" / "walk" / "metrics.json").read_text() == walk

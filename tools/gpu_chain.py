@@ -111,7 +111,12 @@ def external_deps(stages: list[dict]) -> list[str]:
     return [d for d in data if not any(d.startswith(e + "/") for e in data)]  # a file inside a linked folder
 
 
-def prepare(work: Path, params: dict, stages: list[dict], state: Path | None, unlinked: list[str], project: Path) -> None:
+def prepare(
+    work: Path, params: dict, stages: list[dict], state: Path | None, unlinked: list[str], project: Path,
+    keep_params: bool = False,
+) -> None:
+    """The work folder: the state's parts unpacked, `params` written (unless `keep_params` and the parts
+    brought the params the chain ran with), and the deps no chain stage writes linked from `project`."""
     work.mkdir(parents=True, exist_ok=True)
     if state is not None and (state / "chain.tar.00").exists():
         parts = sorted(state.glob("chain.tar.[0-9][0-9]"))
@@ -122,7 +127,8 @@ def prepare(work: Path, params: dict, stages: list[dict], state: Path | None, un
         with tarfile.open(joined) as tar:
             tar.extractall(work, filter="data")
         joined.unlink()
-    (work / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
+    if not (keep_params and (work / "params.yaml").exists()):
+        (work / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     for dep in [d for d in external_deps(stages) if d not in unlinked]:
         src, link = project / dep, work / dep
         if link.exists() or link.is_symlink():  # linked before, or written by this chain's earlier calls
@@ -211,8 +217,8 @@ def main() -> None:
     ap.add_argument("--state", type=Path, help="the parts of an earlier call, to resume on a fresh machine")
     ap.add_argument("--out", type=Path, required=True)
     ap.add_argument("--max-file-mib", type=float, default=12.0)
-    ap.add_argument("--keep-done", action="store_true", help="a done stage stays done though outputs of it were left "
-                    "out of the parts (rendering reports from what came back, without rerunning a GPU stage)")
+    ap.add_argument("--keep-done", action="store_true", help="render reports from what came back: a done stage stays "
+                    "done though outputs of it were left out of the parts, and the params stay those the chain ran with")
     ap.add_argument("--unlinked", nargs="*", default=[], help="deps not to link from the project (e.g. reports/videos: "
                     "the chain's report without the project's videos)")
     args = ap.parse_args()
@@ -221,7 +227,7 @@ def main() -> None:
         params = chain_params(args.profile, args.variant, args.project)
         dvc = yaml.safe_load((args.project / "dvc.yaml").read_text())
         stages = [resolve_stage(dvc, params, name) for name in args.stages]
-        prepare(args.work, params, stages, args.state, args.unlinked, args.project)
+        prepare(args.work, params, stages, args.state, args.unlinked, args.project, keep_params=args.keep_done)
     except (ChainError, OSError, yaml.YAMLError) as e:
         sys.exit(f"error: {e}")
     done_file = args.work / "done.json"
