@@ -84,12 +84,12 @@ def main() -> None:
     gpu_stages = {s: v for s, v in chain["done"].items() if s in args.stages}
     dvc = yaml.safe_load((args.project / "dvc.yaml").read_text())
     params = yaml.safe_load((args.work / "params.yaml").read_text())
-    outs = [o for s in [*args.stages, *reports] for o in stage_outs(resolve_stage(dvc, params, s))]
-    outs += ["reports/distill.md", "reports/figures/distill_curves.png"] if partial_distill else []
+    rendered = [*args.stages, *reports, *(["distill_report"] if partial_distill else [])]
+    outs = [o for s in rendered for o in stage_outs(resolve_stage(dvc, params, s))]
     published = lambda rel: any(rel == o or rel.startswith(o + "/") for o in outs)  # noqa: E731
     copied = [p for pattern in COPIED for p in sorted(args.work.glob(pattern)) if published(str(p.relative_to(args.work)))]
     copied += [args.work / "params.yaml", args.work / "done.json"]
-    copied += [p for s in [*args.stages, *reports] if (p := log_file(args.work, s)).exists()]
+    copied += [p for s in rendered if (p := log_file(args.work, s)).exists()]
     for src in copied:
         rel = src.relative_to(args.work)
         dst = args.dest / (rel.relative_to("reports") if rel.parts[0] == "reports" else rel)  # the reports' links hold
