@@ -128,7 +128,7 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
     assert first.returncode == 0, first.stdout + first.stderr
     both = ["train_expert@walk", "train_expert@squat"]
     second = _chain(project, "--profile", profile, "--stages", *both, "distill@flow", "--minutes", 5, "--work", tmp_path / "w2",
-                    "--state", tmp_path / "o1", "--out", tmp_path / "o2", "--max-file-mib", 0.5)  # the report needs no checkpoint
+                    "--state", tmp_path / "o1", "--out", tmp_path / "o2", "--max-file-mib", 1.5)  # ONNX in, checkpoint out
     assert second.returncode == 0, second.stdout + second.stderr
     assert "train_expert@walk:" not in second.stdout and "train_expert@squat: exit 0" in second.stdout
     walk = (tmp_path / "w1" / "models" / "experts" / "walk" / "metrics.json").read_text()
@@ -149,6 +149,7 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
     report = (dest / "experts.md").read_text()
     assert report.startswith("> **Measured on one test CPU, 2026-12-22, commit abc**") and "walk" in report
     assert (dest / "models" / "experts" / "walk" / "metrics.json").read_text() == walk
+    assert (dest / "models" / "experts" / "squat" / "policy.onnx").stat().st_size > 0  # the experts' small policies
     distill = (dest / "distill.md").read_text()
     assert distill.startswith("> **Measured on one test CPU") and "| walk | flow |" in distill and "mlp_unified |" not in distill
     readme = (dest / "README.md").read_text()

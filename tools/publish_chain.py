@@ -34,7 +34,8 @@ REPORT_NEEDS = {"experts_report": ["train_expert@"], "distill_report": ["distill
 STUDENT_STAGES = {"flow": "distill@flow", "mlp_unified": "distill@mlp_unified"}
 COPIED = ("reports/*.md", "reports/figures/*.png", "reports/metrics/*.json", "reports/metrics/*.parquet",
           "models/*/metrics.json", "models/*/curve.csv",
-          "models/*/timing.json", "models/*/config.json", "models/experts/*/*.json", "models/experts/*/curve.csv")
+          "models/*/timing.json", "models/*/config.json", "models/experts/*/*.json", "models/experts/*/curve.csv",
+          "models/experts/*/policy.onnx")  # small policies; the students' stay on the GPU machine (left_out.txt)
 MAX_LOG_LINES = 400  # a stage log keeps its last lines (Warp prints a line per loaded module)
 
 
