@@ -90,25 +90,28 @@ def gpu_throughput(policy: FlowPolicy, batch: int, runs: int) -> dict:
 
 def gpu_training(policy: FlowPolicy, batch: int, runs: int) -> dict:
     """Distillation's training step (flow loss, backward, Adam) at float32 matmul precision "highest"
-    (float32) and "high" (TF32 on tensor cores; `dagger.matmul_precision`), in the same process."""
+    (float32) and "high" (TF32 on tensor cores; `dagger.matmul_precision`), and under bfloat16 autocast
+    (float32 weights and optimizer), in the same process."""
     dev = torch.device("cuda")
     policy = policy.to(dev).train()
     optimizer = torch.optim.Adam(policy.parameters(), lr=3e-4)
     x = (torch.randn(batch, PROPRIO_DIM, device=dev), torch.randn(batch, COMMAND_DIM, device=dev))
     h, target = torch.randn(batch, HISTORY_STEPS, PROPRIO_DIM, device=dev), torch.randn(batch, 29, device=dev)
     out = {}
-    for precision in ("highest", "high"):
+    for precision, autocast in (("highest", False), ("high", False), ("high", True)):
         torch.set_float32_matmul_precision(precision)
         for i in range(5 + runs):
             if i == 5:
                 torch.cuda.synchronize()
                 t0 = time.perf_counter()
             optimizer.zero_grad()
-            policy.loss(*x, h, target).backward()
+            with torch.autocast("cuda", dtype=torch.bfloat16, enabled=autocast):
+                loss = policy.loss(*x, h, target)
+            loss.backward()
             optimizer.step()
         torch.cuda.synchronize()
         s = (time.perf_counter() - t0) / runs
-        out[f"gpu_train_batch{batch}_{precision}_ms"] = round(s * 1e3, 2)
+        out[f"gpu_train_batch{batch}_{'bf16_autocast' if autocast else precision}_ms"] = round(s * 1e3, 2)
     torch.set_float32_matmul_precision("highest")
     return out
 
