@@ -3,6 +3,7 @@ sampler in one graph), and batch throughput in torch on a GPU when there is one.
 
     .venv/bin/python benchmarks/bench_flow.py --preset paper --runs 500
     python3 benchmarks/bench_flow.py --preset paper --gpu-batch 4096 --gpu-train-batch 4096   # on the GPU machine
+    ... --skip-onnx --gpu-train-batch 4096 --gpu-loop-rows 262144   # also distillation's training loop
 """
 
 from __future__ import annotations
@@ -18,8 +19,10 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from benchmarks.bench_dagger_parquet import synthetic_rows
 from omx_lib.policy.flow import PAPER_FLOW, FlowPolicy, FlowPolicyConfig, FlowSampler, parameter_count
 from omx_lib.sim.obs_layout import COMMAND_DIM, HISTORY_STEPS, PROPRIO_DIM
+from omx_lib.train import dagger, dagger_data
 
 
 def _latency_ms(sess, feed: dict, runs: int) -> np.ndarray:
@@ -116,12 +119,44 @@ def gpu_training(policy: FlowPolicy, batch: int, runs: int) -> dict:
     return out
 
 
+def gpu_training_loop(policy: FlowPolicy, rows: int, batch: int) -> dict:
+    """One epoch of distillation's own training loop (`train_on_rounds`: Parquet stream, history
+    rebuild, copies to the GPU, steps; TF32) over `rows` synthetic rows of the DAgger schema, with the
+    batches prefetched by a thread (the loop's code) and, as the baseline, assembled between steps."""
+    dev = torch.device("cuda")
+    policy = policy.to(dev)
+    optimizer = torch.optim.Adam(policy.parameters(), lr=3e-4)
+    cfg = dagger.DaggerConfig(epochs=1, batch_size=batch)
+    torch.set_float32_matmul_precision("high")
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        dagger_data.write_round(Path(tmp), 0, ["synthetic"], np.zeros(rows, int), synthetic_rows(rows, dagger_data))
+        for name, prefetch in (
+            ("warmup", dagger_data.prefetch),
+            ("between_steps", lambda b: b),
+            ("prefetched", dagger_data.prefetch),
+        ):
+            dagger.prefetch = prefetch
+            torch.cuda.synchronize()
+            t0 = time.perf_counter()
+            dagger.train_on_rounds(policy, optimizer, Path(tmp), [0], cfg, seed=0)
+            torch.cuda.synchronize()
+            if name != "warmup":
+                out[f"gpu_loop_rows{rows}_batch{batch}_{name}_ms_per_step"] = round(
+                    (time.perf_counter() - t0) / (rows / batch) * 1e3, 2
+                )
+    dagger.prefetch = dagger_data.prefetch
+    torch.set_float32_matmul_precision("highest")
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--preset", choices=["paper", "small"], default="paper")
     ap.add_argument("--runs", type=int, default=500)
     ap.add_argument("--gpu-batch", type=int, default=0, help="also measure torch throughput at this batch on cuda")
     ap.add_argument("--gpu-train-batch", type=int, default=0, help="also time training steps at this batch on cuda")
+    ap.add_argument("--gpu-loop-rows", type=int, default=0, help="also time the distillation loop over this many rows")
     ap.add_argument("--skip-onnx", action="store_true")
     args = ap.parse_args()
     torch.set_num_threads(1)
@@ -137,6 +172,8 @@ def main() -> None:
         result |= gpu_throughput(policy, args.gpu_batch, 50)
     if args.gpu_train_batch:
         result |= gpu_training(policy, args.gpu_train_batch, 20)
+    if args.gpu_loop_rows:
+        result |= gpu_training_loop(policy, args.gpu_loop_rows, args.gpu_train_batch or 4096)
     print(json.dumps(result), flush=True)
 
 

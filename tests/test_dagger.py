@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import threading
+
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
@@ -24,6 +26,7 @@ from omx_lib.train.dagger_data import (
     history_index,
     iter_batches,
     partition_path,
+    prefetch,
     read_partition,
     round_files,
     write_round,
@@ -89,6 +92,40 @@ def test_streamed_batches_hold_every_row_once_with_its_history(tmp_path):
     ref_order = np.lexsort(p.T[::-1])
     assert np.array_equal(proprio_seen[order], p[ref_order])
     assert np.array_equal(history_seen[order], expected_history[ref_order])
+
+
+def test_prefetched_batches_are_the_streams_own_in_its_order(tmp_path):
+    write_round(tmp_path, 0, ["walk"], np.zeros(3000, int), _random_rows(3000, 3))
+    stream = dict(batch_size=128, shuffle_rows=500, read_rows=400, seed=7)
+    direct = list(iter_batches(round_files(tmp_path, [0]), **stream))
+    ahead = list(prefetch(iter_batches(round_files(tmp_path, [0]), **stream), depth=3, pin_memory=False))
+    assert len(ahead) == len(direct) > 20
+    for a, b in zip(ahead, direct, strict=True):
+        for name in ("proprio", "command", "history", "expert_action"):
+            assert torch.equal(getattr(a, name), getattr(b, name)), name
+
+
+def test_prefetch_reraises_the_streams_error_and_stops_when_left(tmp_path):
+    def failing():
+        yield from iter_batches(round_files(tmp_path, [0]), batch_size=64)
+        raise OSError("disk gone")
+
+    write_round(tmp_path, 0, ["walk"], np.zeros(300, int), _random_rows(300, 4))
+    with pytest.raises(OSError, match="disk gone"):
+        list(prefetch(failing(), pin_memory=False))
+    produced = []
+
+    def endless():
+        while True:
+            produced.append(1)
+            yield next(iter_batches(round_files(tmp_path, [0]), batch_size=64))
+
+    ahead = prefetch(endless(), depth=2, pin_memory=False)
+    next(ahead)
+    ahead.close()  # the consumer leaves (an exception in the training step): the thread must end
+    count = len(produced)
+    assert not any(t.name == "dagger-prefetch" for t in threading.enumerate())
+    assert len(produced) == count <= 4
 
 
 def test_history_index_uses_the_episode_only():

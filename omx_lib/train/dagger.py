@@ -26,7 +26,7 @@ from torch import nn
 from omx_lib.motion.clips import CLIP_LENGTH_S
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import student_inputs
-from omx_lib.train.dagger_data import Rows, iter_batches, round_files
+from omx_lib.train.dagger_data import Rows, iter_batches, prefetch, round_files
 from omx_lib.train.distributed import SINGLE, Ranks, rank_seed
 
 
@@ -153,13 +153,14 @@ def train_on_rounds(
     mean = float("nan")
     for epoch in range(cfg.epochs):
         total, count = 0.0, 0
-        for b in iter_batches(files, cfg.batch_size, seed=seed * 1000 + epoch):
+        batches = iter_batches(files, cfg.batch_size, seed=seed * 1000 + epoch)
+        for b in prefetch(batches) if device.type == "cuda" else batches:
             rows = b.proprio.shape[0]
             if rows < ranks.world_size:  # a last batch too small to give every process a row
                 continue
             share = ranks.batch_share(rows)
             batch = (b.proprio, b.command, b.history, b.expert_action)
-            proprio, command, history, expert_action = (x[share].to(device) for x in batch)
+            proprio, command, history, expert_action = (x[share].to(device, non_blocking=True) for x in batch)
             loss = student.loss(proprio, command, history, expert_action)
             if not torch.isfinite(loss):
                 raise FloatingPointError(f"distillation loss is {loss.item()} in epoch {epoch}; stopping")

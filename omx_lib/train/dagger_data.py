@@ -27,7 +27,9 @@ from __future__ import annotations
 
 import json
 import os
+import queue
 import random
+import threading
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -248,6 +250,46 @@ def iter_batches(
             if buffered >= shuffle_rows:
                 yield from drain(final=False)
     yield from drain(final=True)
+
+
+def prefetch(batches: Iterator[Batch], depth: int = 2, pin_memory: bool = True) -> Iterator[Batch]:
+    """The same batches in the same order, each assembled up to `depth` batches ahead by a background
+    thread and (`pin_memory`) copied into page-locked memory: on a GPU the host's history gathering
+    then overlaps the training step, and `.to(device, non_blocking=True)` copies without a host wait."""
+    ready: queue.Queue = queue.Queue(maxsize=depth)
+    stop = threading.Event()
+    end = object()
+
+    def offer(item: object) -> bool:
+        while not stop.is_set():
+            try:
+                ready.put(item, timeout=0.1)
+                return True
+            except queue.Full:
+                continue
+        return False
+
+    def produce() -> None:
+        try:
+            for b in batches:
+                if pin_memory:
+                    b = Batch(*(t.pin_memory() for t in (b.proprio, b.command, b.history, b.expert_action)))
+                if not offer(b):
+                    return
+            offer(end)
+        except BaseException as e:  # re-raised in the consumer, whose traceback the user sees
+            offer(e)
+
+    worker = threading.Thread(target=produce, name="dagger-prefetch", daemon=True)
+    worker.start()
+    try:
+        while (item := ready.get()) is not end:
+            if isinstance(item, BaseException):
+                raise item
+            yield item
+    finally:
+        stop.set()
+        worker.join()
 
 
 def round_files(root: Path, rounds: list[int]) -> list[Path]:
