@@ -33,7 +33,7 @@ overrides:
   dagger.rounds: 10
   dagger.batch_size: 4096
   dagger.epochs: 5
-  dagger.matmul_precision: high  # TF32: in float32 the flow student's training took 87 % of the distillation (RESULTS, session 22)
+  dagger.matmul_precision: high  # TF32: the flow student's training step 1.59x faster than float32 on an H100 (RESULTS, session 23)
   flow.preset: paper
   scratch.backend: warp
   scratch.device: cuda:0
