@@ -3,6 +3,8 @@ process's own part of a round, resumption."""
 
 from __future__ import annotations
 
+import shutil
+
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
@@ -118,13 +120,13 @@ def test_an_unknown_matmul_precision_is_refused():
         distill_config({"matmul_precision": "fast"})
 
 
-def _flow_distill(motion, root, rounds: int) -> tuple[DistillResult, bytes]:
+def _flow_distill(motion, root, rounds: int, keep_rounds: int = 1) -> tuple[DistillResult, bytes]:
     torch.set_num_threads(1)
     torch.manual_seed(0)  # as the stage does once per process, before building the student
     expert = torch.nn.Sequential(torch.nn.Linear(ACTOR_DIM, 29), torch.nn.Tanh())
     student = FlowPolicy(FlowPolicyConfig(token_mlp=(16, 16), embed_dim=32, head_mlp=(32,), transformer_heads=2))
     env = TrackingEnv(EnvConfig(num_envs=2, history_steps=HISTORY_STEPS), [motion])
-    cfg = DaggerConfig(rounds=rounds, steps_per_round=20, epochs=1, batch_size=32)
+    cfg = DaggerConfig(rounds=rounds, steps_per_round=20, epochs=1, batch_size=32, keep_rounds=keep_rounds)
     result = distill(env, student, ExpertPanel([expert]), ["squat"], cfg, root / "data", root / "ck.pt", "fp", "test")
     return result, (root / "ck.pt").read_bytes()
 
@@ -141,3 +143,16 @@ def test_a_resumed_distillation_is_the_uninterrupted_one(squat, tmp_path):
     for r in range(3):
         paths = [partition_path(tmp_path / run / "data", r, "squat", 0) for run in ("straight", "resumed")]
         assert paths[0].read_bytes() == paths[1].read_bytes(), f"round {r} differs"
+
+
+def test_a_resume_without_the_kept_rounds_rows_says_it_trains_on_fewer(squat, tmp_path, capfd):
+    """keep_rounds=2 trains round 3 on rounds 2 and 3; resumed where round 2's rows are gone (a fresh
+    machine), the run says so rather than silently differing from an uninterrupted one."""
+    _flow_distill(squat, tmp_path, 2, keep_rounds=2)
+    capfd.readouterr()
+    _flow_distill(squat, tmp_path, 2, keep_rounds=2)  # resumed with every kept row there: no warning
+    assert "warning" not in capfd.readouterr().err
+    shutil.rmtree(partition_path(tmp_path / "data", 1, "squat", 0).parent.parent)
+    _flow_distill(squat, tmp_path, 3, keep_rounds=2)
+    err = capfd.readouterr().err
+    assert "rows of rounds [2]" in err and "keep_rounds=2" in err

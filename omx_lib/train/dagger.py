@@ -265,6 +265,10 @@ def distill(
             if int(stale.name.split("=")[1]) >= start_round:
                 shutil.rmtree(stale)
     ranks.barrier()
+    gone = [r for r in range(max(0, start_round + 1 - cfg.keep_rounds), start_round) if not round_files(data_dir, [r])]
+    if gone and ranks.main:  # e.g. resumed on a fresh machine, which the rounds' rows did not travel to
+        print(f"{log_name}: warning: the rows of rounds {[r + 1 for r in gone]}, which keep_rounds={cfg.keep_rounds} trains on "
+              f"again, are not in {data_dir}: the next rounds train on fewer rows than an uninterrupted run", file=sys.stderr)
     student.eval()
     for r in range(start_round, cfg.rounds):
         t0 = time.time()
