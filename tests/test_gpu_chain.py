@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import io
 import shutil
 import subprocess
 import sys
@@ -67,7 +68,8 @@ def test_the_pack_leaves_out_links_dagger_data_and_big_files_and_unpacks_to_the_
     out.mkdir()
     monkeypatch.setattr(gpu_chain, "PART_BYTES", 300_000)  # several parts
     record = gpu_chain.pack(work, out, max_file_bytes=2_000_000)
-    assert sorted(record["packed"]) == ["models/flow/checkpoint.pt", "models/flow/metrics.json"]
+    assert sorted(record["packed"]) == ["copies.json", "models/flow/checkpoint.pt", "models/flow/metrics.json"]
+    assert record["copied_from_the_project"] == {}  # huge.onnx: no linked file of its bytes
     assert {r.split(" ")[0] for r in record["left_out"]} == {"models/flow/huge.onnx", "data/dagger/flow/round-0.parquet"}
     parts = sorted(out.glob("chain.tar.*"))
     assert len(parts) == 4 and all(p.stat().st_size <= 300_000 for p in parts)
@@ -77,6 +79,40 @@ def test_the_pack_leaves_out_links_dagger_data_and_big_files_and_unpacks_to_the_
         tar.extractall(tmp_path / "back", filter="data")
     back = tmp_path / "back" / "models" / "flow" / "checkpoint.pt"
     assert back.read_bytes() == (work / "models" / "flow" / "checkpoint.pt").read_bytes()
+
+
+def test_a_left_out_file_with_a_linked_files_bytes_is_copied_from_it_on_a_fresh_folder(tmp_path):
+    """A shipped expert's checkpoint, copied by its stage and too big to travel, is copied again from the
+    project's file on unpacking; a big file no linked file matches, or whose source changed since, stays out."""
+    project, work, out = tmp_path / "project", tmp_path / "w1", tmp_path / "out"
+    (project / "models" / "shipped_experts" / "walk").mkdir(parents=True)
+    shipped = project / "models" / "shipped_experts" / "walk" / "checkpoint.pt"
+    shipped.write_bytes(b"w" * 3_000_000)
+    (project / "models" / "shipped_experts" / "squat.pt").write_bytes(b"s" * 3_000_000)  # same size, other bytes
+    (work / "models" / "experts" / "walk").mkdir(parents=True)
+    (work / "models" / "experts" / "walk" / "checkpoint.pt").write_bytes(shipped.read_bytes())
+    (work / "models" / "experts" / "walk" / "trained.pt").write_bytes(b"t" * 3_000_000)
+    (work / "models" / "shipped_experts").symlink_to(project / "models" / "shipped_experts")
+    out.mkdir()
+    record = gpu_chain.pack(work, out, max_file_bytes=2_000_000)
+    assert record["copied_from_the_project"] == {"models/experts/walk/checkpoint.pt": "models/shipped_experts/walk/checkpoint.pt"}
+    assert [r.split(" ")[0] for r in record["left_out"]] == ["models/experts/walk/trained.pt"]
+    assert sum(p.stat().st_size for p in out.glob("chain.tar.*")) < 100_000  # the 3 MB files did not travel
+
+    def fresh(name: str) -> Path:
+        folder = tmp_path / name
+        folder.mkdir()
+        (folder / "models").mkdir()
+        (folder / "models" / "shipped_experts").symlink_to(project / "models" / "shipped_experts")  # prepare's link
+        with tarfile.open(fileobj=io.BytesIO(b"".join(p.read_bytes() for p in sorted(out.glob("chain.tar.*"))))) as tar:
+            tar.extractall(folder, filter="data")
+        gpu_chain.restore_copies(folder)
+        return folder / "models" / "experts" / "walk"
+
+    back = fresh("w2")
+    assert (back / "checkpoint.pt").read_bytes() == shipped.read_bytes() and not (back / "trained.pt").exists()
+    shipped.write_bytes(b"v" * 3_000_000)  # the project's file changed: its old bytes are not there to copy
+    assert not (fresh("w3") / "checkpoint.pt").exists()
 
 
 def test_a_file_dep_inside_a_folder_dep_is_linked_through_the_folder():
@@ -159,17 +195,23 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
 
 def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path, project):
     """Packed without its checkpoint (over --max-file-mib), the walk expert's stage is done but not
-    complete on a fresh machine: it runs again there, since distillation would read the checkpoint."""
-    profile = _tiny_profile(tmp_path)
-    first = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w1",
-                   "--out", tmp_path / "o1", "--max-file-mib", 0.5)
-    assert first.returncode == 0, first.stdout + first.stderr
-    left_out = yaml.safe_load((tmp_path / "o1" / "chain.json").read_text())["left_out"]
-    assert any(r.startswith("models/experts/walk/checkpoint.pt") for r in left_out)
-    again = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", tmp_path / "w2",
-                   "--state", tmp_path / "o1", "--out", tmp_path / "o2")
-    assert again.returncode == 0 and "train_expert@walk: exit 0" in again.stdout, again.stdout + again.stderr
-    assert (tmp_path / "w2" / "models" / "experts" / "walk" / "checkpoint.pt").exists()
+    complete on a fresh machine: it runs again there, since distillation would read the checkpoint. The
+    shipped expert's copy (the default `expert.source: shipped`) is copied from the project instead."""
+    for source, runs_again in (("train", True), ("shipped", False)):
+        folder = tmp_path / source
+        profile = _tiny_profile(folder.mkdir() or folder, {"expert.source": source, "expert.iterations": 1, "expert.num_envs": 4})
+        first = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", folder / "w1",
+                       "--out", folder / "o1", "--max-file-mib", 1.5)  # ONNX in, checkpoint out
+        assert first.returncode == 0, first.stdout + first.stderr
+        record = yaml.safe_load((folder / "o1" / "chain.json").read_text())
+        assert any(r.startswith("models/experts/walk/checkpoint.pt") for r in record["left_out"]) is runs_again
+        again = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", folder / "w2",
+                       "--state", folder / "o1", "--out", folder / "o2")
+        assert again.returncode == 0 and ("train_expert@walk: exit 0" in again.stdout) is runs_again, again.stdout + again.stderr
+        checkpoint = folder / "w2" / "models" / "experts" / "walk" / "checkpoint.pt"
+        assert checkpoint.exists()
+        if not runs_again:
+            assert checkpoint.read_bytes() == (REPO / "models" / "shipped_experts" / "walk" / "checkpoint.pt").read_bytes()
 
 
 def test_a_stage_stopped_at_a_deadline_records_its_time_over_every_call(tmp_path):

@@ -11,7 +11,9 @@ is stopped (SIGTERM) and resumes from its checkpoint in the next call (the stage
 `--out` receives the work folder packed as `chain.tar.NN` parts of at most 15 MiB, without the links,
 DAgger datasets and files over `--max-file-mib` (listed in `chain.json`). Unpacked from `--state` at the
 start of a call on a fresh machine, they resume the chain there: a stage done in an earlier call runs
-again if one of its outputs was left out (e.g. an expert's checkpoint, which distillation reads).
+again if one of its outputs was left out (e.g. an expert's checkpoint, which distillation reads). A left-out
+file with the bytes of a file the chain links from the project (a shipped expert's checkpoint, which its
+stage copies) travels as that file's name and digest instead, and is copied from it again on unpacking.
 The device tool takes 64 MiB along with the project tree (~25 MB), so parts meant to travel back need
 a smaller `--max-file-mib` (e.g. 2: metrics, curves, logs and the small policies' checkpoints).
 
@@ -22,10 +24,12 @@ a smaller `--max-file-mib` (e.g. 2: metrics, curves, logs and the small policies
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import os
 import re
 import shlex
+import shutil
 import signal
 import subprocess
 import sys
@@ -40,6 +44,7 @@ ROOT = Path(__file__).resolve().parent.parent
 PART_BYTES = 15 * 2**20
 MAX_PARTS = 7  # the device tool brings back 8 files; chain.json is the eighth
 LEFT_OUT_DIRS = ("data/dagger",)  # DAgger datasets: GBs at GPU batch sizes
+COPIES = "copies.json"  # in the parts: {left-out file: {"source": a linked file of the same bytes, "sha256": ...}}
 
 
 class ChainError(ValueError):
@@ -137,6 +142,36 @@ def prepare(
             raise ChainError(f"{dep}: a dep of the chain that none of its stages writes is missing here (run its stage first)")
         link.parent.mkdir(parents=True, exist_ok=True)
         link.symlink_to(src)
+    restore_copies(work)
+
+
+def _sha256(path: Path) -> str:
+    digest = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(2**20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def linked_files(work: Path) -> dict[int, list[str]]:
+    """The files reached through the work folder's links to the project, by size (work-relative paths)."""
+    by_size: dict[int, list[str]] = {}
+    for d, dirs, names in os.walk(work):
+        for link in [Path(d, x) for x in dirs + names if Path(d, x).is_symlink()]:
+            targets = [link] if link.is_file() else [Path(t, f) for t, _, fs in os.walk(link) for f in fs]
+            for t in targets:
+                by_size.setdefault(t.stat().st_size, []).append((link.relative_to(work) / t.relative_to(link)).as_posix())
+    return by_size
+
+
+def restore_copies(work: Path) -> None:
+    """Copy each left-out file recorded in copies.json from its linked source, where the source still has its bytes."""
+    record = work / COPIES
+    for rel, entry in (json.loads(record.read_text()) if record.exists() else {}).items():
+        src, dst = work / entry["source"], work / rel
+        if not dst.exists() and src.is_file() and _sha256(src) == entry["sha256"]:
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(src, dst)
 
 
 def stage_env() -> dict[str, str]:
@@ -175,18 +210,28 @@ def run_stage(stage: dict, work: Path, deadline: float, env: dict) -> tuple[int 
 
 def pack(work: Path, out: Path, max_file_bytes: int) -> dict:
     """Pack the work folder into <out>/chain.tar.NN parts; returns what was packed and left out."""
-    files, left_out = [], []
+    files, left_out, copies = [], [], {}
+    linked = linked_files(work)
     paths = [Path(d, f) for d, _, names in os.walk(work) for f in names]  # links to directories not followed
     for p in sorted(paths):
         rel = p.relative_to(work).as_posix()
-        if p.is_symlink() or not p.is_file() or rel.startswith(".state"):
+        if p.is_symlink() or not p.is_file() or rel.startswith(".state") or rel == COPIES:
             continue
+        size = p.stat().st_size
         if rel.startswith(LEFT_OUT_DIRS):
             left_out.append(f"{rel} (DAgger data)")
-        elif p.stat().st_size > max_file_bytes:
-            left_out.append(f"{rel} ({p.stat().st_size / 2**20:.0f} MiB)")
+        elif size > max_file_bytes:
+            digest = _sha256(p) if size in linked else ""
+            others = [src for src in linked.get(size, []) if (work / src).resolve() != p.resolve()]  # a link into the folder
+            same = [src for src in others if _sha256(work / src) == digest]
+            if same:
+                copies[rel] = {"source": same[0], "sha256": digest}
+            else:
+                left_out.append(f"{rel} ({size / 2**20:.0f} MiB)")
         else:
-            files.append((p.stat().st_size, rel))
+            files.append((size, rel))
+    (work / COPIES).write_text(json.dumps(copies, indent=1))
+    files.append(((work / COPIES).stat().st_size, COPIES))
     kept, total = [], 0
     for size, rel in sorted(files):  # smallest first: metrics and logs before checkpoints
         if total + size > PART_BYTES * MAX_PARTS - 2**20:
@@ -202,7 +247,7 @@ def pack(work: Path, out: Path, max_file_bytes: int) -> dict:
     joined.unlink()
     for i in range(0, max(len(data), 1), PART_BYTES):
         (out / f"chain.tar.{i // PART_BYTES:02d}").write_bytes(data[i : i + PART_BYTES])
-    return {"packed": kept, "left_out": left_out}
+    return {"packed": kept, "left_out": left_out, "copied_from_the_project": {rel: c["source"] for rel, c in copies.items()}}
 
 
 def main() -> None:
