@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import importlib.util
-import io
 import shutil
 import subprocess
 import sys
@@ -101,12 +100,9 @@ def test_a_left_out_file_with_a_linked_files_bytes_is_copied_from_it_on_a_fresh_
 
     def fresh(name: str) -> Path:
         folder = tmp_path / name
-        folder.mkdir()
-        (folder / "models").mkdir()
-        (folder / "models" / "shipped_experts").symlink_to(project / "models" / "shipped_experts")  # prepare's link
-        with tarfile.open(fileobj=io.BytesIO(b"".join(p.read_bytes() for p in sorted(out.glob("chain.tar.*"))))) as tar:
-            tar.extractall(folder, filter="data")
-        gpu_chain.restore_copies(folder)
+        (folder / "models").mkdir(parents=True)
+        (folder / "models" / "shipped_experts").symlink_to(project / "models" / "shipped_experts")  # as prepare links a dep
+        gpu_chain.prepare(folder, {}, [], out, [], project)
         return folder / "models" / "experts" / "walk"
 
     back = fresh("w2")
@@ -199,7 +195,8 @@ def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path, project):
     shipped expert's copy (the default `expert.source: shipped`) is copied from the project instead."""
     for source, runs_again in (("train", True), ("shipped", False)):
         folder = tmp_path / source
-        profile = _tiny_profile(folder.mkdir() or folder, {"expert.source": source, "expert.iterations": 1, "expert.num_envs": 4})
+        folder.mkdir()
+        profile = _tiny_profile(folder, {"expert.source": source, "expert.iterations": 1, "expert.num_envs": 4})
         first = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", folder / "w1",
                        "--out", folder / "o1", "--max-file-mib", 1.5)  # ONNX in, checkpoint out
         assert first.returncode == 0, first.stdout + first.stderr

@@ -221,11 +221,11 @@ def pack(work: Path, out: Path, max_file_bytes: int) -> dict:
         if rel.startswith(LEFT_OUT_DIRS):
             left_out.append(f"{rel} (DAgger data)")
         elif size > max_file_bytes:
-            digest = _sha256(p) if size in linked else ""
-            others = [src for src in linked.get(size, []) if (work / src).resolve() != p.resolve()]  # a link into the folder
-            same = [src for src in others if _sha256(work / src) == digest]
-            if same:
-                copies[rel] = {"source": same[0], "sha256": digest}
+            candidates = [src for src in linked.get(size, []) if (work / src).resolve() != p.resolve()]  # not itself via a link
+            digest = _sha256(p) if candidates else ""
+            source = next((src for src in candidates if _sha256(work / src) == digest), None)
+            if source:
+                copies[rel] = {"source": source, "sha256": digest}
             else:
                 left_out.append(f"{rel} ({size / 2**20:.0f} MiB)")
         else:
