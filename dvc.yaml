@@ -54,7 +54,7 @@ stages:
       - pipeline/retarget.py
       params:
       - retarget
-      - motions.${key}  # its optional BVH unit and up_axis
+      - motions.${key}
       outs:
       - data/retargeted/${key}.npz
       - data/retargeted/${key}.json:
@@ -890,6 +890,7 @@ stages:
     deps:
     - data/measured
     - omx_lib/__init__.py
+    - omx_lib/digest.py
     - omx_lib/errors.py
     - omx_lib/eval/__init__.py
     - omx_lib/eval/test_sets.py

@@ -9,7 +9,6 @@ excited group, else (on-ground logs) both legs.
 
 from __future__ import annotations
 
-import hashlib
 import json
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
@@ -17,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from omx_lib.digest import file_sha256
 from omx_lib.errors import InputError
 from omx_lib.io import loaded_code, write_text
 from omx_lib.report.sysid import proposal_figure, residual_figure, sysid_markdown
@@ -124,7 +124,7 @@ def study_log(path: Path, cfg: SysidStageConfig, params: ActuatorParams) -> tupl
     proposal_figure(res, proposals, REPORT.parent / "figures" / f"sysid_{path.stem}_proposed.png")
     record = {
         "log": str(path),
-        "sha256": sha256_of(path),
+        "sha256": file_sha256(path),
         "synthetic": synthetic,
         **facts,
         "accepted_effects": [
@@ -145,14 +145,6 @@ def study_log(path: Path, cfg: SysidStageConfig, params: ActuatorParams) -> tupl
 def _times(t_s: np.ndarray, shown: int = 5) -> str:
     more = f" and {t_s.size - shown} more" if t_s.size > shown else ""
     return ", ".join(f"{t:.3f} s" for t in t_s[:shown]) + more
-
-
-def sha256_of(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        while block := f.read(1 << 24):
-            h.update(block)
-    return h.hexdigest()
 
 
 def proposal_record(p: Proposal) -> dict:

@@ -24,7 +24,6 @@ a smaller `--max-file-mib` (e.g. 2: metrics, curves, logs and the small policies
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import os
 import re
@@ -39,6 +38,8 @@ from pathlib import Path
 
 import yaml
 from params_profile import ProfileError, apply_profile, profile_overrides
+
+from omx_lib.digest import file_sha256
 
 ROOT = Path(__file__).resolve().parent.parent
 PART_BYTES = 15 * 2**20
@@ -145,14 +146,6 @@ def prepare(
     restore_copies(work)
 
 
-def _sha256(path: Path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(2**20), b""):
-            digest.update(block)
-    return digest.hexdigest()
-
-
 def linked_files(work: Path) -> dict[int, list[str]]:
     """The files reached through the work folder's links to the project, by size (work-relative paths)."""
     by_size: dict[int, list[str]] = {}
@@ -169,7 +162,7 @@ def restore_copies(work: Path) -> None:
     record = work / COPIES
     for rel, entry in (json.loads(record.read_text()) if record.exists() else {}).items():
         src, dst = work / entry["source"], work / rel
-        if not dst.exists() and src.is_file() and _sha256(src) == entry["sha256"]:
+        if not dst.exists() and src.is_file() and file_sha256(src) == entry["sha256"]:
             dst.parent.mkdir(parents=True, exist_ok=True)
             shutil.copyfile(src, dst)
 
@@ -222,8 +215,8 @@ def pack(work: Path, out: Path, max_file_bytes: int) -> dict:
             left_out.append(f"{rel} (DAgger data)")
         elif size > max_file_bytes:
             candidates = [src for src in linked.get(size, []) if (work / src).resolve() != p.resolve()]  # not itself via a link
-            digest = _sha256(p) if candidates else ""
-            source = next((src for src in candidates if _sha256(work / src) == digest), None)
+            digest = file_sha256(p) if candidates else ""
+            source = next((src for src in candidates if file_sha256(work / src) == digest), None)
             if source:
                 copies[rel] = {"source": source, "sha256": digest}
             else:

@@ -15,12 +15,12 @@ from __future__ import annotations
 
 import argparse
 import csv
-import hashlib
 import json
 import shutil
 from pathlib import Path
 
 import pipeline  # noqa: F401  (pins the numeric libraries' instruction set, as every stage does)
+from omx_lib.digest import file_sha256
 from omx_lib.io import write_json
 from omx_lib.layout import SHIPPED_EXPERTS_DIR
 from omx_lib.motion.canonical import load_canonical
@@ -55,7 +55,7 @@ def main() -> None:
     provenance = {
         "summary": summary,
         "motion": motion,
-        "motion_sha256": hashlib.sha256((Path("data/retargeted") / f"{motion}.npz").read_bytes()).hexdigest(),
+        "motion_sha256": file_sha256(Path("data/retargeted") / f"{motion}.npz"),
         "commit": args.commit,
         "date": args.date,
         "machine": args.machine,

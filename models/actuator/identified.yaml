@@ -1,4 +1,4 @@
-code: e34fa89650106aff
+code: f3d7ae02df073a3b
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
