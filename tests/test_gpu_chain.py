@@ -191,24 +191,57 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
 
 def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path, project):
     """Packed without its checkpoint (over --max-file-mib), the walk expert's stage is done but not
-    complete on a fresh machine: it runs again there, since distillation would read the checkpoint. The
-    shipped expert's copy (the default `expert.source: shipped`) is copied from the project instead."""
+    complete on a fresh machine: it runs again there, since the experts' report, which runs, reads the
+    experts' folder. The shipped expert's copy (the default `expert.source: shipped`) is copied from the
+    project instead."""
     for source, runs_again in (("train", True), ("shipped", False)):
         folder = tmp_path / source
         folder.mkdir()
-        profile = _tiny_profile(folder, {"expert.source": source, "expert.iterations": 1, "expert.num_envs": 4})
+        profile = _tiny_profile(folder, {"expert.source": source, "expert.iterations": 1, "expert.num_envs": 4,
+                                         "expert_motions": ["walk"]})  # the experts' report reads every expert
         first = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", folder / "w1",
                        "--out", folder / "o1", "--max-file-mib", 1.5)  # ONNX in, checkpoint out
         assert first.returncode == 0, first.stdout + first.stderr
         record = yaml.safe_load((folder / "o1" / "chain.json").read_text())
         assert any(r.startswith("models/experts/walk/checkpoint.pt") for r in record["left_out"]) is runs_again
-        again = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "--minutes", 5, "--work", folder / "w2",
+        again = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "experts_report", "--minutes", 5,
+                       "--work", folder / "w2",
                        "--state", folder / "o1", "--out", folder / "o2")
         assert again.returncode == 0 and ("train_expert@walk: exit 0" in again.stdout) is runs_again, again.stdout + again.stderr
         checkpoint = folder / "w2" / "models" / "experts" / "walk" / "checkpoint.pt"
         assert checkpoint.exists()
         if not runs_again:
             assert checkpoint.read_bytes() == (REPO / "models" / "shipped_experts" / "walk" / "checkpoint.pt").read_bytes()
+
+
+def test_a_done_stage_runs_again_only_for_a_running_stage_that_reads_its_left_out_output(tmp_path):
+    """On a fresh machine a done stage whose big output was left out stays done while no running stage
+    reads that output (an evaluated student's checkpoint); a stage that reads it makes it run again, and
+    then the done stage that reads its other output runs again too, so its result is of the new output."""
+    project = tmp_path / "project"
+    project.mkdir()
+    (project / "params.yaml").write_text("big: {bytes: 2000000}\n")
+    (project / "dvc.yaml").write_text(yaml.safe_dump({"stages": {
+        "write": {"cmd": "head -c ${big.bytes} /dev/zero > big.bin && date +%s%N > small.txt", "outs": ["big.bin", "small.txt"]},
+        "copy_small": {"cmd": "cp small.txt copied.txt", "deps": ["small.txt"], "outs": ["copied.txt"]},
+        "count_big": {"cmd": "wc -c < big.bin > count.txt", "deps": ["big.bin"], "outs": ["count.txt"]}}}))  # fmt: skip
+    profile = tmp_path / "none.yaml"
+    profile.write_text("overrides: {}\n")
+    common = ["--profile", profile, "--minutes", 1, "--max-file-mib", 1]
+    first = _chain(project, *common, "--stages", "write", "copy_small", "--work", tmp_path / "w1", "--out", tmp_path / "o1")
+    left_out = (tmp_path / "o1" / "chain.json").read_text()
+    assert first.returncode == 0 and "big.bin (2 MiB)" in left_out, first.stdout + first.stderr
+    same = _chain(project, *common, "--stages", "write", "copy_small", "--work", tmp_path / "w2", "--state", tmp_path / "o1",
+                  "--out", tmp_path / "o2")
+    assert same.returncode == 0 and "exit 0" not in same.stdout and not (tmp_path / "w2" / "big.bin").exists(), same.stdout
+    more = _chain(project, *common, "--stages", "write", "copy_small", "count_big", "--work", tmp_path / "w3",
+                  "--state", tmp_path / "o1", "--out", tmp_path / "o3")
+    assert more.returncode == 0, more.stdout + more.stderr
+    assert "write: done in an earlier call, runs again: big.bin was left out and count_big reads it" in more.stdout
+    assert "copy_small: done in an earlier call, runs again: it reads small.txt, which write writes again" in more.stdout
+    w3 = tmp_path / "w3"
+    assert (w3 / "count.txt").read_text().strip() == "2000000"
+    assert (w3 / "copied.txt").read_text() == (w3 / "small.txt").read_text() != (tmp_path / "w1" / "small.txt").read_text()
 
 
 def test_a_stage_stopped_at_a_deadline_records_its_time_over_every_call(tmp_path):

@@ -11,7 +11,8 @@ is stopped (SIGTERM) and resumes from its checkpoint in the next call (the stage
 `--out` receives the work folder packed as `chain.tar.NN` parts of at most 15 MiB, without the links,
 DAgger datasets and files over `--max-file-mib` (listed in `chain.json`). Unpacked from `--state` at the
 start of a call on a fresh machine, they resume the chain there: a stage done in an earlier call runs
-again if one of its outputs was left out (e.g. an expert's checkpoint, which distillation reads). A left-out
+again if a stage that runs reads one of its outputs that was left out (e.g. an expert's checkpoint, which a
+pending distillation reads), and then so does every done stage that reads its outputs. A left-out
 file with the bytes of a file the chain links from the project (a shipped expert's checkpoint, which its
 stage copies) travels as that file's name and digest instead, and is copied from it again on unpacking.
 The device tool takes 64 MiB along with the project tree (~25 MB), so parts meant to travel back need
@@ -106,6 +107,36 @@ def _paths(entries: list) -> list[str]:
 
 def stage_outs(stage: dict) -> list[str]:
     return _paths(stage.get("outs")) + _paths(stage.get("metrics")) + _paths(stage.get("plots"))
+
+
+def _overlap(a: str, b: str) -> bool:
+    """Whether paths `a` and `b` are the same file, or one is inside the other (a folder dep or out)."""
+    return a == b or a.startswith(b + "/") or b.startswith(a + "/")
+
+
+def stages_to_run(stages: list[dict], done: dict, work: Path) -> dict[str, str]:
+    """The stages this call runs, each with why: not done yet; done, but an output of it that was left out
+    of the parts (a fresh machine) is read by a stage that runs; or done, but it reads an output of a stage
+    that runs again (its result would belong to the earlier output). A done stage whose left-out outputs
+    no running stage reads stays done (a distilled student that was evaluated already)."""
+    run = {s["name"]: "not done" for s in stages if s["name"] not in done}
+    missing = {s["name"]: [o for o in stage_outs(s) if not (work / o).exists()] for s in stages}
+    grew = True
+    while grew:
+        grew = False
+        for i, s in enumerate(stages):
+            if s["name"] in run:
+                continue
+            later = [(t["name"], d) for t in stages[i + 1:] if t["name"] in run for d in _paths(t.get("deps"))]
+            earlier = [(t["name"], o) for t in stages[:i] if t["name"] in run for o in stage_outs(t)]
+            reads = _paths(s.get("deps"))
+            why = next((f"{m} was left out and {t} reads it" for m in missing[s["name"]] for t, d in later if _overlap(m, d)),
+                       None) or next((f"it reads {o}, which {t} writes again" for t, o in earlier for d in reads
+                                      if _overlap(o, d)), None)
+            if why:
+                run[s["name"]] = why
+                grew = True
+    return run
 
 
 def external_deps(stages: list[dict]) -> list[str]:
@@ -274,9 +305,13 @@ def main() -> None:
     spent = json.loads(spent_file.read_text()) if spent_file.exists() else {}
     env = stage_env()
     failed = None
+    run = {s["name"]: "not done" for s in stages if s["name"] not in done} if args.keep_done else \
+        stages_to_run(stages, done, args.work)
     for stage in stages:
-        if stage["name"] in done and (args.keep_done or all((args.work / o).exists() for o in stage_outs(stage))):
-            continue  # a done stage whose outputs were left out of the parts (a fresh machine) runs again
+        if stage["name"] not in run:
+            continue
+        if stage["name"] in done:
+            print(f"{stage['name']}: done in an earlier call, runs again: {run[stage['name']]}", flush=True)
         print(f"{time.strftime('%H:%M:%S')} {stage['name']}: {stage['cmd']}", flush=True)
         rc, wall_s = run_stage(stage, args.work, deadline, env)
         spent[stage["name"]] = spent.get(stage["name"], 0.0) + wall_s
