@@ -54,7 +54,7 @@ stages:
       - pipeline/retarget.py
       params:
       - retarget
-      - motions.${key}
+      - motions.${key}  # its optional BVH unit and up_axis
       outs:
       - data/retargeted/${key}.npz
       - data/retargeted/${key}.json:

@@ -205,8 +205,7 @@ def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path, project):
         record = yaml.safe_load((folder / "o1" / "chain.json").read_text())
         assert any(r.startswith("models/experts/walk/checkpoint.pt") for r in record["left_out"]) is runs_again
         again = _chain(project, "--profile", profile, "--stages", "train_expert@walk", "experts_report", "--minutes", 5,
-                       "--work", folder / "w2",
-                       "--state", folder / "o1", "--out", folder / "o2")
+                       "--work", folder / "w2", "--state", folder / "o1", "--out", folder / "o2")
         assert again.returncode == 0 and ("train_expert@walk: exit 0" in again.stdout) is runs_again, again.stdout + again.stderr
         checkpoint = folder / "w2" / "models" / "experts" / "walk" / "checkpoint.pt"
         assert checkpoint.exists()

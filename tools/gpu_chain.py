@@ -114,12 +114,15 @@ def _overlap(a: str, b: str) -> bool:
     return a == b or a.startswith(b + "/") or b.startswith(a + "/")
 
 
-def stages_to_run(stages: list[dict], done: dict, work: Path) -> dict[str, str]:
+def stages_to_run(stages: list[dict], done: dict, work: Path, keep_done: bool = False) -> dict[str, str]:
     """The stages this call runs, each with why: not done yet; done, but an output of it that was left out
     of the parts (a fresh machine) is read by a stage that runs; or done, but it reads an output of a stage
     that runs again (its result would belong to the earlier output). A done stage whose left-out outputs
-    no running stage reads stays done (a distilled student that was evaluated already)."""
+    no running stage reads stays done (a distilled student that was evaluated already); with `keep_done`,
+    every done stage does."""
     run = {s["name"]: "not done" for s in stages if s["name"] not in done}
+    if keep_done:
+        return run
     missing = {s["name"]: [o for o in stage_outs(s) if not (work / o).exists()] for s in stages}
     grew = True
     while grew:
@@ -143,8 +146,7 @@ def external_deps(stages: list[dict]) -> list[str]:
     """The data deps of the chain that none of its stages writes (code deps are imported from ROOT)."""
     outs = [o for s in stages for o in stage_outs(s)]
     deps = dict.fromkeys(d for s in stages for d in _paths(s.get("deps")))
-    written = lambda d: any(d == o or d.startswith(o + "/") or o.startswith(d + "/") for o in outs)  # noqa: E731
-    data = [d for d in deps if not d.endswith(".py") and not written(d)]
+    data = [d for d in deps if not d.endswith(".py") and not any(_overlap(d, o) for o in outs)]
     return [d for d in data if not any(d.startswith(e + "/") for e in data)]  # a file inside a linked folder
 
 
@@ -305,8 +307,7 @@ def main() -> None:
     spent = json.loads(spent_file.read_text()) if spent_file.exists() else {}
     env = stage_env()
     failed = None
-    run = {s["name"]: "not done" for s in stages if s["name"] not in done} if args.keep_done else \
-        stages_to_run(stages, done, args.work)
+    run = stages_to_run(stages, done, args.work, args.keep_done)
     for stage in stages:
         if stage["name"] not in run:
             continue
