@@ -726,6 +726,7 @@ stages:
     - models/flow/config.json
     - models/actuator/identified.yaml
     - omx_lib/__init__.py
+    - omx_lib/digest.py
     - omx_lib/errors.py
     - omx_lib/eval/__init__.py
     - omx_lib/eval/metrics.py
@@ -752,6 +753,7 @@ stages:
     - omx_lib/sim/backends.py
     - omx_lib/sim/config.py
     - omx_lib/sim/env.py
+    - omx_lib/sim/fingerprint.py
     - omx_lib/sim/mdp.py
     - omx_lib/sim/obs_layout.py
     - omx_lib/sim/terms.py
@@ -767,7 +769,8 @@ stages:
     - posttrain
     - expert_motions
     outs:
-    - models/residual/checkpoint.pt
+    - models/residual/checkpoint.pt:
+        persist: true
     - models/residual/policy.onnx
     - models/residual/config.json:
         cache: false
@@ -775,6 +778,7 @@ stages:
         cache: false
     - models/residual/timing.json:
         cache: false
+        persist: true
     metrics:
     - models/residual/metrics.json:
         cache: false

@@ -151,6 +151,7 @@ posttrain:
   eval_rollouts: 10
   seed: 0
   torch_threads: 1
+  checkpoint_every: 25  # a stopped posttrain resumes from its last checkpoint
 
 # Table 1's evaluation (stages evaluate@<policy>, evaluate_posttrain): every method in the same
 # conditions on the test sets full / extreme / unseen (omx_lib/eval/test_sets.py), every episode counted.

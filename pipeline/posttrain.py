@@ -6,6 +6,10 @@ negative-power penalty, weight -10), `actuator` (`nominal`: the paper's table; `
 the effects the sysid stage accepted, `models/actuator/identified.yaml`).
 `dvc exp run -S posttrain.adr=false ...` runs the paper's ablation grid.
 
+Training resumes from `checkpoint.pt` (written every `checkpoint_every` iterations) when it was
+written under the same config minus the budget, the same base policy, motions, identified model
+and env code; `max_train_minutes` bounds the training time over all the runs resumed.
+
 Evaluation, whatever the flags, in the conditions of `omx_lib.sim.config.POSTTRAIN_EVAL_CONDITIONS`:
 `actuator` (the actuator model, moderate randomization, flat floor), `aggressive` (the actuator model
 with the aggressive column: rough terrain, 5-10 ms delays, restitution, larger initial noise), both
@@ -23,9 +27,10 @@ from pathlib import Path
 import torch
 import yaml
 
+from omx_lib.digest import file_sha256
 from omx_lib.errors import InputError
 from omx_lib.eval.rollout import evaluate_episodes, mean_over_motions
-from omx_lib.io import write_csv, write_json
+from omx_lib.io import digest, write_csv, write_json
 from omx_lib.layout import RESIDUAL_DIR
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.export import FlowWithResidual, export_residual_onnx
@@ -35,8 +40,8 @@ from omx_lib.policy.metadata import RESIDUAL_INPUTS, policy_metadata
 from omx_lib.sim.actuator import ActuatorParams, identified_params, proposed_effects
 from omx_lib.sim.config import POSTTRAIN_EVAL_CONDITIONS, EnvConfig, post_training
 from omx_lib.sim.env import TrackingEnv
+from omx_lib.sim.fingerprint import code_digest
 from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_runner, train_residual
-from omx_lib.train.ppo import save_checkpoint
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
 OUT_DIR = RESIDUAL_DIR
@@ -61,6 +66,11 @@ class PosttrainStageConfig:
     eval_rollouts: int = 10
     seed: int = 0
     torch_threads: int = 1
+    checkpoint_every: int = 25  # iterations between the checkpoints a stopped stage resumes from
+
+
+# Budget, evaluation and thread knobs do not change what a checkpoint holds, so they do not stop a resume.
+NOT_RESUME_KEYS = ("iterations", "max_train_minutes", "eval_rollouts", "torch_threads", "checkpoint_every")
 
 
 def actuator(cfg: PosttrainStageConfig) -> tuple[ActuatorParams | None, float]:
@@ -100,10 +110,15 @@ def main() -> None:
     env = ResidualEnv(TrackingEnv(train_cfg, library, actuator_params=params), base)
     ppo = replace(RESIDUAL_PPO, init_noise_std=cfg.init_noise_std)
     runner, vec = make_residual_runner(env, ppo)
-    curve, timing = train_residual(runner, vec, cfg.iterations, cfg.max_train_minutes, cfg.num_envs * ppo.num_steps_per_env)
-    OUT_DIR.mkdir(parents=True, exist_ok=True)
-    write_json(OUT_DIR / "timing.json", timing)
-    save_checkpoint(runner, OUT_DIR / "checkpoint.pt", {"config": asdict(cfg)})
+    trained_on = {k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}
+    trained_on |= {"base": file_sha256(FLOW_DIR / "checkpoint.pt"), "env_code": code_digest()}
+    if cfg.actuator != "nominal":
+        trained_on["identified"] = file_sha256(IDENTIFIED)
+    fingerprint = digest(trained_on, [Path("data/retargeted") / f"{m}.npz" for m in motions])
+    steps_per_iteration = cfg.num_envs * ppo.num_steps_per_env
+    curve = train_residual(
+        runner, vec, cfg.iterations, cfg.max_train_minutes, steps_per_iteration, OUT_DIR, fingerprint, cfg.checkpoint_every
+    )
     deployed = FlowWithResidual(FlowSampler(base), runner.alg.actor.as_onnx(verbose=False))
     meta = policy_metadata("flow_residual", train_cfg, RESIDUAL_INPUTS, {"posttrain": asdict(cfg)})
     export_residual_onnx(deployed, OUT_DIR / "policy.onnx", meta)

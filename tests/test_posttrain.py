@@ -188,3 +188,53 @@ def test_ablation_rows_are_variants_with_mean_and_spread_over_their_seeds():
     assert table.count("| pt-mc-adr") == 1 and "| 20 |" in table
     with pytest.raises(InputError, match=r"pt-mc-adr-seed1\.json: params differ"):
         ablation_markdown([runs[0], _ablation_run("pt-mc-adr-seed1", 1, 0.7, adr=False)], synthetic=True)
+
+
+def _residual_runner(squat: object, seed: int):
+    torch.manual_seed(seed)
+    cfg = EnvConfig(num_envs=2, history_steps=15)
+    base = FlowPolicy(FlowPolicyConfig(embed_dim=32, head_mlp=(32,), token_mlp=(32, 32)))
+    return make_residual_runner(ResidualEnv(TrackingEnv(cfg, [squat]), base), PpoConfig(hidden_dims=(32,), num_steps_per_env=4))
+
+
+def _actor_weights(runner) -> list[torch.Tensor]:
+    return [p.detach().clone() for p in runner.alg.actor.parameters()]
+
+
+def test_residual_training_resumes_from_its_checkpoint_and_a_stale_one_starts_over(squat, tmp_path, capsys):
+    from omx_lib.io import read_torch
+    from omx_lib.train.posttrain import train_residual
+
+    runner, vec = _residual_runner(squat, 0)
+    curve = train_residual(runner, vec, 3, 0.0, 8, tmp_path, "fp-a", checkpoint_every=2)
+    saved = read_torch(tmp_path / "checkpoint.pt", "cpu")
+    assert saved["iter"] == 3 and [r["iteration"] for r in curve] == [3]
+    trained = _actor_weights(runner)
+    # A fresh process (other seed, so other initial weights) picks up where the first stopped.
+    runner, vec = _residual_runner(squat, 1)
+    train_residual(runner, vec, 3, 0.0, 8, tmp_path, "fp-a", checkpoint_every=2)
+    assert "resuming at iteration 3" in capsys.readouterr().out and runner.current_learning_iteration == 3
+    assert all(torch.equal(a, b) for a, b in zip(_actor_weights(runner), trained, strict=True))
+    curve = train_residual(runner, vec, 5, 0.0, 8, tmp_path, "fp-a", checkpoint_every=2)
+    assert [r["iteration"] for r in curve] == [3, 5] and read_torch(tmp_path / "checkpoint.pt", "cpu")["iter"] == 5
+    # Another fingerprint (another config or base policy): the checkpoint is ignored.
+    capsys.readouterr()
+    runner, vec = _residual_runner(squat, 0)
+    curve = train_residual(runner, vec, 2, 0.0, 8, tmp_path, "fp-b", checkpoint_every=2)
+    assert "resuming" not in capsys.readouterr().out and [r["iteration"] for r in curve] == [2]
+
+
+def test_residual_time_budget_counts_every_run_resumed(squat, tmp_path, capsys):
+    import json
+
+    from omx_lib.train.posttrain import train_residual
+
+    runner, vec = _residual_runner(squat, 0)
+    train_residual(runner, vec, 2, 0.0, 8, tmp_path, "fp", checkpoint_every=1)
+    timing = json.loads((tmp_path / "timing.json").read_text())
+    assert timing["train_wall_s"] > 0
+    (tmp_path / "timing.json").write_text(json.dumps({"train_wall_s": 61.0}))  # as if a minute was spent before
+    runner, vec = _residual_runner(squat, 0)
+    curve = train_residual(runner, vec, 10, 1.0, 8, tmp_path, "fp", checkpoint_every=1)
+    assert "not training again" in capsys.readouterr().out and runner.current_learning_iteration == 2
+    assert [r["iteration"] for r in curve] == [2]

@@ -19,12 +19,17 @@ Noise: the env's actor-group noise, i.e. the base policy's. The residual actor i
 
 from __future__ import annotations
 
+import json
+import time
+from pathlib import Path
+
 import torch
 
+from omx_lib.io import read_torch, write_json
 from omx_lib.policy.flow import FlowPolicy
 from omx_lib.sim.env import TrackingEnv
 from omx_lib.sim.obs_layout import PROPRIO_DIM, History, command, proprio, term_columns
-from omx_lib.train.ppo import PpoConfig, make_runner
+from omx_lib.train.ppo import PpoConfig, make_runner, save_checkpoint
 
 RESIDUAL_PPO = PpoConfig(hidden_dims=(1024, 512, 256, 128, 64), init_noise_std=0.1)
 _LAST_ACTION = term_columns(("last_action",))
@@ -93,28 +98,59 @@ def make_residual_runner(env: ResidualEnv, cfg: PpoConfig = RESIDUAL_PPO):
     return runner, vec
 
 
-def train_residual(runner, vec, iterations: int, max_train_minutes: float, steps_per_iteration: int) -> tuple[list[dict], dict]:
-    """PPO on the residual for `iterations` (or until `max_train_minutes`): the training curve, a
-    row every 10 iterations and at the end (no wall-clock fields), and the timing."""
-    import time
-
+def train_residual(
+    runner, vec, iterations: int, max_train_minutes: float, steps_per_iteration: int,
+    out: Path, fingerprint: str, checkpoint_every: int,
+) -> list[dict]:  # fmt: skip
+    """PPO on the residual for `iterations` (or until `max_train_minutes`), resumed from
+    `out/checkpoint.pt` when that was written under `fingerprint` (the stage's config minus its
+    budget, and the digests of what it trains on). The checkpoint and `timing.json` are written
+    every `checkpoint_every` iterations and at the end, so a stage stopped mid-training loses at
+    most that many iterations. `max_train_minutes` bounds the training time summed over the runs
+    resumed (`timing.json`'s train_wall_s): a stage stopped in its evaluation, after the budget was
+    spent, does not train again. Returns the curve: a row every 10 iterations and at the end, no
+    wall-clock fields."""
+    checkpoint, timing_file = out / "checkpoint.pt", out / "timing.json"
     curve: list[dict] = []
-    start = time.time()
+    timing = {"train_wall_s": 0.0}
+    if checkpoint.exists():
+        state = read_torch(checkpoint, runner.device)
+        if state["extra"].get("fingerprint") == fingerprint:
+            runner.alg.load(state, load_cfg=None, strict=True)
+            runner.current_learning_iteration = state["iter"]
+            curve = state["extra"]["curve"]
+            if timing_file.exists():
+                timing = json.loads(timing_file.read_text())
+            print(f"residual: resuming at iteration {runner.current_learning_iteration}")
+    earlier_wall_s, start = timing["train_wall_s"], time.time()
+
+    def save() -> None:
+        out.mkdir(parents=True, exist_ok=True)
+        save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve})
+        write_json(timing_file, timing)
 
     def log(iteration: int) -> None:
         curve.append({"iteration": iteration, "env_steps": iteration * steps_per_iteration} | vec.stats.summary())
         vec.stats.clear()
         row = curve[-1]
-        wall_s = time.time() - start
-        ret, length_s = row["return"], row["length_s"]
+        ret, length_s, wall_s = row["return"], row["length_s"], timing["train_wall_s"]
         print(f"residual it {iteration:4d}  return {ret:7.3f}  episode {length_s:5.2f} s  ({wall_s:.0f} s)", flush=True)
 
-    for it in range(iterations):
+    budget_s = 60.0 * max_train_minutes if max_train_minutes else float("inf")
+    if earlier_wall_s >= budget_s:
+        print(f"residual: its {max_train_minutes} min budget was spent in the runs resumed; not training again")
+        return curve
+    for it in range(runner.current_learning_iteration, iterations):
         runner.learn(1)
-        if max_train_minutes and time.time() - start > 60.0 * max_train_minutes:
+        runner.current_learning_iteration = it + 1
+        timing["train_wall_s"] = round(earlier_wall_s + time.time() - start, 1)
+        spent = timing["train_wall_s"] > budget_s
+        if spent:
             print(f"residual: stopping at iteration {it + 1}, the {max_train_minutes} min budget is spent")
+        if spent or (it + 1) % 10 == 0 or it + 1 == iterations:
             log(it + 1)
+        if spent or (it + 1) % checkpoint_every == 0 or it + 1 == iterations:
+            save()
+        if spent:
             break
-        if (it + 1) % 10 == 0 or it + 1 == iterations:
-            log(it + 1)
-    return curve, {"train_wall_s": round(time.time() - start, 1)}
+    return curve
