@@ -5,11 +5,12 @@
 #
 #     python tools/params_profile.py profiles/gpu_chain.yaml && dvc repro     # git checkout params.yaml undoes it
 #
-# Every training stage resumes from its checkpoint, so an interrupted `dvc repro` is run again. The time
-# budgets below are per stage run (a resumed stage gets its budget again). On a GPU machine without DVC,
-# tools/gpu_chain.py runs the same stages in calls of a few minutes (README). Run part-way (variant three_shipped: experts, flow
-# student, its evaluation) on an H200 on 2026-12-22: reports/gpu/; the MLP student on an H200 on 2026-12-24:
-# reports/gpu_mlp/; the whole profile has not run on a GPU.
+# Every training stage resumes from its checkpoint, so an interrupted `dvc repro` is run again. The experts'
+# and from-scratch time budgets below are per stage run (a resumed stage gets its budget again); post-training's
+# counts every run resumed. On a GPU machine without DVC, tools/gpu_chain.py runs the same stages in calls of a
+# few minutes (README). Variant three_shipped ran on H200s: experts, flow student and its evaluation on
+# 2026-12-22 (reports/gpu/); everything but the from-scratch baseline and Table 1 on 2026-12-24
+# (reports/gpu_chain/). The whole profile has not run on a GPU.
 overrides:
   motions.cmu_walk: {source: ../shared/fixtures/motions/cmu_12_01_walk.bvh, format: bvh, fps: 0, set: real}
   motions.lafan_dance: {source: ../shared/fixtures/motions/lafan1_dance1_subject2__bvhtools_test2.bvh, format: bvh, fps: 0, set: real}
