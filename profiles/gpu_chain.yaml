@@ -60,7 +60,7 @@ variants:
   # The chain sized for one session's device time (~25 minutes of one GPU): the default synthetic
   # library without the real clips (../shared does not travel to the GPU machine), the three motions
   # with shipped GPU experts (standard walk and squat, extreme jump), short training budgets.
-  three_shipped:
+  three_shipped: &three_shipped
     motions.cmu_walk: null
     motions.lafan_dance: null
     motions.lafan_fight: null
@@ -69,3 +69,8 @@ variants:
     expert_motions: [walk, squat, jump]
     scratch.max_train_minutes: 2.0
     posttrain.max_train_minutes: 3.0
+  # The same chain with other DAgger seeds (the same shipped experts, the same evaluation seed): the
+  # students' spread over seeds, which comparing flow and MLP needs (RESULTS, session 26). Run in a work
+  # folder of its own with the stages distill@flow evaluate@flow distill@mlp_unified evaluate@mlp_unified.
+  three_shipped_seed1: {<<: *three_shipped, dagger.seed: 1}
+  three_shipped_seed2: {<<: *three_shipped, dagger.seed: 2}

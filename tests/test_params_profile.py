@@ -86,3 +86,13 @@ def test_profile_tool_rewrites_params_keeping_comments_and_refuses_an_unknown_se
     assert params.read_bytes() == before  # nothing half-applied
     with pytest.raises(params_profile.ProfileError, match="unknown variant"):
         params_profile.profile_overrides({"overrides": {}}, "nope")
+
+
+def test_gpu_chain_seed_variants_change_only_the_students_seed():
+    """The seed variants repeat the one-session chain with another DAgger seed and nothing else, so
+    their students differ from the first run's by the seed alone."""
+    base = _applied("gpu_chain.yaml", "three_shipped")
+    for seed in (1, 2):
+        seeded = _applied("gpu_chain.yaml", f"three_shipped_seed{seed}")
+        assert seeded["dagger"] == base["dagger"] | {"seed": seed} and base["dagger"]["seed"] != seed
+        assert {k: v for k, v in seeded.items() if k != "dagger"} == {k: v for k, v in base.items() if k != "dagger"}
