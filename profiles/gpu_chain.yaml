@@ -5,9 +5,9 @@
 #
 #     python tools/params_profile.py profiles/gpu_chain.yaml && dvc repro     # git checkout params.yaml undoes it
 #
-# Every training stage resumes from its checkpoint, so an interrupted `dvc repro` is run again. The experts'
-# and from-scratch time budgets below are per stage run (a resumed stage gets its budget again); post-training's
-# counts every run resumed. On a GPU machine without DVC, tools/gpu_chain.py runs the same stages in calls of a
+# Every training stage resumes from its checkpoint, so an interrupted `dvc repro` is run again. The time
+# budgets below count the training of every run of a stage (a resumed stage gets what is left of its
+# budget). On a GPU machine without DVC, tools/gpu_chain.py runs the same stages in calls of a
 # few minutes (README). Variant three_shipped ran on H200s: experts, flow student and its evaluation on
 # 2026-12-22 (reports/gpu/); everything but the from-scratch baseline and Table 1 on 2026-12-24
 # (reports/gpu_chain/). The whole profile has not run on a GPU.

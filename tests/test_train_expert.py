@@ -112,3 +112,24 @@ def test_a_stale_checkpoint_does_not_change_what_the_same_seed_trains(tmp_path):
     ]
     assert tensors[0] and tensors[0].keys() == tensors[1].keys()
     assert all(torch.equal(tensors[0][k], tensors[1][k]) for k in tensors[0])
+
+
+def test_time_budget_counts_the_runs_resumed(tmp_path, capsys):
+    """`max_train_minutes` is the training time over every run of the stage: a stage stopped after
+    its budget was spent (in its evaluation, or by a call's deadline) does not train again, and one
+    resumed with time left trains on."""
+    from omx_lib.train.expert import ExpertStageConfig, train
+
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    file = tmp_path / "squat.npz"
+    motion.save(file)
+    cfg = ExpertStageConfig(num_envs=4, iterations=2, eval_rollouts=1, log_every=1, checkpoint_every=1, nthread=1)
+    out = tmp_path / "out"
+    train(cfg, "squat", [motion], [file], out)
+    timing = json.loads((out / "timing.json").read_text())
+    (out / "timing.json").write_text(json.dumps(timing | {"train_wall_s": 61.0}))  # a minute spent before
+    capsys.readouterr()
+    spent = train(replace(cfg, iterations=10, max_train_minutes=1.0), "squat", [motion], [file], out)
+    assert "not training again" in capsys.readouterr().out and spent.runner.current_learning_iteration == 2
+    left = train(replace(cfg, iterations=3, max_train_minutes=5.0), "squat", [motion], [file], out)
+    assert left.runner.current_learning_iteration == 3 and [r["iteration"] for r in left.curve] == [1, 2, 3]

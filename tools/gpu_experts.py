@@ -19,6 +19,7 @@ Every run stops training at the same deadline, `--minutes` after the call began.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import subprocess
 import sys
@@ -85,7 +86,10 @@ def main() -> None:
     for i, run in enumerate(args.runs):
         folder, motion = prepare(run, profile, args.state)
         params = yaml.safe_load((folder / "params.yaml").read_text())
-        params["expert"]["max_train_minutes"] = round((deadline - time.time()) / 60.0, 3)
+        # The stage's budget counts the runs it resumes, so the call's deadline is that much later.
+        timing = folder / "models" / "experts" / motion / "timing.json"
+        earlier_s = json.loads(timing.read_text())["train_wall_s"] if timing.exists() else 0.0
+        params["expert"]["max_train_minutes"] = round((earlier_s + deadline - time.time()) / 60.0, 3)
         (folder / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
         log = open(folder / "train.log", "a")  # noqa: SIM115 - open for the child's lifetime
         cmd = [sys.executable, "-m", "pipeline.train_expert", motion]

@@ -111,7 +111,9 @@ class TrainedExpert:
 def train(cfg: ExpertStageConfig, name: str, motions: list[Motion], motion_files: list[Path], out: Path) -> TrainedExpert:
     """Train (or resume) in `out` one tracking policy over `motions`: an expert (one motion) or the
     from-scratch multi-motion baseline (motion and phase sampled per episode, adaptively).
-    checkpoint.pt and timing.json are written every `checkpoint_every` iterations and at the end."""
+    checkpoint.pt and timing.json are written every `checkpoint_every` iterations and at the end.
+    `max_train_minutes` bounds the training time summed over the runs resumed (timing.json's
+    train_wall_s), so a stage stopped after its budget was spent does not train again."""
     env_cfg, ppo = cfg.env_config(), cfg.ppo_config()
     checkpoint, timing_file = out / "checkpoint.pt", out / "timing.json"
     torch.manual_seed(cfg.seed)
@@ -144,12 +146,17 @@ def train(cfg: ExpertStageConfig, name: str, motions: list[Motion], motion_files
     start = time.time()
     done_steps = runner.current_learning_iteration
     env = vec.env
+    budget_s = 60.0 * cfg.max_train_minutes if cfg.max_train_minutes else float("inf")
+    last_iteration = cfg.iterations
+    if earlier_wall_s >= budget_s:
+        print(f"{name}: its {cfg.max_train_minutes} min budget was spent in the runs resumed; not training again")
+        last_iteration = done_steps
 
     def save() -> None:
         save_checkpoint(runner, checkpoint, {"fingerprint": fingerprint, "curve": curve})
         write_json(timing_file, timing)
 
-    for it in range(done_steps, cfg.iterations):
+    for it in range(done_steps, last_iteration):
         env.termination_scale = termination_scale(cfg, it)
         runner.learn(1)
         runner.current_learning_iteration = it + 1
@@ -167,7 +174,7 @@ def train(cfg: ExpertStageConfig, name: str, motions: list[Motion], motion_files
             )
         if (it + 1) % cfg.checkpoint_every == 0:
             save()
-        if cfg.max_train_minutes and time.time() - start > 60.0 * cfg.max_train_minutes:
+        if timing["train_wall_s"] > budget_s:
             print(f"{name}: stopping at iteration {it + 1}, the {cfg.max_train_minutes} min budget is spent")
             break
     # A finished expert resumed only for evaluation keeps its checkpoint byte for byte, so that
