@@ -30,6 +30,8 @@ def test_resplit_parts_fit_beside_the_tree_and_join_to_the_wheel(tmp_path):
         folder.mkdir(parents=True)
         (folder / f"warp.part.0{i}").write_bytes(wheel[i * quarter : (i + 1) * quarter])
     (repo / ".devwheels" / "p5" / "WARP_WHEEL_NAME").write_text("warp_lang-1.19.0-py3-none-any.whl\n")
+    install = "cp .devwheels/{0}/warp.part.* .devwheels/{0}/WARP_WHEEL_NAME /tmp/w/\n"  # the shared script's first line
+    (repo / ".devwheels" / "p5" / "install-wheels.sh").write_text(install.format("p5"))
     proc = subprocess.run(["bash", "tools/resplit_wheels.sh"], cwd=repo, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     folders = sorted((repo / ".devwheels").glob("w*"), key=lambda p: int(p.name[1:]))
@@ -41,6 +43,7 @@ def test_resplit_parts_fit_beside_the_tree_and_join_to_the_wheel(tmp_path):
     parts = sorted((p for f in folders for p in f.glob("warp.part.*")), key=lambda p: p.name)
     assert b"".join(p.read_bytes() for p in parts) == wheel
     assert (folders[-1] / "WARP_WHEEL_NAME").read_text().strip() == "warp_lang-1.19.0-py3-none-any.whl"
+    assert (folders[-1] / "install.sh").read_text() == install.format(folders[-1].name)  # it reads the last folder
 
 
 def test_resplit_refuses_a_tree_that_leaves_no_room(tmp_path):

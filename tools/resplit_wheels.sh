@@ -24,18 +24,8 @@ for part in .devwheels/warp.part.*; do
   i=$((i + 1))
 done
 echo "$name" > ".devwheels/w$n/WARP_WHEEL_NAME"
-cat > ".devwheels/w$n/install.sh" <<'SH'
-#!/usr/bin/env bash
-# On the GPU machine: join the warp-lang parts and install every wheel into /tmp/site.
-set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-cp "$here"/warp.part.* /tmp/w/
-cd /tmp/w
-name=$(cat "$here/WARP_WHEEL_NAME")
-cat warp.part.* > "$name" && rm -f warp.part.*
-python3 -m pip install -q --no-index --no-deps --no-compile --no-cache-dir --target /tmp/site ./*.whl
-PYTHONPATH=/tmp/site python3 -c "import mujoco, mujoco_warp, warp, rsl_rl; print('mujoco', mujoco.__version__, 'warp', warp.__version__, 'ok')"
-SH
+# The shared install script, reading its parts from the last folder instead of p5.
+sed "s#\.devwheels/p5/#.devwheels/w$n/#g" .devwheels/p5/install-wheels.sh > ".devwheels/w$n/install.sh"
 echo "tree $tree_b bytes; warp in $n parts of <= $budget_b bytes. Runs, back to back:"
 echo "  carry .devwheels/p1   command: mkdir -p /tmp/w && cp .devwheels/p1/* /tmp/w/"
 for k in $(seq 1 $((n - 1))); do echo "  carry .devwheels/w$k   command: cp .devwheels/w$k/* /tmp/w/"; done
