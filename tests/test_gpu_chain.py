@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 import shutil
 import subprocess
 import sys
@@ -260,3 +261,48 @@ def test_a_stage_stopped_at_a_deadline_records_its_time_over_every_call(tmp_path
     assert finished.returncode == 0 and "nap: exit 0" in finished.stdout, finished.stdout + finished.stderr
     wall_s = yaml.safe_load((tmp_path / "o" / "chain.json").read_text())["done"]["nap"]["wall_s"]
     assert 5.5 <= wall_s < 20.0  # 3 s stopped + 3 s finished (the last call alone: 3-4 s)
+
+
+def test_a_project_output_rendered_from_the_chains_files_is_not_linked_but_data_further_down_is(tmp_path):
+    """The project's videos of its own policy are not the chain's: a chain stage that reads them finds
+    none (not the project's). Data recorded with the policy and fitted further down (the measured logs
+    and what sysid identifies from them) is linked. A done stage named in --again runs again."""
+    project = tmp_path / "project"
+    (project / "videos").mkdir(parents=True)
+    (project / "videos" / "project_policy.gif").write_text("not the chain's policy")
+    (project / "fit.txt").write_text("fitted from the project's logs\n")
+    (project / "params.yaml").write_text("{}\n")
+    (project / "dvc.yaml").write_text(yaml.safe_dump({"stages": {
+        "train": {"cmd": "echo chain > model.txt", "outs": ["model.txt"]},
+        "render": {"cmd": "mkdir -p videos && cp model.txt videos/x.gif", "deps": ["model.txt"], "outs": ["videos"]},
+        "record": {"cmd": "cp model.txt logs.txt", "deps": ["model.txt"], "outs": ["logs.txt"]},
+        "fit": {"cmd": "cp logs.txt fit.txt", "deps": ["logs.txt"], "outs": ["fit.txt"]},
+        "report": {"cmd": "(ls videos 2>/dev/null | wc -l; cat fit.txt) > report.txt", "deps": ["model.txt", "videos", "fit.txt"],
+                   "outs": ["report.txt"]}}}))  # fmt: skip
+    profile = tmp_path / "none.yaml"
+    profile.write_text("overrides: {}\n")
+    args = ["--profile", profile, "--minutes", 1, "--stages", "train", "report", "--work", tmp_path / "w",
+            "--out", tmp_path / "o"]
+    first = _chain(project, *args)
+    assert first.returncode == 0, first.stdout + first.stderr
+    assert "not linked from the project: videos (the project's render writes it from its model.txt" in first.stdout
+    assert (tmp_path / "w" / "report.txt").read_text() == "0\nfitted from the project's logs\n"
+    again = _chain(project, *args, "--again", "report")
+    assert "train:" not in again.stdout and "report: done in an earlier call, runs again: named to run again" in again.stdout
+
+
+def test_the_published_left_out_list_holds_every_calls_but_what_the_last_parts_brought_back(tmp_path):
+    """A call on a fresh machine lists only what it left out itself; the published list is over every call."""
+    _spec_p = importlib.util.spec_from_file_location("publish_chain", REPO / "tools" / "publish_chain.py")
+    publish_chain = importlib.util.module_from_spec(_spec_p)
+    _spec_p.loader.exec_module(publish_chain)
+    record = lambda left_out, packed=(), copies=None: {"left_out": left_out, "packed": list(packed),  # noqa: E731
+                                                      "copied_from_the_project": copies or {}}
+    calls = {"chain.call1.json": record(["flow/checkpoint.pt (199 MiB)", "expert/checkpoint.pt (7 MiB)", "scratch.pt (6 MiB)"]),
+             "chain.call10.json": record(["residual.pt (22 MiB)"]),
+             "chain.call2.json": record(["flow/checkpoint.pt (199 MiB)"])}
+    last = record(["scratch.pt (5 MiB)"], packed=["residual.pt"], copies={"expert/checkpoint.pt": "shipped/checkpoint.pt"})
+    for name, rec in calls.items():
+        (tmp_path / name).write_text(json.dumps(rec))
+    (tmp_path / "chain.json").write_text(json.dumps(last))
+    assert publish_chain.left_out_over_calls(tmp_path, last) == ["flow/checkpoint.pt (199 MiB)", "scratch.pt (5 MiB)"]

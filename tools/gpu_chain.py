@@ -114,13 +114,16 @@ def _overlap(a: str, b: str) -> bool:
     return a == b or a.startswith(b + "/") or b.startswith(a + "/")
 
 
-def stages_to_run(stages: list[dict], done: dict, work: Path, keep_done: bool = False) -> dict[str, str]:
+def stages_to_run(
+    stages: list[dict], done: dict, work: Path, keep_done: bool = False, again: tuple[str, ...] = (),
+) -> dict[str, str]:
     """The stages this call runs, each with why: not done yet; done, but an output of it that was left out
     of the parts (a fresh machine) is read by a stage that runs; or done, but it reads an output of a stage
     that runs again (its result would belong to the earlier output). A done stage whose left-out outputs
     no running stage reads stays done (a distilled student that was evaluated already); with `keep_done`,
-    every done stage does."""
-    run = {s["name"]: "not done" for s in stages if s["name"] not in done}
+    every done stage does, but those named in `again`."""
+    run = {s["name"]: "not done" if s["name"] not in done else "named to run again" for s in stages
+           if s["name"] not in done or s["name"] in again}
     if keep_done:
         return run
     missing = {s["name"]: [o for o in stage_outs(s) if not (work / o).exists()] for s in stages}
@@ -140,6 +143,35 @@ def stages_to_run(stages: list[dict], done: dict, work: Path, keep_done: bool = 
                 run[s["name"]] = why
                 grew = True
     return run
+
+
+def project_stages(dvc: dict, params: dict) -> list[dict]:
+    """Every stage of dvc.yaml, each `foreach` item its own, resolved under `params`."""
+    names = []
+    for base, stage in dvc["stages"].items():
+        foreach = stage.get("foreach")
+        items = (_lookup(params, foreach[2:-1]) if isinstance(foreach, str) else foreach) if foreach else None
+        names += [base] if items is None else [f"{base}@{k}" for k in items]
+    return [resolve_stage(dvc, params, n) for n in names]
+
+
+def derived_from_chain(dvc: dict, params: dict, stages: list[dict]) -> dict[str, str]:
+    """The chain's external deps that a project stage outside the chain renders from files the chain
+    writes (reports/videos, from the project's own policies): the project's copy shows other policies
+    than the chain's, so it is not linked. Only a direct reader counts: a stage further down reads data
+    of its own (the measured logs that bench_log records with an expert stand in for the robot's, and
+    what sysid identifies from them is no policy's). Dep -> why."""
+    chain_names = {s["name"] for s in stages}
+    chain_outs = [o for s in stages for o in stage_outs(s)]
+    why = {}
+    for s in project_stages(dvc, params):
+        read = next((d for d in _paths(s.get("deps")) for o in chain_outs if _overlap(d, o)), None)
+        if s["name"] in chain_names or read is None:
+            continue
+        for dep in external_deps(stages):
+            if any(_overlap(dep, o) for o in stage_outs(s)):
+                why[dep] = f"the project's {s['name']} writes it from its {read}, which the chain writes"
+    return why
 
 
 def external_deps(stages: list[dict]) -> list[str]:
@@ -290,6 +322,8 @@ def main() -> None:
     ap.add_argument("--max-file-mib", type=float, default=12.0)
     ap.add_argument("--keep-done", action="store_true", help="render reports from what came back: a done stage stays "
                     "done though outputs of it were left out of the parts, and the params stay those the chain ran with")
+    ap.add_argument("--again", nargs="*", default=[], help="stages to run again though done (the report stages, "
+                    "rendered here from what came back)")
     ap.add_argument("--unlinked", nargs="*", default=[], help="deps not to link from the project (e.g. reports/videos: "
                     "the chain's report without the project's videos)")
     args = ap.parse_args()
@@ -298,7 +332,10 @@ def main() -> None:
         params = chain_params(args.profile, args.variant, args.project)
         dvc = yaml.safe_load((args.project / "dvc.yaml").read_text())
         stages = [resolve_stage(dvc, params, name) for name in args.stages]
-        prepare(args.work, params, stages, args.state, args.unlinked, args.project, keep_params=args.keep_done)
+        derived = derived_from_chain(dvc, params, stages)
+        for dep, why in derived.items():
+            print(f"not linked from the project: {dep} ({why})", flush=True)
+        prepare(args.work, params, stages, args.state, [*args.unlinked, *derived], args.project, keep_params=args.keep_done)
     except (ChainError, OSError, yaml.YAMLError) as e:
         sys.exit(f"error: {e}")
     done_file = args.work / "done.json"
@@ -307,7 +344,7 @@ def main() -> None:
     spent = json.loads(spent_file.read_text()) if spent_file.exists() else {}
     env = stage_env()
     failed = None
-    run = stages_to_run(stages, done, args.work, args.keep_done)
+    run = stages_to_run(stages, done, args.work, args.keep_done, tuple(args.again))
     for stage in stages:
         if stage["name"] not in run:
             continue

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import shutil
 import subprocess
 import sys
@@ -45,6 +46,17 @@ def header(machine: str, date: str, commit: str, stages: dict) -> str:
             f"> folder). Not regenerable without a GPU: the commands are in `README.md` here. Stage wall times: {walls}.\n\n")
 
 
+def left_out_over_calls(state: Path, chain: dict) -> list[str]:
+    """What no call brought back: the files the records of every call in `state` (chain.call<N>.json,
+    then the last call's chain.json) list as left out, but those the last parts hold or name as copies of
+    the project's files. A call on a fresh machine lists only what it left out itself: the files an
+    earlier call left out are not in its folder."""
+    records = sorted(state.glob("chain.call*.json"), key=lambda p: int(re.sub(r"\D", "", p.name) or 0))
+    by_path = {e.split(" (")[0]: e for r in [*records, state / "chain.json"] for e in json.loads(r.read_text())["left_out"]}
+    came_back = {*chain["packed"], *chain["copied_from_the_project"]}
+    return [e for path, e in by_path.items() if path not in came_back]
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--state", type=Path, required=True)
@@ -62,6 +74,7 @@ def main() -> None:
     not_done = sorted(set(args.stages) - set(chain["done"]))
     if not_done:
         sys.exit(f"error: {args.state}: stages not done in the chain: {not_done}")
+    left_out = left_out_over_calls(args.state, chain)
     if args.work.exists():
         shutil.rmtree(args.work)
     variant = ["--variant", args.variant] if args.variant else []
@@ -72,7 +85,8 @@ def main() -> None:
     missing = [r for r in REPORT_NEEDS if r not in reports and not (r == "distill_report" and partial_distill)]
     cmd = [sys.executable, str(ROOT / "tools" / "gpu_chain.py"), "--profile", str(args.profile), *variant,
            "--stages", *args.stages, *reports, "--minutes", "10", "--work", str(args.work), "--state", str(args.state),
-           "--out", str(args.work / ".out"), "--keep-done", "--unlinked", "reports/videos", "--project", str(args.project)]
+           "--out", str(args.work / ".out"), "--keep-done", "--again", *reports, "--unlinked", "reports/videos",
+           "--project", str(args.project)]
     if subprocess.run(cmd).returncode:
         sys.exit("error: a report stage failed (above)")
     if partial_distill:
@@ -109,7 +123,7 @@ def main() -> None:
         + (f"\nStages of the chain not finished on the GPU (not published): {', '.join(chain['pending'])}.\n"
            if chain["pending"] else "")
         + f"\nFiles the GPU calls did not bring back (too large for the device tool, or DAgger data): "
-        f"{len(chain['left_out'])}, listed in `left_out.txt`; the students' checkpoints and ONNX files are among them.\n\n"
+        f"{len(left_out)}, listed in `left_out.txt`; the students' checkpoints and ONNX files are among them.\n\n"
         f"Not regenerable without a GPU. To regenerate, on a GPU machine with the wheels of ../shared/device/README.md:\n\n"
         f"```bash\npython tools/gpu_chain.py --profile {args.profile} {' '.join(variant)} --stages {stage_list} \\\n"
         f"    --minutes 8.4 --work /tmp/chain --out \"$OUT\"      # repeated until chain.json lists nothing pending\n"
@@ -118,7 +132,7 @@ def main() -> None:
         f"The report stages ({', '.join(reports)}) ran on the CPU here from the metrics the GPU calls brought back"
         + (f"; the distillation report shows only {', '.join(students)}, the students that ran" if partial_distill else "")
         + (f"; not rendered, since a stage they read did not run: {', '.join(missing)}" if missing else "") + ".\n")
-    (args.dest / "left_out.txt").write_text("\n".join(chain["left_out"]) + "\n")
+    (args.dest / "left_out.txt").write_text("\n".join(left_out) + "\n")
     print(f"{args.dest}: {sum(1 for _ in args.dest.rglob('*') if _.is_file())} files")
 
 

@@ -177,6 +177,7 @@ posttrain:
   eval_rollouts: 10
   seed: 0
   torch_threads: 1
+  checkpoint_every: 25
 evaluate:
   rollouts: 10
   seed: 0
