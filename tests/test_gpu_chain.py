@@ -188,6 +188,15 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
     readme = (dest / "README.md").read_text()
     assert "shows only flow" in readme and "not rendered" in readme  # table1 and the others: their stages did not run
     assert not (dest / "table1.md").exists() and not (dest / "models" / "mlp_unified").exists()
+    slim = tmp_path / "slim"  # a seed's run of the same experts: their ONNX files stay out
+    published = subprocess.run(
+        [sys.executable, str(REPO / "tools" / "publish_chain.py"), "--state", str(tmp_path / "o2"), "--dest", str(slim),
+         "--machine", "test CPU", "--commit", "abc", "--date", "2026-12-22", "--profile", str(changed_profile), "--stages", *both,
+         "distill@flow", "--work", str(tmp_path / "w4"), "--project", str(project), "--without-policies"],
+        capture_output=True, text=True, cwd=REPO)  # fmt: skip
+    assert published.returncode == 0, published.stdout + published.stderr
+    assert not list(slim.rglob("*.onnx")) and (slim / "models" / "experts" / "walk" / "metrics.json").read_text() == walk
+    assert "models/experts/walk/policy.onnx (--without-policies)" in (slim / "left_out.txt").read_text()
 
 
 def test_a_done_stage_whose_outputs_were_left_out_runs_again(tmp_path, project):

@@ -67,6 +67,8 @@ def main() -> None:
     ap.add_argument("--profile", type=Path, required=True)
     ap.add_argument("--variant")
     ap.add_argument("--stages", nargs="+", required=True, help="the chain's stages as run on the GPU")
+    ap.add_argument("--without-policies", action="store_true", help="leave the experts' ONNX files out (a seed's run "
+                    "of experts published already: 1 MB each)")
     ap.add_argument("--work", type=Path, default=ROOT / ".gpu_chain_report")
     ap.add_argument("--project", type=Path, default=ROOT, help="as tools/gpu_chain.py's")
     args = ap.parse_args()
@@ -102,7 +104,11 @@ def main() -> None:
     rendered = [*args.stages, *reports, *(["distill_report"] if partial_distill else [])]
     outs = [o for s in rendered for o in stage_outs(resolve_stage(dvc, params, s))]
     published = lambda rel: any(rel == o or rel.startswith(o + "/") for o in outs)  # noqa: E731
-    copied = [p for pattern in COPIED for p in sorted(args.work.glob(pattern)) if published(str(p.relative_to(args.work)))]
+    patterns = [p for p in COPIED if not (args.without_policies and p.endswith(".onnx"))]
+    copied = [p for pattern in patterns for p in sorted(args.work.glob(pattern)) if published(str(p.relative_to(args.work)))]
+    if args.without_policies:
+        onnx = sorted(args.work.glob("models/experts/*/policy.onnx"))
+        left_out += [f"{p.relative_to(args.work)} (--without-policies)" for p in onnx]
     copied += [args.work / "params.yaml", args.work / "done.json"]
     copied += [p for s in rendered if (p := log_file(args.work, s)).exists()]
     for src in copied:
@@ -128,7 +134,8 @@ def main() -> None:
         f"```bash\npython tools/gpu_chain.py --profile {args.profile} {' '.join(variant)} --stages {stage_list} \\\n"
         f"    --minutes 8.4 --work /tmp/chain --out \"$OUT\"      # repeated until chain.json lists nothing pending\n"
         f"python tools/publish_chain.py --state <the parts> --dest {args.dest} --machine ... --commit ... --date ... \\\n"
-        f"    --profile {args.profile} {' '.join(variant)} --stages {stage_list}\n```\n\n"
+        f"    --profile {args.profile} {' '.join(variant)}{' --without-policies' if args.without_policies else ''} "
+        f"--stages {stage_list}\n```\n\n"
         f"The report stages ({', '.join(reports)}) ran on the CPU here from the metrics the GPU calls brought back"
         + (f"; the distillation report shows only {', '.join(students)}, the students that ran" if partial_distill else "")
         + (f"; not rendered, since a stage they read did not run: {', '.join(missing)}" if missing else "") + ".\n")

@@ -1,0 +1,82 @@
+"""tools/seeds_report.py: the students over DAgger seeds, from published chain folders."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import yaml
+
+from tests.conftest import REPO
+
+PARAMS = yaml.safe_load((REPO / "params.yaml").read_text())
+
+
+def _publish(folder: Path, seed: int, students: dict[str, tuple[int, int, int]], **dagger) -> Path:
+    """A published chain folder: params with `dagger.seed` (and `dagger` overrides), each student's
+    successes of 30 / 10 / 40 episodes on full / extreme / unseen."""
+    params = json.loads(json.dumps(PARAMS)) | {}
+    params["dagger"] = params["dagger"] | {"seed": seed} | dagger
+    (folder / "metrics").mkdir(parents=True)
+    (folder / "params.yaml").write_text(yaml.safe_dump(params))
+    names = {"flow": "OmniXtreme (pretrain only)", "mlp_unified": "Specialist→Unified MLP"}
+    for policy, wins in students.items():
+        sets = {s: {"over_episodes": {"success_rate": w / n, "episodes": n, "mpjpe_mm": 40.0 + seed}}
+                for s, w, n in zip(("full", "extreme", "unseen"), wins, (30, 10, 40), strict=True)}  # fmt: skip
+        (folder / "metrics" / f"{policy}.json").write_text(json.dumps({"method": names[policy], "sets": sets}))
+    return folder
+
+
+def _report(tmp_path: Path, *folders: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(REPO / "tools" / "seeds_report.py"), "--runs", *map(str, folders),
+                           "--out", str(tmp_path / "seeds.md")], capture_output=True, text=True, cwd=REPO)
+
+
+def test_runs_differing_only_in_the_seed_are_one_row_and_others_their_own(tmp_path):
+    tf32 = {"matmul_precision": "high"}
+    runs = [_publish(tmp_path / "s0", 0, {"mlp_unified": (25, 5, 19)}),
+            _publish(tmp_path / "s0f", 0, {"flow": (10, 1, 10)}, **tf32),
+            _publish(tmp_path / "s1", 1, {"mlp_unified": (19, 2, 21)}),
+            _publish(tmp_path / "s1f", 1, {"flow": (12, 3, 12)}, **tf32),
+            _publish(tmp_path / "s2", 2, {"mlp_unified": (24, 7, 21)}),
+            _publish(tmp_path / "f32", 0, {"flow": (25, 6, 25)})]
+    done = _report(tmp_path, *runs)
+    assert done.returncode == 0, done.stderr
+    report = (tmp_path / "seeds.md").read_text()
+    rows = {line.split(" | ")[0] + line.split(" | ")[1]: line for line in report.splitlines() if line.startswith("| ")}
+    mlp = rows["| Specialist→Unified MLP–"]
+    # full: 25, 19, 24 of 30 -> 83.3, 63.3, 80.0 %: mean 75.6, sample std 10.7
+    assert "| 0, 1, 2 | 75.6 ± 10.7 (25/30, 19/30, 24/30) | 41.0 ± 1.0 |" in mlp
+    flows = [line for key, line in rows.items() if key.startswith("| OmniXtreme")]
+    assert len(flows) == 2 and any('`dagger.matmul_precision: "high"`' in f and "| 0, 1 |" in f for f in flows)
+    assert any('`dagger.matmul_precision: "highest"`' in f and "| 0 | 83.3 (25/30) |" in f for f in flows)
+    # the largest groups compared: MLP's three seeds and the TF32 flow pair (full 19-25 vs 10-12 of 30, extreme 2-7 vs 1-3)
+    assert "full (all training motions): every seed of Specialist→Unified MLP succeeds more often than every seed of" in report
+    assert "unseen (held out): every seed of Specialist→Unified MLP" in report
+    assert "extreme (training motions of set extreme): the success ranges over seeds of Specialist→Unified MLP (3" in report
+    assert "**synthetic**" in report  # the default library's experts
+
+
+def test_overlapping_seed_ranges_say_no_ordering_holds(tmp_path):
+    runs = [_publish(tmp_path / "s0", 0, {"mlp_unified": (25, 5, 19), "flow": (19, 1, 19)}),
+            _publish(tmp_path / "s1", 1, {"mlp_unified": (19, 2, 21), "flow": (18, 4, 16)})]
+    assert _report(tmp_path, *runs).returncode == 0
+    report = (tmp_path / "seeds.md").read_text()
+    assert "full (all training motions): the success ranges over seeds" in report and "no ordering" in report
+    assert "extreme (training motions of set extreme): the success ranges over seeds" in report
+
+
+def test_a_folder_that_is_no_published_chain_is_refused_in_one_line_naming_it(tmp_path):
+    good = _publish(tmp_path / "s0", 0, {"flow": (1, 1, 1)})
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    refused = _report(tmp_path, good, empty)
+    assert refused.returncode == 2 and not (tmp_path / "seeds.md").exists()
+    assert refused.stderr.strip().count("\n") == 0 and f"{empty}/params.yaml" in refused.stderr
+    (good / "metrics" / "flow.json").write_text(json.dumps({"method": "x", "sets": {"full": {}}}))
+    refused = _report(tmp_path, good)
+    assert refused.returncode == 2 and "flow.json" in refused.stderr and "lacks one of the sets" in refused.stderr
+    twice = _report(tmp_path, _publish(tmp_path / "a", 0, {"flow": (1, 1, 1)}), _publish(tmp_path / "b", 0, {"flow": (2, 1, 1)}))
+    assert twice.returncode == 2 and f"{tmp_path / 'b'}" in twice.stderr and "seed 0 as" in twice.stderr
