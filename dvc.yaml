@@ -229,6 +229,7 @@ stages:
       - omx_lib/sim/backends.py
       - omx_lib/sim/config.py
       - omx_lib/sim/env.py
+      - omx_lib/sim/fingerprint.py
       - omx_lib/sim/mdp.py
       - omx_lib/sim/obs_layout.py
       - omx_lib/sim/terms.py

@@ -30,7 +30,7 @@ import yaml
 from omx_lib.digest import file_sha256
 from omx_lib.errors import InputError
 from omx_lib.eval.rollout import evaluate_episodes, mean_over_motions
-from omx_lib.io import digest, write_csv, write_json
+from omx_lib.io import write_csv, write_json
 from omx_lib.layout import RESIDUAL_DIR
 from omx_lib.motion.canonical import load_canonical
 from omx_lib.policy.export import FlowWithResidual, export_residual_onnx
@@ -40,7 +40,7 @@ from omx_lib.policy.metadata import RESIDUAL_INPUTS, policy_metadata
 from omx_lib.sim.actuator import ActuatorParams, identified_params, proposed_effects
 from omx_lib.sim.config import POSTTRAIN_EVAL_CONDITIONS, EnvConfig, post_training
 from omx_lib.sim.env import TrackingEnv
-from omx_lib.sim.fingerprint import code_digest
+from omx_lib.sim.fingerprint import resume_key
 from omx_lib.train.posttrain import RESIDUAL_PPO, ResidualEnv, make_residual_runner, train_residual
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section, training_motions, typed_config
 
@@ -111,10 +111,10 @@ def main() -> None:
     ppo = replace(RESIDUAL_PPO, init_noise_std=cfg.init_noise_std)
     runner, vec = make_residual_runner(env, ppo)
     trained_on = {k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}
-    trained_on |= {"base": file_sha256(FLOW_DIR / "checkpoint.pt"), "env_code": code_digest()}
+    trained_on["base"] = file_sha256(FLOW_DIR / "checkpoint.pt")
     if cfg.actuator != "nominal":
         trained_on["identified"] = file_sha256(IDENTIFIED)
-    fingerprint = digest(trained_on, [Path("data/retargeted") / f"{m}.npz" for m in motions])
+    fingerprint = resume_key(trained_on, [Path("data/retargeted") / f"{m}.npz" for m in motions])
     steps_per_iteration = cfg.num_envs * ppo.num_steps_per_env
     curve = train_residual(
         runner, vec, cfg.iterations, cfg.max_train_minutes, steps_per_iteration, OUT_DIR, fingerprint, cfg.checkpoint_every

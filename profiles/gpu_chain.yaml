@@ -9,8 +9,8 @@
 # budgets below count the training of every run of a stage (a resumed stage gets what is left of its
 # budget). On a GPU machine without DVC, tools/gpu_chain.py runs the same stages in calls of a
 # few minutes (README). Variant three_shipped ran on H200s: experts, flow student and its evaluation on
-# 2026-12-22 (reports/gpu/); everything but the from-scratch baseline and Table 1 on 2026-12-24
-# (reports/gpu_chain/). The whole profile has not run on a GPU.
+# 2026-12-22 (reports/gpu/); every stage through Table 1 on 2026-12-24 (reports/gpu_chain/), and the
+# students with DAgger seeds 1 and 2 (reports/gpu_students_over_seeds.md). The whole profile has not run on a GPU.
 overrides:
   motions.cmu_walk: {source: ../shared/fixtures/motions/cmu_12_01_walk.bvh, format: bvh, fps: 0, set: real}
   motions.lafan_dance: {source: ../shared/fixtures/motions/lafan1_dance1_subject2__bvhtools_test2.bvh, format: bvh, fps: 0, set: real}
@@ -74,3 +74,8 @@ variants:
   # folder of its own with the stages distill@flow evaluate@flow distill@mlp_unified evaluate@mlp_unified.
   three_shipped_seed1: {<<: *three_shipped, dagger.seed: 1}
   three_shipped_seed2: {<<: *three_shipped, dagger.seed: 2}
+  # The from-scratch baseline at the paper's matched budget, the shipped experts' summed env steps (128.8 M;
+  # three_shipped's 2 minutes gave it 5 %, of which Warp's compilation took ~80 s): ~13 min of one H200 at
+  # 2026-12-24's rate. On the finished three_shipped chain: --state its parts, the stages through table1,
+  # and --again train_scratch evaluate@scratch table1.
+  three_shipped_scratch_matched: {<<: *three_shipped, scratch.max_train_minutes: 0.0}

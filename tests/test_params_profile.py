@@ -96,3 +96,14 @@ def test_gpu_chain_seed_variants_change_only_the_students_seed():
         seeded = _applied("gpu_chain.yaml", f"three_shipped_seed{seed}")
         assert seeded["dagger"] == base["dagger"] | {"seed": seed} and base["dagger"]["seed"] != seed
         assert {k: v for k, v in seeded.items() if k != "dagger"} == {k: v for k, v in base.items() if k != "dagger"}
+
+
+def test_gpu_chain_matched_scratch_variant_lifts_only_the_time_budget():
+    """The matched from-scratch variant trains to the experts' summed env steps (`env_steps: 0`) with no
+    time budget, and changes nothing else, so the chain's other stages stay done."""
+    base = _applied("gpu_chain.yaml", "three_shipped")
+    matched = _applied("gpu_chain.yaml", "three_shipped_scratch_matched")
+    assert base["scratch"]["max_train_minutes"] > 0 and matched["scratch"]["max_train_minutes"] == 0
+    assert matched["scratch"]["env_steps"] == 0  # 0: the sum of the experts' env steps
+    assert matched["scratch"] | {"max_train_minutes": 0} == base["scratch"] | {"max_train_minutes": 0}
+    assert {k: v for k, v in matched.items() if k != "scratch"} == {k: v for k, v in base.items() if k != "scratch"}

@@ -133,3 +133,25 @@ def test_time_budget_counts_the_runs_resumed(tmp_path, capsys):
     assert "not training again" in capsys.readouterr().out and spent.runner.current_learning_iteration == 2
     left = train(replace(cfg, iterations=3, max_train_minutes=5.0), "squat", [motion], [file], out)
     assert left.runner.current_learning_iteration == 3 and [r["iteration"] for r in left.curve] == [1, 2, 3]
+
+
+def test_a_checkpoint_trained_under_other_env_code_is_not_resumed(tmp_path, capsys, monkeypatch):
+    """DVC reruns a training stage when the env's code changes; the stage must then train in the new env,
+    not resume (or, complete, return) the policy trained in the old one. Same code: it resumes."""
+    import omx_lib.sim.fingerprint as fingerprint
+    from omx_lib.train.expert import ExpertStageConfig, train
+
+    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
+    file = tmp_path / "squat.npz"
+    motion.save(file)
+    cfg = ExpertStageConfig(num_envs=4, iterations=1, eval_rollouts=1, log_every=1, checkpoint_every=1, nthread=1)
+    out = tmp_path / "out"
+    train(cfg, "squat", [motion], [file], out)
+    train(replace(cfg, iterations=2), "squat", [motion], [file], out)
+    assert "squat: resuming at iteration 1" in capsys.readouterr().out
+    before = fingerprint.resume_key({"a": 1}, [file])
+    monkeypatch.setattr(fingerprint, "code_digest", lambda: "an edited reward")
+    assert fingerprint.resume_key({"a": 1}, [file]) != before  # the key the student and residual runners use too
+    train(replace(cfg, iterations=3), "squat", [motion], [file], out)
+    printed = capsys.readouterr().out
+    assert "resuming" not in printed and "squat it     1" in printed

@@ -177,7 +177,11 @@ class TrackingEnv:
         # A host sync is free on the CPU, and skipping the reset work there when nothing ended pays; on
         # a GPU every step restarts its masked worlds (an empty mask changes nothing) rather than wait.
         self.skip_idle_restarts = self.device.type == "cpu"
-        compiled = (lambda fn: torch.compile(fn, dynamic=False)) if cfg.compile else (lambda fn: fn)
+        # On the CPU the compiled functions' Python wrappers (buffer allocation, size checks) are much of what
+        # the step spends outside the physics at 64 worlds; Inductor's C++ wrapper runs them in C++, same
+        # kernels (2.4 points less overhead at 64 worlds, benchmarks/RESULTS.md session 27).
+        options = {"cpp_wrapper": True} if self.device.type == "cpu" else None
+        compiled = (lambda fn: torch.compile(fn, dynamic=False, options=options)) if cfg.compile else (lambda fn: fn)
         self._step_outcome, self._observation_groups = compiled(step_outcome), compiled(current_observation_groups)
         self._frame_observation_groups = compiled(observation_groups)
         self._restart_worlds = compiled(restart_worlds)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+from collections.abc import Sequence
 from dataclasses import asdict, replace
 from pathlib import Path
 
@@ -38,6 +39,13 @@ def code_digest() -> str:
             h.update(path.read_bytes())
     h.update(g1_xml_path().read_bytes())
     return h.hexdigest()[:16]
+
+
+def resume_key(config: dict, files: Sequence[Path] = ()) -> str:
+    """What a training checkpoint must match to be resumed: its run's config, the bytes of `files`
+    (motions, teachers) and the env's code. A checkpoint trained under other env code learned another
+    env: the stage, rerun by DVC for that code, starts over rather than resume it."""
+    return digest(config | {"env_code": code_digest()}, files)
 
 
 def config_digest(cfg: EnvConfig) -> str:

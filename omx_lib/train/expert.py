@@ -20,12 +20,12 @@ from pathlib import Path
 import torch
 
 from omx_lib.errors import InputError
-from omx_lib.io import digest, write_json
+from omx_lib.io import write_json
 from omx_lib.layout import EXPERTS_DIR, SHIPPED_EXPERTS_DIR
 from omx_lib.motion.canonical import Motion
 from omx_lib.sim.config import EnvConfig, expert_training
 from omx_lib.sim.env import TrackingEnv
-from omx_lib.sim.fingerprint import env_fingerprint, fingerprint_changes
+from omx_lib.sim.fingerprint import env_fingerprint, fingerprint_changes, resume_key
 from omx_lib.train.ppo import PpoConfig, load_checkpoint, make_runner, save_checkpoint
 
 
@@ -118,7 +118,7 @@ def train(cfg: ExpertStageConfig, name: str, motions: list[Motion], motion_files
     checkpoint, timing_file = out / "checkpoint.pt", out / "timing.json"
     torch.manual_seed(cfg.seed)
     runner, vec = make_runner(TrackingEnv(env_cfg, motions), ppo)
-    fingerprint = digest({k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}, motion_files)
+    fingerprint = resume_key({k: v for k, v in asdict(cfg).items() if k not in NOT_RESUME_KEYS}, motion_files)
     curve: list[dict] = []
     timing: dict = {"train_wall_s": 0.0, "row_wall_s": []}
     resumed = False

@@ -11,13 +11,13 @@ import torch
 from torch import nn
 
 from omx_lib.errors import InputError
-from omx_lib.io import digest
 from omx_lib.layout import EXPERTS_DIR
 from omx_lib.motion.canonical import Motion, load_canonical
 from omx_lib.policy.flow import FlowPolicyConfig
 from omx_lib.policy.loaders import build_student, load_expert
 from omx_lib.sim.config import EnvConfig, distillation
 from omx_lib.sim.env import TrackingEnv
+from omx_lib.sim.fingerprint import resume_key
 from omx_lib.sim.obs_layout import student_inputs
 from omx_lib.train.dagger import DaggerConfig, DistillResult, ExpertPanel, distill
 from omx_lib.train.dagger_data import SCHEMA_VERSION as DAGGER_SCHEMA_VERSION
@@ -102,7 +102,7 @@ def distill_student(
     # What a checkpoint must match to be resumed: everything but the number of rounds, and rounds
     # on disk this code can read.
     resumable = keyed | {"dagger": asdict(cfg.dagger) | {"rounds": None}, "dagger_schema": DAGGER_SCHEMA_VERSION}
-    fingerprint = digest(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
+    fingerprint = resume_key(resumable, [EXPERTS_DIR / m / "checkpoint.pt" for m in motions] + motion_files)
     out.mkdir(parents=True, exist_ok=True)
     checkpoint = out / "checkpoint.pt"
     job = _Job(
