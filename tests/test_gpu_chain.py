@@ -315,3 +315,16 @@ def test_the_published_left_out_list_holds_every_calls_but_what_the_last_parts_b
         (tmp_path / name).write_text(json.dumps(rec))
     (tmp_path / "chain.json").write_text(json.dumps(last))
     assert publish_chain.left_out_over_calls(tmp_path, last) == ["flow/checkpoint.pt (199 MiB)", "scratch.pt (5 MiB)"]
+
+
+def test_an_overlay_applies_a_table4_row_over_the_chain_s_variant():
+    base = gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", "three_shipped")
+    row = gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", "three_shipped",
+                                 overlays=(str(REPO / "profiles" / "ablation.yaml") + ":pt-mc",))
+    assert base["posttrain"]["adr"] and not row["posttrain"]["adr"] and not row["posttrain"]["ps"]
+    assert row["posttrain"] | {"adr": True, "ps": True} == base["posttrain"]  # the row's flags, nothing else
+    assert {k: v for k, v in row.items() if k != "posttrain"} == {k: v for k, v in base.items() if k != "posttrain"}
+    with pytest.raises(gpu_chain.ChainError, match="expected PROFILE:VARIANT"):
+        gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", "three_shipped", overlays=("pt-mc",))
+    with pytest.raises(gpu_chain.ChainError, match="unknown variant"):
+        gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", None, overlays=(f"{REPO}/profiles/ablation.yaml:pt-x",))

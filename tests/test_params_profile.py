@@ -107,3 +107,24 @@ def test_gpu_chain_matched_scratch_variant_lifts_only_the_time_budget():
     assert matched["scratch"]["env_steps"] == 0  # 0: the sum of the experts' env steps
     assert matched["scratch"] | {"max_train_minutes": 0} == base["scratch"] | {"max_train_minutes": 0}
     assert {k: v for k, v in matched.items() if k != "scratch"} == {k: v for k, v in base.items() if k != "scratch"}
+
+
+def test_table4_rows_add_one_term_each_and_print_as_dvc_set_flags(tmp_path):
+    """profiles/ablation.yaml holds Table 4's rows once (tools/ablation.sh and the GPU chain read it): +MC,
+    +MC+ADR, Full (+PS), Full with the identified actuator. --dvc-set prints a row as `dvc exp run -S`
+    values and leaves the params file as it is; --variants names the rows in the table's order."""
+    rows = {name: _applied("ablation.yaml", name)["posttrain"] for name in ("pt-mc", "pt-mc-adr", "pt-full", "pt-identified")}
+    flags = {name: (r["mc"], r["adr"], r["ps"], r["actuator"]) for name, r in rows.items()}
+    assert flags == {"pt-mc": (True, False, False, "nominal"), "pt-mc-adr": (True, True, False, "nominal"),
+                     "pt-full": (True, True, True, "nominal"), "pt-identified": (True, True, True, "identified")}
+    params = tmp_path / "params.yaml"
+    params.write_bytes((REPO / "params.yaml").read_bytes())
+    run = lambda *a: subprocess.run([sys.executable, str(TOOL), str(REPO / "profiles" / "ablation.yaml"), *a,  # noqa: E731
+                                     "--params", str(params)], capture_output=True, text=True)
+    printed = run("--variant", "pt-mc-adr", "--dvc-set")
+    assert printed.returncode == 0 and printed.stdout.split() == [
+        "posttrain.mc=true", "posttrain.adr=true", "posttrain.ps=false", "posttrain.actuator=nominal"]
+    assert params.read_bytes() == (REPO / "params.yaml").read_bytes()
+    assert run("--variants").stdout.split() == ["pt-mc", "pt-mc-adr", "pt-full", "pt-identified"]
+    unknown = run("--variant", "pt-none", "--dvc-set")
+    assert unknown.returncode != 0 and "unknown variant 'pt-none'" in unknown.stderr and not unknown.stdout

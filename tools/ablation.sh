@@ -13,14 +13,15 @@
 #   SEEDS="0" bash tools/ablation.sh pt-mc pt-full
 set -euo pipefail
 cd "$(dirname "$0")/.."
-declare -A FLAGS=(
-  [pt-mc]="-S posttrain.mc=true -S posttrain.adr=false -S posttrain.ps=false -S posttrain.actuator=nominal"
-  [pt-mc-adr]="-S posttrain.mc=true -S posttrain.adr=true -S posttrain.ps=false -S posttrain.actuator=nominal"
-  [pt-full]="-S posttrain.mc=true -S posttrain.adr=true -S posttrain.ps=true -S posttrain.actuator=nominal"
-  [pt-identified]="-S posttrain.mc=true -S posttrain.adr=true -S posttrain.ps=true -S posttrain.actuator=identified"
-)
+ROWS=profiles/ablation.yaml  # the rows' posttrain flags (the GPU chain reads the same file)
+mapfile -t ROW_NAMES < <(python tools/params_profile.py "$ROWS" --variants)
+declare -A FLAGS=()
+for variant in "${ROW_NAMES[@]}"; do
+  sets=$(python tools/params_profile.py "$ROWS" --variant "$variant" --dvc-set) || exit 2
+  FLAGS[$variant]=$(printf -- '-S %s ' $sets)
+done
 variants=("$@")
-[ ${#variants[@]} -gt 0 ] || variants=(pt-mc pt-mc-adr pt-full pt-identified)
+[ ${#variants[@]} -gt 0 ] || variants=("${ROW_NAMES[@]}")
 git diff --quiet HEAD -- . ':(exclude)reports/ablation' || {
   echo "tools/ablation.sh: the workspace has uncommitted changes (commit or stash them first)" >&2; exit 2; }
 # `dvc exp run` checks out a detached HEAD while an experiment runs: if one is stopped mid-run, put the

@@ -53,12 +53,18 @@ class ChainError(ValueError):
     pass
 
 
-def chain_params(profile_file: Path, variant: str | None, project: Path = ROOT) -> dict:
+def chain_params(profile_file: Path, variant: str | None, project: Path = ROOT, overlays: tuple[str, ...] = ()) -> dict:
+    """The project's params under the profile (and variant), then each overlay `PROFILE:VARIANT` in turn
+    (e.g. profiles/ablation.yaml:pt-mc, a row of Table 4)."""
     params = yaml.safe_load((project / "params.yaml").read_text())
-    try:
-        apply_profile(params, profile_overrides(yaml.safe_load(profile_file.read_text()), variant))
-    except ProfileError as e:
-        raise ChainError(f"{profile_file}: {e}") from e
+    layers = [(profile_file, variant)] + [(Path(o.rpartition(":")[0]), o.rpartition(":")[2]) for o in overlays]
+    for file, name in layers:
+        if not file.name:
+            raise ChainError(f"--overlay {name!r}: expected PROFILE:VARIANT")
+        try:
+            apply_profile(params, profile_overrides(yaml.safe_load(file.read_text()), name))
+        except ProfileError as e:
+            raise ChainError(f"{file}: {e}") from e
     return params
 
 
@@ -312,6 +318,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--profile", type=Path, required=True)
     ap.add_argument("--variant")
+    ap.add_argument("--overlay", action="append", default=[], help="PROFILE:VARIANT applied after the profile's "
+                    "variant, e.g. profiles/ablation.yaml:pt-mc (repeatable)")
     ap.add_argument("--stages", nargs="+", required=True, help="in the order to run, e.g. distill@flow")
     ap.add_argument("--minutes", type=float, required=True, help="stop the running stage this long after the call began")
     ap.add_argument("--work", type=Path, default=ROOT / ".gpu_chain")
@@ -329,7 +337,7 @@ def main() -> None:
     args = ap.parse_args()
     deadline = time.time() + 60.0 * args.minutes
     try:
-        params = chain_params(args.profile, args.variant, args.project)
+        params = chain_params(args.profile, args.variant, args.project, tuple(args.overlay))
         dvc = yaml.safe_load((args.project / "dvc.yaml").read_text())
         stages = [resolve_stage(dvc, params, name) for name in args.stages]
         derived = derived_from_chain(dvc, params, stages)
@@ -369,7 +377,7 @@ def main() -> None:
         p.unlink()
     record = pack(args.work, args.out, int(args.max_file_mib * 2**20))
     record |= {"done": done, "pending": [s["name"] for s in stages if s["name"] not in done],
-               "profile": str(args.profile), "variant": args.variant}
+               "profile": str(args.profile), "variant": args.variant, "overlays": args.overlay}
     (args.out / "chain.json").write_text(json.dumps(record, indent=1))
     print(f"done {len(done)}, pending {record['pending']};",
           f"packed {len(record['packed'])} files, left out {len(record['left_out'])}")

@@ -60,6 +60,9 @@ def main() -> None:
     ap.add_argument("profile", type=Path)
     ap.add_argument("--variant")
     ap.add_argument("--params", type=Path, default=ROOT / "params.yaml", help="the params file to rewrite")
+    ap.add_argument("--variants", action="store_true", help="print the profile's variant names, one per line")
+    ap.add_argument("--dvc-set", action="store_true", help="print the overrides as `key=value` lines for `dvc exp "
+                    "run -S` (checked against the params file, which is left as it is)")
     args = ap.parse_args()
     # Here only: tools/gpu_experts.py imports this module on the GPU machine, which has no ruamel.
     from ruamel.yaml import YAML
@@ -71,11 +74,18 @@ def main() -> None:
         profile = yaml.safe_load(args.profile.read_text())
         if not isinstance(profile, dict):
             raise ProfileError("not a mapping with `overrides`")
+        if args.variants:
+            print("\n".join(profile.get("variants") or {}))
+            return
         overrides = profile_overrides(profile, args.variant)
         params = round_trip.load(args.params)
         apply_profile(params, overrides)
     except (OSError, yaml.YAMLError, YAMLError, ProfileError) as e:
         sys.exit(f"error: {args.profile}: {str(e).splitlines()[0]}")
+    if args.dvc_set:
+        for key, value in overrides.items():
+            print(f"{key}={yaml.safe_dump(value, default_flow_style=True).splitlines()[0]}")
+        return
     tmp = args.params.with_suffix(".yaml.tmp")
     round_trip.dump(params, tmp)
     tmp.replace(args.params)

@@ -66,6 +66,7 @@ def main() -> None:
     ap.add_argument("--date", required=True)
     ap.add_argument("--profile", type=Path, required=True)
     ap.add_argument("--variant")
+    ap.add_argument("--overlay", action="append", default=[], help="as tools/gpu_chain.py's")
     ap.add_argument("--stages", nargs="+", required=True, help="the chain's stages as run on the GPU")
     ap.add_argument("--without-policies", action="store_true", help="leave the experts' ONNX files out (a seed's run "
                     "of experts published already: 1 MB each)")
@@ -79,7 +80,7 @@ def main() -> None:
     left_out = left_out_over_calls(args.state, chain)
     if args.work.exists():
         shutil.rmtree(args.work)
-    variant = ["--variant", args.variant] if args.variant else []
+    variant = (["--variant", args.variant] if args.variant else []) + [w for o in args.overlay for w in ("--overlay", o)]
     ran = lambda need: any(s == need or (need.endswith("@") and s.startswith(need)) for s in args.stages)  # noqa: E731
     reports = [r for r, needs in REPORT_NEEDS.items() if all(ran(n) for n in needs)]
     students = [name for name, stage in STUDENT_STAGES.items() if ran(stage)]
