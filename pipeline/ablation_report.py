@@ -1,5 +1,5 @@
 """Stage ablation_report: reports/ablation.md from the recorded experiments in reports/ablation/*.json
-(written by tools/ablation.sh), in the paper's order: fewer mechanisms first, then by name."""
+(written by tools/ablation.sh), in the paper's order (`table_order`)."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 from omx_lib.io import write_text
-from omx_lib.report.ablation import ablation_markdown
+from omx_lib.report.ablation import ablation_markdown, table_order
 from pipeline.common import experts_are_synthetic, load_params, main_guard
 
 RECORDS = Path("reports/ablation")
@@ -17,8 +17,7 @@ REPORT = Path("reports/ablation.md")
 def main() -> None:
     records = [json.loads(p.read_text()) for p in sorted(RECORDS.glob("*.json"))]
     runs = [(r["name"], r["params"], r["metrics"], r["commit"]) for r in records]
-    runs.sort(key=lambda r: (sum(bool(r[1].get(k)) for k in ("mc", "adr", "ps")), r[0]))
-    write_text(REPORT, ablation_markdown(runs, experts_are_synthetic(load_params())))
+    write_text(REPORT, ablation_markdown(table_order(runs), experts_are_synthetic(load_params())))
     print(f"wrote {REPORT} from {len(runs)} experiments")
 
 

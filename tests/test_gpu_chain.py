@@ -181,6 +181,7 @@ def test_a_chain_resumes_on_a_fresh_folder_from_its_parts_and_publishes_its_repo
     assert (dest / "params.yaml").read_text() == (tmp_path / "w2" / "params.yaml").read_text()
     report = (dest / "experts.md").read_text()
     assert report.startswith("> **Measured on one test CPU, 2026-12-22, commit abc**") and "walk" in report
+    assert json.loads((dest / "provenance.json").read_text()) == {"machine": "test CPU", "date": "2026-12-22", "commit": "abc"}
     assert (dest / "models" / "experts" / "walk" / "metrics.json").read_text() == walk
     assert (dest / "models" / "experts" / "squat" / "policy.onnx").stat().st_size > 0  # the experts' small policies
     distill = (dest / "distill.md").read_text()

@@ -190,6 +190,22 @@ def test_ablation_rows_are_variants_with_mean_and_spread_over_their_seeds():
         ablation_markdown([runs[0], _ablation_run("pt-mc-adr-seed1", 1, 0.7, adr=False)], synthetic=True)
 
 
+def test_an_ablation_variant_of_another_base_policy_follows_its_own_base_row():
+    """One base per actuator when every variant trained on it (the CPU's DVC experiments); a variant whose
+    base differs (another GPU session's flow student) gets its own None row and the table says why."""
+    from omx_lib.report.ablation import ablation_markdown
+
+    # (the helper's base MPJPE follows the run's success: equal successes, equal bases)
+    shared = ablation_markdown([_ablation_run("pt-mc-adr-seed0", 0, 0.5), _ablation_run("pt-mc-seed0", 0, 0.5, adr=False)], True)
+    assert shared.count("| None (base only)") == 1 and "Not every variant" not in shared
+    other_base = _ablation_run("pt-mc-seed1", 1, 0.5, adr=False)  # seed 1: base success 10 % instead of 0
+    table = ablation_markdown([_ablation_run("pt-mc-adr-seed0", 0, 0.5), other_base], True)
+    rows = [line for line in table.splitlines() if line.startswith("| None") or line.startswith("| pt-")]
+    names = ["| None (base only)", "| pt-mc-adr (MC+ADR)", "| None (base only)", "| pt-mc (MC)"]
+    assert [r.split(" | ")[0] for r in rows] == names
+    assert "| 1 | 10.0 |" in rows[2] and "Not every variant post-trained the same base policy" in table
+
+
 def _residual_runner(squat: object, seed: int):
     torch.manual_seed(seed)
     cfg = EnvConfig(num_envs=2, history_steps=15)

@@ -141,6 +141,8 @@ def main() -> None:
         + (f"; the distillation report shows only {', '.join(students)}, the students that ran" if partial_distill else "")
         + (f"; not rendered, since a stage they read did not run: {', '.join(missing)}" if missing else "") + ".\n")
     (args.dest / "left_out.txt").write_text("\n".join(left_out) + "\n")
+    provenance = {"machine": args.machine, "date": args.date, "commit": args.commit}
+    (args.dest / "provenance.json").write_text(json.dumps(provenance, indent=1) + "\n")
     print(f"{args.dest}: {sum(1 for _ in args.dest.rglob('*') if _.is_file())} files")
 
 

@@ -41,6 +41,11 @@ def variants(runs: list[Run]) -> dict[str, list[Run]]:
     return groups
 
 
+def table_order(runs: list[Run]) -> list[Run]:
+    """The paper's order: fewer mechanisms first, then by name."""
+    return sorted(runs, key=lambda r: (sum(bool(r[1].get(k)) for k in ("mc", "adr", "ps")), r[0]))
+
+
 def _cells(metrics: list[dict]) -> str:
     """The metric columns as mean ± std over `metrics` (one dict per seed), then episodes per seed."""
     cells = []
@@ -52,8 +57,13 @@ def _cells(metrics: list[dict]) -> str:
     return "| " + " | ".join([*cells, "/".join(episodes)]) + " |"
 
 
-def ablation_markdown(runs: list[Run], synthetic: bool) -> str:
-    """`runs` in table order (see `variants` for the seeds' grouping)."""
+CPU_RECORDS = ("Each row is rendered from `reports/ablation/<experiment>.json` (written by",
+               "`bash tools/ablation.sh`); the commit is the one the experiment ran on.")
+
+
+def ablation_markdown(runs: list[Run], synthetic: bool, records: tuple[str, ...] = CPU_RECORDS) -> str:
+    """`runs` in table order (see `variants` for the seeds' grouping); `records`: the caption's lines on
+    where the rows come from."""
     rates = [m[CONDITION][p]["success_rate"] for _, _, m, _ in runs for p in ("base", "posttrained")]
     lines = header("Post-training ablation (paper Table 4)", synthetic, rates)
     lines += [
@@ -66,26 +76,31 @@ def ablation_markdown(runs: list[Run], synthetic: bool) -> str:
         "Clipped = share of physics substeps in which the envelope cut some joint's PD torque; knee braking =",
         "share of control steps with a knee braking beyond 150 W. Each cell is the mean ± standard deviation",
         "(n - 1) over the variant's seeds (`posttrain.seed`: the residual's training and the evaluation",
-        "episodes). Each row is rendered from `reports/ablation/<experiment>.json` (written by",
-        "`bash tools/ablation.sh`); the commit is the one the experiment ran on.",
+        f"episodes). {records[0]}",
+        *records[1:],
         "",
         "| variant | commit | seeds | " + " | ".join(c for _, c, _, _ in COLUMNS) + " | episodes per seed |",
         "|---" * (len(COLUMNS) + 4) + "|",
     ]
-    based: set[str] = set()
+    based: dict[str, str] = {}  # actuator -> the cells of its last None row
+    rebased = False
     for variant, members in variants(runs).items():
         params = members[0][1]
         actuator = params.get("actuator", "nominal")
         suffix = "" if actuator == "nominal" else f", {actuator} actuator"
         commits = ", ".join(dict.fromkeys(c for *_, c in members))
         seeds = ", ".join(str(p.get("seed", 0)) for _, p, _, _ in members)
-        if actuator not in based:
-            based.add(actuator)
-            base = [m[CONDITION]["base"] for _, _, m, _ in members]
-            lines.append(f"| None (base only{suffix}) | {commits} | {seeds} " + _cells(base))
+        base = _cells([m[CONDITION]["base"] for _, _, m, _ in members])
+        if based.get(actuator) != base:  # a variant of another base policy gets its own None row
+            rebased |= actuator in based
+            based[actuator] = base
+            lines.append(f"| None (base only{suffix}) | {commits} | {seeds} " + base)
         flags = "+".join(k.upper() for k in ("mc", "adr", "ps") if params.get(k)) or "residual, no mechanism"
         posttrained = [m[CONDITION]["posttrained"] for _, _, m, _ in members]
         lines.append(f"| {variant} ({flags}{suffix}) | {commits} | {seeds} " + _cells(posttrained))
     if not runs:
         lines.append("| (no experiments recorded: run `bash tools/ablation.sh`) |" + " |" * (len(COLUMNS) + 3))
+    if rebased:
+        lines += ["", "Not every variant post-trained the same base policy (each GPU session distills its own flow "
+                  "student): a variant is compared with the `None` row above it, whose base it trained on."]
     return "\n".join(lines) + "\n"
