@@ -95,15 +95,23 @@ def test_onnx_policy_matches_the_torch_policy(tmp_path):
     assert one_by_one == pytest.approx(expected, abs=1e-4) and batched == pytest.approx(expected, abs=1e-4)
 
 
-def test_a_stale_checkpoint_does_not_change_what_the_same_seed_trains(tmp_path):
-    """A checkpoint of another config is set aside; the run then trains exactly what a fresh run of
-    the same seed trains (it used to inherit the stale runner's draws from the global generator)."""
-    from omx_lib.train.expert import ExpertStageConfig, train
+def _squat_run(tmp_path: Path, iterations: int):
+    """The synthetic squat retargeted and saved under tmp_path, and a 4-world expert config of `iterations`."""
+    from omx_lib.train.expert import ExpertStageConfig
 
     motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
     file = tmp_path / "squat.npz"
     motion.save(file)
-    cfg = ExpertStageConfig(num_envs=4, iterations=1, eval_rollouts=1, log_every=1, checkpoint_every=1, nthread=1)
+    return motion, file, ExpertStageConfig(num_envs=4, iterations=iterations, eval_rollouts=1, log_every=1, checkpoint_every=1,
+                                           nthread=1)  # fmt: skip
+
+
+def test_a_stale_checkpoint_does_not_change_what_the_same_seed_trains(tmp_path):
+    """A checkpoint of another config is set aside; the run then trains exactly what a fresh run of
+    the same seed trains (it used to inherit the stale runner's draws from the global generator)."""
+    from omx_lib.train.expert import train
+
+    motion, file, cfg = _squat_run(tmp_path, iterations=1)
     stale, fresh = tmp_path / "stale", tmp_path / "fresh"
     train(replace(cfg, init_noise_std=0.7), "squat", [motion], [file], stale)  # another config: its checkpoint is stale
     saved = [train(cfg, "squat", [motion], [file], out).runner.alg.save() for out in (stale, fresh)]
@@ -118,12 +126,9 @@ def test_time_budget_counts_the_runs_resumed(tmp_path, capsys):
     """`max_train_minutes` is the training time over every run of the stage: a stage stopped after
     its budget was spent (in its evaluation, or by a call's deadline) does not train again, and one
     resumed with time left trains on."""
-    from omx_lib.train.expert import ExpertStageConfig, train
+    from omx_lib.train.expert import train
 
-    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
-    file = tmp_path / "squat.npz"
-    motion.save(file)
-    cfg = ExpertStageConfig(num_envs=4, iterations=2, eval_rollouts=1, log_every=1, checkpoint_every=1, nthread=1)
+    motion, file, cfg = _squat_run(tmp_path, iterations=2)
     out = tmp_path / "out"
     train(cfg, "squat", [motion], [file], out)
     timing = json.loads((out / "timing.json").read_text())
@@ -139,12 +144,9 @@ def test_a_checkpoint_trained_under_other_env_code_is_not_resumed(tmp_path, caps
     """DVC reruns a training stage when the env's code changes; the stage must then train in the new env,
     not resume (or, complete, return) the policy trained in the old one. Same code: it resumes."""
     import omx_lib.sim.fingerprint as fingerprint
-    from omx_lib.train.expert import ExpertStageConfig, train
+    from omx_lib.train.expert import train
 
-    motion, _ = retarget_human(human_from_clip(generate("squat"), "squat"), RetargetConfig(progress=False))
-    file = tmp_path / "squat.npz"
-    motion.save(file)
-    cfg = ExpertStageConfig(num_envs=4, iterations=1, eval_rollouts=1, log_every=1, checkpoint_every=1, nthread=1)
+    motion, file, cfg = _squat_run(tmp_path, iterations=1)
     out = tmp_path / "out"
     train(cfg, "squat", [motion], [file], out)
     train(replace(cfg, iterations=2), "squat", [motion], [file], out)

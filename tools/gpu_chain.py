@@ -87,6 +87,11 @@ def _substitute(value: object, scope: dict) -> object:
     return value
 
 
+def _foreach_items(stage: dict, params: dict) -> list | dict:
+    foreach = stage["foreach"]  # `${expert_motions}`, or the items themselves
+    return _lookup(params, foreach[2:-1]) if isinstance(foreach, str) else foreach
+
+
 def resolve_stage(dvc: dict, params: dict, name: str) -> dict:
     """The stage `name` (`stage` or `stage@item`) of dvc.yaml, with its cmd, deps and outs resolved."""
     base, _, item = name.partition("@")
@@ -98,8 +103,7 @@ def resolve_stage(dvc: dict, params: dict, name: str) -> dict:
         if item:
             raise ChainError(f"stage {base!r} is not a foreach stage: {name!r}")
         return {"name": name} | _substitute(stage, params)
-    foreach = stage["foreach"]  # `${expert_motions}`, or the items themselves
-    items = _lookup(params, foreach[2:-1]) if isinstance(foreach, str) else foreach
+    items = _foreach_items(stage, params)
     keys = list(items)
     if item not in [str(k) for k in keys]:
         raise ChainError(f"stage {base!r} has no item {item!r} under these params (items: {keys})")
@@ -155,9 +159,7 @@ def project_stages(dvc: dict, params: dict) -> list[dict]:
     """Every stage of dvc.yaml, each `foreach` item its own, resolved under `params`."""
     names = []
     for base, stage in dvc["stages"].items():
-        foreach = stage.get("foreach")
-        items = (_lookup(params, foreach[2:-1]) if isinstance(foreach, str) else foreach) if foreach else None
-        names += [base] if items is None else [f"{base}@{k}" for k in items]
+        names += [f"{base}@{k}" for k in _foreach_items(stage, params)] if "foreach" in stage else [base]
     return [resolve_stage(dvc, params, n) for n in names]
 
 

@@ -40,18 +40,20 @@ def _differences(group: list[StudentRun], groups: list[list[StudentRun]]) -> str
     return ", ".join(f"`{k}: {mine.get(k, '(unset)')}`" for k in keys)
 
 
+def _over_seeds(values: list[float]) -> str:
+    """mean ± standard deviation (n - 1); the mean alone for one seed."""
+    return mean_std(statistics.fmean(values), statistics.stdev(values) if len(values) > 1 else float("nan"), 1)
+
+
 def _success(group: list[StudentRun], set_name: str) -> str:
     """Success (%) mean ± std over seeds, then each seed's successes/episodes."""
     stats = [g.sets[set_name]["over_episodes"] for g in group]
-    rates = [100.0 * s["success_rate"] for s in stats]
-    spread = statistics.stdev(rates) if len(rates) > 1 else float("nan")
     counts = ", ".join(f"{round(s['success_rate'] * s['episodes'])}/{s['episodes']}" for s in stats)
-    return f"{mean_std(statistics.fmean(rates), spread, 1)} ({counts})"
+    return f"{_over_seeds([100.0 * s['success_rate'] for s in stats])} ({counts})"
 
 
 def _mpjpe(group: list[StudentRun], set_name: str) -> str:
-    values = [g.sets[set_name]["over_episodes"]["mpjpe_mm"] for g in group]
-    return mean_std(statistics.fmean(values), statistics.stdev(values) if len(values) > 1 else float("nan"), 1)
+    return _over_seeds([g.sets[set_name]["over_episodes"]["mpjpe_mm"] for g in group])
 
 
 def _overlap_lines(groups: list[list[StudentRun]]) -> list[str]:
