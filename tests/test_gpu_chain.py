@@ -329,3 +329,29 @@ def test_an_overlay_applies_a_table4_row_over_the_chain_s_variant():
         gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", "three_shipped", overlays=("pt-mc",))
     with pytest.raises(gpu_chain.ChainError, match="unknown variant"):
         gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", None, overlays=(f"{REPO}/profiles/ablation.yaml:pt-x",))
+
+
+def test_a_done_stage_named_again_and_stopped_at_the_deadline_runs_on_in_the_next_call(tmp_path):
+    """A done stage run again (--again) and stopped at a deadline is no longer done: the next call,
+    which does not name it, resumes it, and the stage that reads its output runs again after it; its
+    wall time is that of its new runs only."""
+    project = tmp_path / "project"
+    project.mkdir()
+    (project / "params.yaml").write_text("nap: {seconds: 0}\n")
+    (project / "dvc.yaml").write_text(yaml.safe_dump({"stages": {
+        "nap": {"cmd": "sleep ${nap.seconds} && date +%s%N > rested", "outs": ["rested"]},
+        "copy": {"cmd": "cp rested copied", "deps": ["rested"], "outs": ["copied"]}}}))  # fmt: skip
+    profile = tmp_path / "none.yaml"
+    profile.write_text("overrides: {}\n")
+    args = ["--profile", profile, "--stages", "nap", "copy", "--work", tmp_path / "w", "--out", tmp_path / "o"]
+    assert _chain(project, *args, "--minutes", 1).returncode == 0
+    (project / "params.yaml").write_text("nap: {seconds: 3}\n")
+    stopped = _chain(project, *args, "--minutes", 1.5 / 60, "--again", "nap")
+    assert "nap: stopped at the deadline" in stopped.stdout, stopped.stdout + stopped.stderr
+    assert yaml.safe_load((tmp_path / "o" / "chain.json").read_text())["pending"] == ["nap", "copy"]
+    finished = _chain(project, *args, "--minutes", 1)
+    assert "nap: exit 0" in finished.stdout and "copy: exit 0" in finished.stdout, finished.stdout + finished.stderr
+    w = tmp_path / "w"
+    assert (w / "copied").read_text() == (w / "rested").read_text()
+    wall_s = yaml.safe_load((tmp_path / "o" / "chain.json").read_text())["done"]["nap"]["wall_s"]
+    assert 4.0 <= wall_s < 20.0  # 1.5 s stopped + 3 s finished, the first 0 s run not counted

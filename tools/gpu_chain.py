@@ -355,10 +355,17 @@ def main() -> None:
     env = stage_env()
     failed = None
     run = stages_to_run(stages, done, args.work, args.keep_done, tuple(args.again))
+    # A done stage picked to run again is not done from here on: stopped at the deadline, or never
+    # reached, it must run in the next call too, without being named again.
+    again_done = {name: done.pop(name) for name in run if name in done}
+    for name in again_done:  # the new result's wall time is its new runs' alone
+        spent.pop(name, None)
+    done_file.write_text(json.dumps(done, indent=1))
+    spent_file.write_text(json.dumps(spent, indent=1))
     for stage in stages:
         if stage["name"] not in run:
             continue
-        if stage["name"] in done:
+        if stage["name"] in again_done:
             print(f"{stage['name']}: done in an earlier call, runs again: {run[stage['name']]}", flush=True)
         print(f"{time.strftime('%H:%M:%S')} {stage['name']}: {stage['cmd']}", flush=True)
         rc, wall_s = run_stage(stage, args.work, deadline, env)
