@@ -98,6 +98,11 @@ def test_a_left_out_file_with_a_linked_files_bytes_is_copied_from_it_on_a_fresh_
     assert record["copied_from_the_project"] == {"models/experts/walk/checkpoint.pt": "models/shipped_experts/walk/checkpoint.pt"}
     assert [r.split(" ")[0] for r in record["left_out"]] == ["models/experts/walk/trained.pt"]
     assert sum(p.stat().st_size for p in out.glob("chain.tar.*")) < 100_000  # the 3 MB files did not travel
+    roomy = tmp_path / "roomy"
+    roomy.mkdir()
+    record = gpu_chain.pack(work, roomy, max_file_bytes=8_000_000)  # room for the trained checkpoint
+    assert record["copied_from_the_project"] == {"models/experts/walk/checkpoint.pt": "models/shipped_experts/walk/checkpoint.pt"}
+    assert "models/experts/walk/trained.pt" in record["packed"] and "models/experts/walk/checkpoint.pt" not in record["packed"]
 
     def fresh(name: str) -> Path:
         folder = tmp_path / name

@@ -12,11 +12,11 @@ is stopped (SIGTERM) and resumes from its checkpoint in the next call (the stage
 DAgger datasets and files over `--max-file-mib` (listed in `chain.json`). Unpacked from `--state` at the
 start of a call on a fresh machine, they resume the chain there: a stage done in an earlier call runs
 again if a stage that runs reads one of its outputs that was left out (e.g. an expert's checkpoint, which a
-pending distillation reads), and then so does every done stage that reads its outputs. A left-out
-file with the bytes of a file the chain links from the project (a shipped expert's checkpoint, which its
-stage copies) travels as that file's name and digest instead, and is copied from it again on unpacking.
-The device tool takes 64 MiB along with the project tree (~25 MB), so parts meant to travel back need
-a smaller `--max-file-mib` (e.g. 2: metrics, curves, logs and the small policies' checkpoints).
+pending distillation reads), and then so does every done stage that reads its outputs. A file with
+the bytes of a file the chain links from the project (a shipped expert's checkpoint, which its stage
+copies), whatever its size, travels as that file's name and digest instead, and is copied from it again
+on unpacking. The device tool takes 64 MiB along with the project tree (~35 MB), so parts meant to travel
+back need a smaller `--max-file-mib` (e.g. 2: metrics, curves, logs and the small policies' checkpoints).
 
     python tools/gpu_chain.py --profile profiles/gpu_chain.yaml --variant three_shipped \
         --stages train_expert@walk distill@flow evaluate@flow --minutes 8.5 --out "$OUT" [--state DIR]
@@ -286,14 +286,16 @@ def pack(work: Path, out: Path, max_file_bytes: int) -> dict:
         size = p.stat().st_size
         if rel.startswith(LEFT_OUT_DIRS):
             left_out.append(f"{rel} (DAgger data)")
+            continue
+        # A copy of a linked project file (a shipped expert's checkpoint) never travels, whatever its size:
+        # a --max-file-mib large enough for another checkpoint does not also pack the copies.
+        candidates = [src for src in linked.get(size, []) if (work / src).resolve() != p.resolve()]  # not itself via a link
+        digest = file_sha256(p) if candidates else ""
+        source = next((src for src in candidates if file_sha256(work / src) == digest), None)
+        if source:
+            copies[rel] = {"source": source, "sha256": digest}
         elif size > max_file_bytes:
-            candidates = [src for src in linked.get(size, []) if (work / src).resolve() != p.resolve()]  # not itself via a link
-            digest = file_sha256(p) if candidates else ""
-            source = next((src for src in candidates if file_sha256(work / src) == digest), None)
-            if source:
-                copies[rel] = {"source": source, "sha256": digest}
-            else:
-                left_out.append(f"{rel} ({size / 2**20:.0f} MiB)")
+            left_out.append(f"{rel} ({size / 2**20:.0f} MiB)")
         else:
             files.append((size, rel))
     (work / COPIES).write_text(json.dumps(copies, indent=1))
