@@ -80,3 +80,39 @@ def test_a_folder_that_is_no_published_chain_is_refused_in_one_line_naming_it(tm
     assert refused.returncode == 2 and "flow.json" in refused.stderr and "lacks one of the sets" in refused.stderr
     twice = _report(tmp_path, _publish(tmp_path / "a", 0, {"flow": (1, 1, 1)}), _publish(tmp_path / "b", 0, {"flow": (2, 1, 1)}))
     assert twice.returncode == 2 and f"{tmp_path / 'b'}" in twice.stderr and "seed 0 as" in twice.stderr
+
+
+def _record(workspace: Path) -> subprocess.CompletedProcess:
+    env = {"PYTHONPATH": str(REPO), "PATH": "/usr/bin:/bin"}
+    return subprocess.run([sys.executable, "-m", "pipeline.students_seed_record", "students-seed1"], capture_output=True,
+                          text=True, cwd=workspace, env=env)
+
+
+def test_a_cpu_seed_experiment_is_recorded_as_a_folder_the_report_reads(tmp_path):
+    """tools/students_seeds.sh's record of a `dvc exp run -S dagger.seed=N`: the workspace's params and
+    students' evaluations, in reports/students_seeds/seed<N>/, which the seeds report reads as a run."""
+    workspace = _publish(tmp_path / "ws", 1, {"mlp_unified": (19, 2, 21), "flow": (12, 3, 12)})
+    (workspace / "reports").mkdir()
+    (workspace / "metrics").rename(workspace / "reports" / "metrics")
+    done = _record(workspace)
+    assert done.returncode == 0, done.stderr
+    folder = workspace / "reports" / "students_seeds" / "seed1"
+    assert (folder / "params.yaml").read_text() == (workspace / "params.yaml").read_text()
+    for student in ("flow", "mlp_unified"):
+        evaluated = workspace / "reports" / "metrics" / f"{student}.json"
+        assert (folder / "metrics" / f"{student}.json").read_text() == evaluated.read_text()
+    assert "DAgger seed 1" in (folder / "README.md").read_text() and "students-seed1" in (folder / "README.md").read_text()
+    seed0 = _publish(tmp_path / "s0", 0, {"mlp_unified": (25, 5, 19), "flow": (10, 1, 10)})
+    report = _report(tmp_path, seed0, folder)
+    assert report.returncode == 0, report.stderr
+    assert "| 0, 1 | 73.3 ± 14.1 (25/30, 19/30) |" in (tmp_path / "seeds.md").read_text()
+
+
+def test_a_seed_experiment_without_a_students_evaluation_is_refused_and_leaves_no_folder(tmp_path):
+    workspace = _publish(tmp_path / "ws", 2, {"mlp_unified": (19, 2, 21)})
+    (workspace / "reports").mkdir()
+    (workspace / "metrics").rename(workspace / "reports" / "metrics")
+    done = _record(workspace)
+    assert done.returncode != 0
+    assert done.stderr.strip().splitlines()[-1].startswith("error: reports/metrics/flow.json: missing"), done.stderr
+    assert not (workspace / "reports" / "students_seeds").exists()
