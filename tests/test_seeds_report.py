@@ -116,3 +116,21 @@ def test_a_seed_experiment_without_a_students_evaluation_is_refused_and_leaves_n
     assert done.returncode != 0
     assert done.stderr.strip().splitlines()[-1].startswith("error: reports/metrics/flow.json: missing"), done.stderr
     assert not (workspace / "reports" / "students_seeds").exists()
+
+
+def test_an_empty_test_set_is_shown_as_such(tmp_path):
+    """The default library has no extreme expert: its evaluations hold no episodes for that set."""
+    runs = [_publish(tmp_path / f"s{seed}", seed, {"mlp_unified": (25 - seed, 0, 19), "flow": (20, 0, 10 + seed)})
+            for seed in (0, 1)]
+    for run in runs:
+        for student in ("flow", "mlp_unified"):
+            metrics_file = run / "metrics" / f"{student}.json"
+            metrics = json.loads(metrics_file.read_text())
+            metrics["sets"]["extreme"] = {"motions": [], "over_episodes": None, "over_motions": None}
+            metrics_file.write_text(json.dumps(metrics))
+    done = _report(tmp_path, *runs)
+    assert done.returncode == 0, done.stderr
+    report = (tmp_path / "seeds.md").read_text()
+    mlp = next(line for line in report.splitlines() if line.startswith("| Specialist→Unified MLP"))
+    assert "| 0, 1 | 81.7 ± 2.4 (25/30, 24/30) | 40.5 ± 0.7 | – | – | 47.5 ± 0.0 (19/40, 19/40) | 40.5 ± 0.7 |" in mlp
+    assert "- extreme (training motions of set extreme): no motion (an empty set)." in report

@@ -45,14 +45,23 @@ def _over_seeds(values: list[float]) -> str:
     return mean_std(statistics.fmean(values), statistics.stdev(values) if len(values) > 1 else float("nan"), 1)
 
 
+def _empty(group: list[StudentRun], set_name: str) -> bool:
+    """Whether the set has no motion in the group's runs (the default library has no extreme expert)."""
+    return any(g.sets[set_name]["over_episodes"] is None for g in group)
+
+
 def _success(group: list[StudentRun], set_name: str) -> str:
-    """Success (%) mean ± std over seeds, then each seed's successes/episodes."""
+    """Success (%) mean ± std over seeds, then each seed's successes/episodes; – for an empty set."""
+    if _empty(group, set_name):
+        return "–"
     stats = [g.sets[set_name]["over_episodes"] for g in group]
     counts = ", ".join(f"{round(s['success_rate'] * s['episodes'])}/{s['episodes']}" for s in stats)
     return f"{_over_seeds([100.0 * s['success_rate'] for s in stats])} ({counts})"
 
 
 def _mpjpe(group: list[StudentRun], set_name: str) -> str:
+    if _empty(group, set_name):
+        return "–"
     return _over_seeds([g.sets[set_name]["over_episodes"]["mpjpe_mm"] for g in group])
 
 
@@ -67,6 +76,9 @@ def _overlap_lines(groups: list[list[StudentRun]]) -> list[str]:
     (a, ga), (b, gb) = by_method.items()
     lines = []
     for s in SETS:
+        if _empty(ga, s) or _empty(gb, s):
+            lines.append(f"- {SET_TITLES[s]}: no motion (an empty set).")
+            continue
         ra, rb = ([r.sets[s]["over_episodes"]["success_rate"] for r in g] for g in (ga, gb))
         if min(ra) > max(rb) or min(rb) > max(ra):
             first, second = (a, b) if min(ra) > max(rb) else (b, a)
@@ -79,14 +91,14 @@ def _overlap_lines(groups: list[list[StudentRun]]) -> list[str]:
 
 def students_over_seeds_markdown(runs: list[StudentRun], synthetic: bool, regenerate: str) -> str:
     groups = group_runs(runs)
-    rates = [r.sets[s]["over_episodes"]["success_rate"] for r in runs for s in SETS]
+    rates = [r.sets[s]["over_episodes"]["success_rate"] for r in runs for s in SETS if r.sets[s]["over_episodes"]]
     lines = header("Table 1's students over DAgger seeds", synthetic, rates)
     lines += [
         "Each row: one student and configuration, its runs differing only in `dagger.seed` (the DAgger rollouts'",
         "and the student's training seed); the evaluation is Table 1's, the same in every run. Success (%) and",
         "MPJPE (mm) over the set's episodes, as mean ± standard deviation (n − 1) over the seeds, each seed's",
-        "successes/episodes in brackets. With 10 rollouts per clip one seed's rate moves by 10 points on the",
-        "extreme set's one clip: the spread over seeds, not one run, says whether a difference holds.",
+        "successes/episodes in brackets. With 10 rollouts per clip one episode moves a one-clip set's rate by",
+        "10 points: the spread over seeds, not one run, says whether a difference holds.",
         "Configuration: the params in which the row's runs differ from the method's other rows (`(unset)`: the",
         "run predates the key, and the code's default then applied).",
         "",
@@ -99,4 +111,4 @@ def students_over_seeds_markdown(runs: list[StudentRun], synthetic: bool, regene
         lines.append(f"| {g[0].method} | {_differences(g, groups) or '–'} | {seeds} | {cells} |")
     lines += ["", *_overlap_lines(groups), "", "Runs (each folder's README says where, when and at which commit it ran):", ""]
     lines += [f"- {g[0].method}, seed {r.seed}: `{r.folder}`" for g in groups for r in g]
-    return "\n".join([*lines, "", f"Regenerate (on the CPU, from the published folders): `{regenerate}`", ""])
+    return "\n".join([*lines, "", f"Regenerate (on the CPU, from the run folders): `{regenerate}`", ""])
