@@ -16,10 +16,10 @@ from pathlib import Path
 from omx_lib.errors import InputError
 from omx_lib.io import commit, write_text
 from omx_lib.layout import EVAL_DIR
+from omx_lib.report.seeds import STUDENTS
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section
 
 RECORDS = Path("reports/students_seeds")
-STUDENTS = ("mlp_unified", "flow")
 
 
 def machine() -> str:

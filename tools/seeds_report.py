@@ -18,11 +18,10 @@ import yaml
 
 from omx_lib.errors import InputError
 from omx_lib.io import write_text
-from omx_lib.report.seeds import StudentRun, students_over_seeds_markdown
+from omx_lib.report.seeds import STUDENTS, StudentRun, students_over_seeds_markdown
 from pipeline.common import experts_are_synthetic, main_guard
 
 ROOT = Path(__file__).resolve().parent.parent
-STUDENTS = ("mlp_unified", "flow")
 # The params sections a student's result depends on: those of dvc.yaml's distill and evaluate stages,
 # and the experts' (they teach it).
 STAGES_READ = ("train_expert", "distill", "evaluate")

@@ -11,6 +11,7 @@ from omx_lib.report.common import header, mean_std
 from omx_lib.report.table1 import SET_TITLES
 
 SETS = ("full", "extreme", "unseen")
+STUDENTS = ("mlp_unified", "flow")  # the policies a run's metrics/<student>.json hold
 
 
 @dataclass(frozen=True)
