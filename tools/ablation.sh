@@ -22,12 +22,8 @@ for variant in "${ROW_NAMES[@]}"; do
 done
 variants=("$@")
 [ ${#variants[@]} -gt 0 ] || variants=("${ROW_NAMES[@]}")
-git diff --quiet HEAD -- . ':(exclude)reports/ablation' || {
-  echo "tools/ablation.sh: the workspace has uncommitted changes (commit or stash them first)" >&2; exit 2; }
-# `dvc exp run` checks out a detached HEAD while an experiment runs: if one is stopped mid-run, put the
-# branch back, or the next commits land on no branch.
-branch=$(git symbolic-ref -q --short HEAD) || { echo "tools/ablation.sh: HEAD is detached (check out a branch first)" >&2; exit 2; }
-trap '[ "$(git symbolic-ref -q --short HEAD)" = "$branch" ] || git checkout -q "$branch"' EXIT
+source tools/dvc_exp.sh
+exp_begin tools/ablation.sh reports/ablation
 for variant in "${variants[@]}"; do
   [ -n "${FLAGS[$variant]:-}" ] || { echo "tools/ablation.sh: unknown variant $variant (use ${!FLAGS[*]})" >&2; exit 2; }
 done
@@ -39,6 +35,5 @@ for variant in "${variants[@]}"; do
     python -m pipeline.ablation_record "$name"
   done
 done
-git checkout -- . ':(exclude)reports/ablation'
-dvc checkout -q
+exp_end reports/ablation
 dvc repro ablation_report

@@ -12,10 +12,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 RECORDS=reports/students_seeds
 STAGES=(distill@flow evaluate@flow distill@mlp_unified evaluate@mlp_unified)
-git diff --quiet HEAD -- . ":(exclude)$RECORDS" ':(exclude)reports/students_over_seeds.md' || {
-  echo "tools/students_seeds.sh: the workspace has uncommitted changes (commit or stash them first)" >&2; exit 2; }
-branch=$(git symbolic-ref -q --short HEAD) || { echo "tools/students_seeds.sh: HEAD is detached (check out a branch first)" >&2; exit 2; }
-trap '[ "$(git symbolic-ref -q --short HEAD)" = "$branch" ] || git checkout -q "$branch"' EXIT
+source tools/dvc_exp.sh
+exp_begin tools/students_seeds.sh "$RECORDS" reports/students_over_seeds.md
 for seed in ${SEEDS:-0 1 2}; do
   [[ "$seed" =~ ^[0-9]+$ ]] || { echo "tools/students_seeds.sh: SEEDS: '$seed' is not a non-negative integer" >&2; exit 2; }
 done
@@ -24,6 +22,5 @@ for seed in ${SEEDS:-0 1 2}; do
   dvc exp run -n "$name" -S "dagger.seed=$seed" "${STAGES[@]}"
   python -m pipeline.students_seed_record "$name"
 done
-git checkout -- . ":(exclude)$RECORDS"
-dvc checkout -q
+exp_end "$RECORDS" reports/students_over_seeds.md
 python tools/seeds_report.py --runs "$RECORDS"/seed* --out reports/students_over_seeds.md
