@@ -161,7 +161,7 @@ scratch:
   checkpoint_every: 25
   torch_threads: 1
   init_noise_std: 0.3
-  max_train_minutes: 2.0
+  max_train_minutes: 0.0
 posttrain:
   mc: true
   adr: true
