@@ -76,7 +76,7 @@ variants:
   three_shipped_seed2: {<<: *three_shipped, dagger.seed: 2}
   # The from-scratch baseline at the paper's matched budget, the shipped experts' summed env steps (128.8 M;
   # three_shipped's 2 minutes gave it 5 %, of which Warp's compilation took ~80 s): 1 310 PPO iterations,
-  # ~0.76 s each on an H100 (2026-12-24, RESULTS session 28). On the finished three_shipped chain: --state its
-  # parts, the stages through table1, and --again train_scratch evaluate@scratch table1; the committed parts
-  # hold its run stopped at iteration 1 250 (README).
+  # ~0.76 s each on an H100, ~0.53 s on an H200 (2026-12-24, RESULTS sessions 28-29). On the finished three_shipped
+  # chain: --state its parts, the stages through table1, and --again train_scratch evaluate@scratch table1
+  # (it ran so on 2026-12-24: reports/gpu_chain/).
   three_shipped_scratch_matched: {<<: *three_shipped, scratch.max_train_minutes: 0.0}

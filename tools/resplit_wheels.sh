@@ -12,7 +12,7 @@ name=$(cat .devwheels/p5/WARP_WHEEL_NAME)
 tree_b=$(git ls-files -z | xargs -0 stat -c %s 2>/dev/null | awk '{s += $1} END {print s}')
 budget_b=$(( 64 * 1024 * 1024 - tree_b - 2 * 1024 * 1024 ))
 [ "$budget_b" -gt $(( 4 * 1024 * 1024 )) ] || { echo "resplit_wheels: the tree ($tree_b bytes) leaves no room under 64 MiB" >&2; exit 1; }
-rm -rf .devwheels/w* .devwheels/warp.joined
+rm -rf .devwheels/w[0-9]* .devwheels/warp.joined
 cat .devwheels/p2/warp.part.* .devwheels/p3/warp.part.* .devwheels/p4/warp.part.* .devwheels/p5/warp.part.* > .devwheels/warp.joined
 total_b=$(stat -c %s .devwheels/warp.joined)
 n=$(( (total_b + budget_b - 1) / budget_b ))
