@@ -32,9 +32,13 @@ def test_resplit_parts_fit_beside_the_tree_and_join_to_the_wheel(tmp_path):
     (repo / ".devwheels" / "p5" / "WARP_WHEEL_NAME").write_text("warp_lang-1.19.0-py3-none-any.whl\n")
     install = "cp .devwheels/{0}/warp.part.* .devwheels/{0}/WARP_WHEEL_NAME /tmp/w/\n"  # the shared script's first line
     (repo / ".devwheels" / "p5" / "install-wheels.sh").write_text(install.format("p5"))
+    (repo / ".devwheels" / "w7").mkdir()  # an earlier split's, for a larger tree
+    (repo / ".devwheels" / "warp_cache").mkdir()  # another folder kept there (a name that also starts with w)
+    (repo / ".devwheels" / "warp_cache" / "kernels.tgz").write_bytes(b"kept")
     proc = subprocess.run(["bash", "tools/resplit_wheels.sh"], cwd=repo, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
-    folders = sorted((repo / ".devwheels").glob("w*"), key=lambda p: int(p.name[1:]))
+    assert (repo / ".devwheels" / "warp_cache" / "kernels.tgz").read_bytes() == b"kept"
+    folders = sorted((repo / ".devwheels").glob("w[0-9]*"), key=lambda p: int(p.name[1:]))
     assert len(folders) == 5 and proc.stdout.count("command: cp .devwheels/w") == 4
     assert f"bash .devwheels/w{len(folders)}/install.sh" in proc.stdout
     tree = (repo / "big.bin").stat().st_size
