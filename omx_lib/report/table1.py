@@ -67,7 +67,8 @@ def table1_markdown(evals: dict[str, dict], scratch_budget: dict, synthetic: boo
         "the share of episodes that reached the clip's end (successes/episodes; its 95 % Wilson interval in %:",
         "two methods whose intervals do not overlap differ beyond the noise of this many episodes).",
         "Each method is one training run (one seed), so the intervals leave out the spread over training seeds:",
-        "`bash tools/students_seeds.sh` measures the students' over DAgger seeds (`reports/students_over_seeds.md`).",
+        "`bash tools/students_seeds.sh` measures the students' over DAgger seeds (`reports/students_over_seeds.md`);",
+        "for chains run on a GPU, `tools/seeds_report.py` compares their published runs (`reports/gpu_students_over_seeds.md`).",
         "Per-episode rows: `reports/metrics/<policy>.parquet`.",
         "",
     ]
