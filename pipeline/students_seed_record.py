@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 
 from omx_lib.errors import InputError
-from omx_lib.io import commit, write_text
+from omx_lib.io import atomic_dir, commit, write_text
 from omx_lib.layout import EVAL_DIR
 from omx_lib.report.seeds import STUDENTS
 from pipeline.common import PARAMS_FILE, load_params, main_guard, section
@@ -39,20 +39,17 @@ def main() -> None:
         if not (EVAL_DIR / f"{student}.json").is_file():
             raise InputError(EVAL_DIR / f"{student}.json", f"missing: evaluate@{student} did not run in this experiment")
     folder = RECORDS / f"seed{seed}"
-    staged = folder.with_name(f".{folder.name}.partial")
-    shutil.rmtree(staged, ignore_errors=True)
-    (staged / "metrics").mkdir(parents=True)
-    shutil.copyfile(PARAMS_FILE, staged / "params.yaml")
-    for student in STUDENTS:
-        shutil.copyfile(EVAL_DIR / f"{student}.json", staged / "metrics" / f"{student}.json")
-    write_text(staged / "README.md", (
-        f"# Table 1's students, DAgger seed {seed}\n\n"
-        f"DVC experiment `{args.name}` (`dvc exp run -S dagger.seed={seed}` of the students' distill and evaluate "
-        f"stages, by tools/students_seeds.sh) at commit {commit()[:7]}, on {machine()}, "
-        f"{time.strftime('%Y-%m-%d %H:%M %Z')}. `params.yaml` is the params it ran with; `metrics/` the students' "
-        "evaluations (reports/metrics/<student>.json of that run).\n"))
-    shutil.rmtree(folder, ignore_errors=True)
-    staged.rename(folder)
+    with atomic_dir(folder) as staged:
+        (staged / "metrics").mkdir()
+        shutil.copyfile(PARAMS_FILE, staged / "params.yaml")
+        for student in STUDENTS:
+            shutil.copyfile(EVAL_DIR / f"{student}.json", staged / "metrics" / f"{student}.json")
+        write_text(staged / "README.md", (
+            f"# Table 1's students, DAgger seed {seed}\n\n"
+            f"DVC experiment `{args.name}` (`dvc exp run -S dagger.seed={seed}` of the students' distill and evaluate "
+            f"stages, by tools/students_seeds.sh) at commit {commit()[:7]}, on {machine()}, "
+            f"{time.strftime('%Y-%m-%d %H:%M %Z')}. `params.yaml` is the params it ran with; `metrics/` the students' "
+            "evaluations (reports/metrics/<student>.json of that run).\n"))
     print(f"wrote {folder}")
 
 

@@ -12,7 +12,6 @@ import os
 
 os.environ.setdefault("MUJOCO_GL", "egl")
 
-import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,6 +21,7 @@ from omx_lib.errors import InputError
 from omx_lib.eval.policies import EvaluateStageConfig, load_policy
 from omx_lib.eval.test_sets import TEST_SETS, evaluation_sets
 from omx_lib.eval.video import record_rollout, render_frames, write_gif
+from omx_lib.io import atomic_dir
 from omx_lib.layout import TABLE1_METHODS, VIDEOS_DIR
 from omx_lib.motion.canonical import load_canonical
 from pipeline.common import PARAMS_FILE, load_params, main_guard, motion_set_labels, section, training_motions, typed_config
@@ -56,22 +56,20 @@ def main() -> None:
     shown = list(dict.fromkeys(sets[s][0] for s in TEST_SETS if sets[s]))
     # Rendered into a fresh folder that replaces the old one at the end: a failed run leaves the
     # previous videos, never a mix.
-    staging = VIDEOS_DIR.with_name(VIDEOS_DIR.name + ".partial")
-    shutil.rmtree(staging, ignore_errors=True)
-    staging.mkdir(parents=True)
-    for name in TABLE1_METHODS:
-        policy = load_policy(name, conditions.device)
-        env_cfg = conditions.env_config(policy.action_prior)
-        every = max(1, round(1.0 / (cfg.fps * env_cfg.control_dt_s)))
-        for m in shown:
-            motion = load_canonical(Path("data/retargeted") / f"{m}.npz")
-            robot, ref, completed = record_rollout(motion, policy.act, env_cfg, policy.make_env, cfg.seconds, conditions.seed + 1)
-            frames = render_frames(robot, ref, cfg.width, cfg.height, every)
-            write_gif(staging / f"{name}_{m}.gif", frames, 1.0 / (every * env_cfg.control_dt_s))
-            outcome = "to the end" if completed else "terminated"
-            print(f"{VIDEOS_DIR / f'{name}_{m}.gif'}: {len(robot) * env_cfg.control_dt_s:.2f} s, {outcome}")
-    shutil.rmtree(VIDEOS_DIR, ignore_errors=True)
-    staging.rename(VIDEOS_DIR)
+    with atomic_dir(VIDEOS_DIR) as staging:
+        for name in TABLE1_METHODS:
+            policy = load_policy(name, conditions.device)
+            env_cfg = conditions.env_config(policy.action_prior)
+            every = max(1, round(1.0 / (cfg.fps * env_cfg.control_dt_s)))
+            for m in shown:
+                motion = load_canonical(Path("data/retargeted") / f"{m}.npz")
+                robot, ref, completed = record_rollout(
+                    motion, policy.act, env_cfg, policy.make_env, cfg.seconds, conditions.seed + 1
+                )
+                frames = render_frames(robot, ref, cfg.width, cfg.height, every)
+                write_gif(staging / f"{name}_{m}.gif", frames, 1.0 / (every * env_cfg.control_dt_s))
+                outcome = "to the end" if completed else "terminated"
+                print(f"{VIDEOS_DIR / f'{name}_{m}.gif'}: {len(robot) * env_cfg.control_dt_s:.2f} s, {outcome}")
 
 
 if __name__ == "__main__":

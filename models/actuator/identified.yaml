@@ -1,4 +1,4 @@
-code: f3d7ae02df073a3b
+code: 04ed7fceef26244d
 nominal: paper actuator table
 logs:
 - log: data/measured/bench_synthetic_left_leg.mcap
