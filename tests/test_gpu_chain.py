@@ -124,6 +124,22 @@ def test_a_file_dep_inside_a_folder_dep_is_linked_through_the_folder():
     assert "data/retargeted" in external and "data/retargeted/walk.npz" not in external
 
 
+def test_a_folder_dep_added_later_gets_the_files_an_earlier_call_did_not_link(tmp_path):
+    """An earlier call's stages linked data/retargeted/walk.npz alone, so data/retargeted is a real folder
+    there; a stage added in a later call reads the whole folder (evaluate: the unseen clips too)."""
+    project, work = tmp_path / "project", tmp_path / "work"
+    (project / "data" / "retargeted").mkdir(parents=True)
+    for name in ("walk.npz", "unseen_00.npz"):
+        (project / "data" / "retargeted" / name).write_bytes(name.encode())
+    walk = {"name": "train_expert@walk", "cmd": "true", "deps": ["data/retargeted/walk.npz"], "outs": ["models/experts/walk"]}
+    gpu_chain.prepare(work, {}, [walk], None, [], project)
+    assert not (work / "data" / "retargeted").is_symlink() and not (work / "data" / "retargeted" / "unseen_00.npz").exists()
+    evaluate = {"name": "evaluate@flow", "cmd": "true", "deps": ["data/retargeted"], "outs": ["reports/metrics/flow.json"]}
+    gpu_chain.prepare(work, {}, [walk, evaluate], None, [], project)
+    assert (work / "data" / "retargeted" / "unseen_00.npz").read_bytes() == b"unseen_00.npz"
+    assert (work / "data" / "retargeted" / "walk.npz").read_bytes() == b"walk.npz"
+
+
 def _tiny_profile(tmp_path, stages_extra: dict | None = None):
     profile = tmp_path / "tiny.yaml"
     overrides = {"expert_motions": ["walk", "squat"], "expert.eval_rollouts": 2, "dagger.rounds": 1, "dagger.num_envs": 8,

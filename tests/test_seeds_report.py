@@ -78,8 +78,22 @@ def test_a_folder_that_is_no_published_chain_is_refused_in_one_line_naming_it(tm
     (good / "metrics" / "flow.json").write_text(json.dumps({"method": "x", "sets": {"full": {}}}))
     refused = _report(tmp_path, good)
     assert refused.returncode == 2 and "flow.json" in refused.stderr and "lacks one of the sets" in refused.stderr
-    twice = _report(tmp_path, _publish(tmp_path / "a", 0, {"flow": (1, 1, 1)}), _publish(tmp_path / "b", 0, {"flow": (2, 1, 1)}))
-    assert twice.returncode == 2 and f"{tmp_path / 'b'}" in twice.stderr and "seed 0 as" in twice.stderr
+    twice = _report(tmp_path, _publish(tmp_path / "a", 0, {"flow": (1, 1, 1)}), _publish(tmp_path / "b", 0, {"flow": (1, 1, 1)}))
+    assert twice.returncode == 2 and f"{tmp_path / 'b'}" in twice.stderr and "seed 0 and evaluation as" in twice.stderr
+    assert not (tmp_path / "seeds.md").exists()
+
+
+def test_a_rerun_of_a_seed_is_listed_beside_its_first_run_and_not_counted_again(tmp_path):
+    """The same params and seed run again on another card: 19/30 then 24/30 on full."""
+    runs = [_publish(tmp_path / "s0", 0, {"flow": (19, 1, 19)}), _publish(tmp_path / "s1", 1, {"flow": (18, 4, 16)}),
+            _publish(tmp_path / "s0_again", 0, {"flow": (24, 5, 19)})]
+    done = _report(tmp_path, *runs)
+    assert done.returncode == 0, done.stderr
+    report = (tmp_path / "seeds.md").read_text()
+    row = next(line for line in report.splitlines() if line.startswith("| OmniXtreme"))
+    assert "| 0, 1 | 61.7 ± 2.4 (19/30, 18/30) |" in row  # the rerun is not a third seed
+    assert (f"- OmniXtreme (pretrain only), seed 0: `{tmp_path / 's0'}` full 19/30, extreme 1/10, unseen 19/40; "
+            f"`{tmp_path / 's0_again'}` full 24/30, extreme 5/10, unseen 19/40") in report
 
 
 def _record(workspace: Path) -> subprocess.CompletedProcess:

@@ -210,13 +210,23 @@ def prepare(
         (work / "params.yaml").write_text(yaml.safe_dump(params, sort_keys=False))
     for dep in [d for d in external_deps(stages) if d not in unlinked]:
         src, link = project / dep, work / dep
-        if link.exists() or link.is_symlink():  # linked before, or written by this chain's earlier calls
-            continue
-        if not src.exists():
+        if not src.exists() and not (link.exists() or link.is_symlink()):
             raise ChainError(f"{dep}: a dep of the chain that none of its stages writes is missing here (run its stage first)")
+        _link_missing(src, link)
+    restore_copies(work)
+
+
+def _link_missing(src: Path, link: Path) -> None:
+    """Link `src` at `link`; where `link` is already a real folder (an earlier call's stages linked some of
+    its files one by one, and a stage added now reads the whole folder), link the files it lacks into it."""
+    if link.is_symlink() or (link.exists() and not (link.is_dir() and src.is_dir())):
+        return  # linked before, or a file written by this chain's earlier calls
+    if not link.exists():
         link.parent.mkdir(parents=True, exist_ok=True)
         link.symlink_to(src)
-    restore_copies(work)
+        return
+    for child in src.iterdir():
+        _link_missing(child, link / child.name)
 
 
 def linked_files(work: Path) -> dict[int, list[str]]:

@@ -3,6 +3,8 @@
 Each `--runs` folder holds the params a chain ran with (`params.yaml`) and its students' evaluations
 (`metrics/<flow|mlp_unified>.json`). Runs whose distillation, evaluation and expert params differ only
 in `dagger.seed` are one row: mean ± spread over their seeds; runs that differ beyond it are rows of their own.
+A run of a configuration and seed given before (the same params run again, e.g. on another card) is not
+counted again: it is listed beside the first, to show how far one seed's result moves between runs.
 
     python tools/seeds_report.py --runs reports/gpu_chain reports/gpu_chain_seed1 reports/gpu_chain_seed2 reports/gpu \
         --out reports/gpu_students_over_seeds.md
@@ -40,8 +42,9 @@ def student_config(params: dict, sections: list[str]) -> tuple[tuple[str, object
     return tuple(sorted((k, json.dumps(v, sort_keys=True)) for k, v in flat.items()))
 
 
-def read_runs(folders: list[Path], sections: list[str]) -> tuple[list[StudentRun], bool]:
-    """The students' runs in `folders`, and whether any folder's experts learned synthetic motions."""
+def read_runs(folders: list[Path], sections: list[str]) -> tuple[list[StudentRun], list[tuple[StudentRun, StudentRun]], bool]:
+    """The students' runs in `folders`, each configuration's seed counted once; the reruns of a counted
+    seed, each beside the run it repeats; and whether any folder's experts learned synthetic motions."""
     runs, synthetic = [], False
     for folder in folders:
         params_file = folder / "params.yaml"
@@ -61,13 +64,18 @@ def read_runs(folders: list[Path], sections: list[str]) -> tuple[list[StudentRun
                 raise InputError(metrics_file, "lacks one of the sets full, extreme, unseen")
             runs.append(StudentRun(str(folder), metrics["method"], int(params["dagger"].get("seed", 0)),
                                    student_config(params, sections), metrics["sets"]))
-    seen: dict[tuple, str] = {}
-    for run in runs:  # a run published twice would count twice in the mean
-        key = (run.method, run.config, run.seed)
-        if key in seen:
-            raise InputError(run.folder, f"{run.method}: the same configuration and seed {run.seed} as {seen[key]}")
-        seen[key] = run.folder
-    return runs, synthetic
+    first: dict[tuple, StudentRun] = {}
+    counted, reruns = [], []
+    for run in runs:
+        earlier = first.setdefault((run.method, run.config, run.seed), run)
+        if earlier is run:
+            counted.append(run)
+        elif run.sets == earlier.sets:  # one run published twice: it would count as a rerun that agrees
+            raise InputError(run.folder, f"{run.method}: the same configuration, seed {run.seed} and evaluation "
+                                         f"as {earlier.folder}")
+        else:
+            reruns.append((earlier, run))
+    return counted, reruns, synthetic
 
 
 def main() -> None:
@@ -78,10 +86,10 @@ def main() -> None:
     stages = yaml.safe_load((ROOT / "dvc.yaml").read_text())["stages"]
     sections = list(dict.fromkeys(p for s in STAGES_READ for p in stages[s].get("do", stages[s]).get("params", [])
                                   if isinstance(p, str)))  # fmt: skip
-    runs, synthetic = read_runs(args.runs, sections)
+    runs, reruns, synthetic = read_runs(args.runs, sections)
     shown = lambda p: str(p.resolve().relative_to(ROOT)) if p.resolve().is_relative_to(ROOT) else str(p)  # noqa: E731
     command = f"python tools/seeds_report.py --runs {' '.join(shown(f) for f in args.runs)} --out {shown(args.out)}"
-    write_text(args.out, students_over_seeds_markdown(runs, synthetic, command))
+    write_text(args.out, students_over_seeds_markdown(runs, synthetic, command, reruns))
     print(f"wrote {args.out}")
 
 

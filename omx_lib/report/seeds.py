@@ -1,6 +1,7 @@
 """Table 1's students over DAgger seeds: each student's success and MPJPE on the three test sets as
 the mean and spread over the runs of one configuration (runs that differ beyond `dagger.seed` are
-separate rows), with every seed's own count, so a reader sees whether an ordering holds across seeds."""
+separate rows), with every seed's own count, so a reader sees whether an ordering holds across seeds;
+and the reruns of a seed beside its first run."""
 
 from __future__ import annotations
 
@@ -90,7 +91,24 @@ def _overlap_lines(groups: list[list[StudentRun]]) -> list[str]:
     return lines
 
 
-def students_over_seeds_markdown(runs: list[StudentRun], synthetic: bool, regenerate: str) -> str:
+def _counts(run: StudentRun) -> str:
+    """The run's successes/episodes on each non-empty set."""
+    stats = {s: run.sets[s]["over_episodes"] for s in SETS}
+    return ", ".join(f"{s} {round(v['success_rate'] * v['episodes'])}/{v['episodes']}" for s, v in stats.items() if v)
+
+
+def _rerun_lines(reruns: list[tuple[StudentRun, StudentRun]]) -> list[str]:
+    if not reruns:
+        return []
+    lines = ["Reruns: the same student, configuration and seed run again (each folder's README says on which machine).",
+             "They are not in the means above; each shows how far one seed's result moved between two runs.", ""]
+    lines += [f"- {a.method}, seed {a.seed}: `{a.folder}` {_counts(a)}; `{b.folder}` {_counts(b)}" for a, b in reruns]
+    return [*lines, ""]
+
+
+def students_over_seeds_markdown(
+    runs: list[StudentRun], synthetic: bool, regenerate: str, reruns: list[tuple[StudentRun, StudentRun]],
+) -> str:
     groups = group_runs(runs)
     rates = [r.sets[s]["over_episodes"]["success_rate"] for r in runs for s in SETS if r.sets[s]["over_episodes"]]
     lines = header("Table 1's students over DAgger seeds", synthetic, rates)
@@ -110,6 +128,7 @@ def students_over_seeds_markdown(runs: list[StudentRun], synthetic: bool, regene
         seeds = ", ".join(str(r.seed) for r in g)
         cells = " | ".join(f"{_success(g, s)} | {_mpjpe(g, s)}" for s in SETS)
         lines.append(f"| {g[0].method} | {_differences(g, groups) or '–'} | {seeds} | {cells} |")
-    lines += ["", *_overlap_lines(groups), "", "Runs (each folder's README says where, when and at which commit it ran):", ""]
+    lines += ["", *_overlap_lines(groups), "", *_rerun_lines(reruns),
+              "Runs (each folder's README says where, when and at which commit it ran):", ""]
     lines += [f"- {g[0].method}, seed {r.seed}: `{r.folder}`" for g in groups for r in g]
     return "\n".join([*lines, "", f"Regenerate (on the CPU, from the run folders): `{regenerate}`", ""])
