@@ -140,6 +140,25 @@ def test_a_folder_dep_added_later_gets_the_files_an_earlier_call_did_not_link(tm
     assert (work / "data" / "retargeted" / "walk.npz").read_bytes() == b"walk.npz"
 
 
+def test_a_carried_student_checkpoint_post_trains_another_variant_without_distilling_again(tmp_path):
+    """A post-training variant on a base distilled in an earlier session: the flow checkpoint, joined from
+    carried parts (tools/file_parts.py), keeps distill@flow done; without it the distillation runs again."""
+    params = gpu_chain.chain_params(REPO / "profiles" / "gpu_chain.yaml", "three_shipped", REPO,
+                                    ("profiles/ablation.yaml:pt-mc-adr",))  # fmt: skip
+    names = ["train_expert@walk", "train_expert@squat", "train_expert@jump", "distill@flow", "posttrain", "evaluate_posttrain"]
+    stages = [gpu_chain.resolve_stage(DVC, params, n) for n in names]
+    done = {n: {"wall_s": 1.0} for n in names}
+    for m in ("walk", "squat", "jump"):
+        (tmp_path / "models" / "experts" / m).mkdir(parents=True)
+        (tmp_path / "models" / "experts" / m / "checkpoint.pt").write_bytes(b"e")  # restored from the shipped copies
+    (tmp_path / "models" / "flow").mkdir()
+    (tmp_path / "models" / "flow" / "config.json").write_text("{}")
+    again = ("posttrain", "evaluate_posttrain")
+    assert "distill@flow" in gpu_chain.stages_to_run(stages, done, tmp_path, again=again)
+    (tmp_path / "models" / "flow" / "checkpoint.pt").write_bytes(b"joined")
+    assert set(gpu_chain.stages_to_run(stages, done, tmp_path, again=again)) == set(again)
+
+
 def _tiny_profile(tmp_path, stages_extra: dict | None = None):
     profile = tmp_path / "tiny.yaml"
     overrides = {"expert_motions": ["walk", "squat"], "expert.eval_rollouts": 2, "dagger.rounds": 1, "dagger.num_envs": 8,
