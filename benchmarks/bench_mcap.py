@@ -4,9 +4,10 @@
     ... --baseline /tmp/old_mcap_log.py   # also read the same file with another version of the reader
 
 The log is synthetic random data in the real schema (29 joints: /joint_states and /joint_commands
-as foxglove.JointStates, /imu JSON). Each reader reads the file twice: timed, then under tracemalloc
-for the Python heap's peak (tracemalloc slows numpy's allocations, so it is not timed); plus the
-process's peak RSS at the end. `decompress_s`: zstd decompression of every chunk alone, the floor
+as foxglove.JointStates, /imu JSON). The readers read the file `--repeats` times in turn, timed (the
+rate is the median read's: the first read in a process is slower), then once each under tracemalloc for
+the Python heap's peak (tracemalloc slows numpy's allocations, so it is not timed); plus the process's
+peak RSS at the end. `decompress_s`: zstd decompression of every chunk alone, the floor
 of any reader of this file on one core.
 """
 
@@ -18,6 +19,7 @@ import json
 import os
 import platform
 import resource
+import statistics
 import sys
 import tempfile
 import time
@@ -37,7 +39,8 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--minutes", type=float, default=10.0)
     ap.add_argument("--rate", type=float, default=500.0)
-    ap.add_argument("--baseline", type=Path, help="another mcap_log.py whose read_log reads the same file first")
+    ap.add_argument("--baseline", type=Path, help="another mcap_log.py whose read_log reads the same file too")
+    ap.add_argument("--repeats", type=int, default=3, help="timed reads of each reader, taking turns")
     args = ap.parse_args()
     n = round(args.minutes * 60 * args.rate)
     rng = np.random.default_rng(0)
@@ -73,11 +76,13 @@ def main() -> None:
             zstandard.ZstdDecompressor().decompress(chunk.data, max_output_size=chunk.uncompressed_size)
         decompress_s = time.perf_counter() - t0
         del chunks
+        read_s = {name: [] for name in readers}
+        for _ in range(args.repeats):  # the readers in turn, so neither is always the first to touch the file
+            for name, reader in readers.items():
+                t0 = time.perf_counter()
+                reader(path)
+                read_s[name].append(time.perf_counter() - t0)
         for name, reader in readers.items():
-            t0 = time.perf_counter()
-            back = reader(path)
-            read_s = time.perf_counter() - t0
-            del back
             tracemalloc.start()
             back = reader(path)
             _, peak = tracemalloc.get_traced_memory()
@@ -85,7 +90,8 @@ def main() -> None:
             rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3
             print(json.dumps({
                 "reader": name, "samples": back.num_samples, "file_mb": round(path.stat().st_size / 1e6),
-                "write_s": round(write_s, 1), "read_s": round(read_s, 2), "read_samples_s": round(back.num_samples / read_s),
+                "write_s": round(write_s, 1), "read_s": [round(t, 3) for t in read_s[name]],
+                "read_samples_s": round(back.num_samples / statistics.median(read_s[name])),  # the median read's
                 "decompress_s": round(decompress_s, 2), "decompress_bound_samples_s": round(back.num_samples / decompress_s),
                 "chunk_records_read_s": round(read_chunks_s, 2),
                 "read_peak_heap_mb": round(peak / 1e6), "process_peak_rss_mb": round(rss_mb),
