@@ -53,6 +53,7 @@ def test_a_manifest_whose_whole_digest_disagrees_with_its_parts_is_refused(tmp_p
     manifest.write_text(json.dumps(record | {"sha256": "0" * 64}))
     refused = _tool("join", manifest, "--to", tmp_path / "a2.bin", cwd=tmp_path)
     assert refused.returncode == 2 and "join to other bytes" in refused.stderr and not (tmp_path / "a2.bin").exists()
-    manifest.write_text("{not json")
-    refused = _tool("join", manifest, "--to", tmp_path / "a2.bin", cwd=tmp_path)
-    assert refused.returncode == 2 and str(manifest) in refused.stderr and "not a manifest" in refused.stderr
+    for broken in ("{not json", json.dumps(record | {"parts": [{"file": "a.bin.part00"}]})):  # a part without its size
+        manifest.write_text(broken)
+        refused = _tool("join", manifest, "--to", tmp_path / "a2.bin", cwd=tmp_path)
+        assert refused.returncode == 2 and str(manifest) in refused.stderr and "not a manifest" in refused.stderr

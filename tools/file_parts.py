@@ -58,19 +58,19 @@ def join(manifest: Path, to: Path) -> None:
     """Join the parts `manifest` names (in its folder) into `to`, each part and the whole checked."""
     try:
         record = json.loads(manifest.read_text())
-        parts, size, sha256 = record["parts"], int(record["size"]), record["sha256"]
+        size, sha256 = int(record["size"]), str(record["sha256"])
+        parts = [(manifest.parent / Path(str(p["file"])).name, int(p["size"]), str(p["sha256"])) for p in record["parts"]]
     except (json.JSONDecodeError, KeyError, TypeError, ValueError) as e:
-        raise InputError(manifest, f"not a manifest written by tools/file_parts.py split ({e})") from None
-    for i, p in enumerate(parts):
-        part = manifest.parent / p["file"]
+        raise InputError(manifest, f"not a manifest written by tools/file_parts.py split ({type(e).__name__}: {e})") from None
+    for i, (part, part_size, part_sha256) in enumerate(parts):
         if not part.is_file():
             raise InputError(part, f"missing: part {i + 1} of {len(parts)} that {manifest.name} names")
-        if part.stat().st_size != p["size"] or file_sha256(part) != p["sha256"]:
+        if part.stat().st_size != part_size or file_sha256(part) != part_sha256:
             raise InputError(part, f"not the bytes {manifest.name} records for it (size or sha256)")
     with atomic_path(to) as tmp:
         with open(tmp, "wb") as f:
-            for p in parts:
-                f.write((manifest.parent / p["file"]).read_bytes())
+            for part, _, _ in parts:
+                f.write(part.read_bytes())
         if tmp.stat().st_size != size or file_sha256(tmp) != sha256:
             raise InputError(manifest, "its parts join to other bytes than the whole file's size and sha256")
 
