@@ -52,12 +52,17 @@ def _empty(group: list[StudentRun], set_name: str) -> bool:
     return any(g.sets[set_name]["over_episodes"] is None for g in group)
 
 
+def _successes(stats: dict) -> str:
+    """successes/episodes of one run's set."""
+    return f"{round(stats['success_rate'] * stats['episodes'])}/{stats['episodes']}"
+
+
 def _success(group: list[StudentRun], set_name: str) -> str:
     """Success (%) mean ± std over seeds, then each seed's successes/episodes; – for an empty set."""
     if _empty(group, set_name):
         return "–"
     stats = [g.sets[set_name]["over_episodes"] for g in group]
-    counts = ", ".join(f"{round(s['success_rate'] * s['episodes'])}/{s['episodes']}" for s in stats)
+    counts = ", ".join(_successes(s) for s in stats)
     return f"{_over_seeds([100.0 * s['success_rate'] for s in stats])} ({counts})"
 
 
@@ -94,7 +99,7 @@ def _overlap_lines(groups: list[list[StudentRun]]) -> list[str]:
 def _counts(run: StudentRun) -> str:
     """The run's successes/episodes on each non-empty set."""
     stats = {s: run.sets[s]["over_episodes"] for s in SETS}
-    return ", ".join(f"{s} {round(v['success_rate'] * v['episodes'])}/{v['episodes']}" for s, v in stats.items() if v)
+    return ", ".join(f"{s} {_successes(v)}" for s, v in stats.items() if v)
 
 
 def _rerun_lines(reruns: list[tuple[StudentRun, StudentRun]]) -> list[str]:
