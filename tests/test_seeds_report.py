@@ -84,16 +84,19 @@ def test_a_folder_that_is_no_published_chain_is_refused_in_one_line_naming_it(tm
 
 
 def test_a_rerun_of_a_seed_is_listed_beside_its_first_run_and_not_counted_again(tmp_path):
-    """The same params and seed run again on another card: 19/30 then 24/30 on full."""
+    """The same params and seed run twice again on other cards: 19/30, then 24/30 and 21/30 on full."""
     runs = [_publish(tmp_path / "s0", 0, {"flow": (19, 1, 19)}), _publish(tmp_path / "s1", 1, {"flow": (18, 4, 16)}),
-            _publish(tmp_path / "s0_again", 0, {"flow": (24, 5, 19)})]
+            _publish(tmp_path / "s0_again", 0, {"flow": (24, 5, 19)}), _publish(tmp_path / "s0_third", 0, {"flow": (21, 3, 22)})]
     done = _report(tmp_path, *runs)
     assert done.returncode == 0, done.stderr
     report = (tmp_path / "seeds.md").read_text()
     row = next(line for line in report.splitlines() if line.startswith("| OmniXtreme"))
-    assert "| 0, 1 | 61.7 ± 2.4 (19/30, 18/30) |" in row  # the rerun is not a third seed
+    assert "| 0, 1 | 61.7 ± 2.4 (19/30, 18/30) |" in row  # the reruns are not more seeds
     assert (f"- OmniXtreme (pretrain only), seed 0: `{tmp_path / 's0'}` full 19/30, extreme 1/10, unseen 19/40; "
-            f"`{tmp_path / 's0_again'}` full 24/30, extreme 5/10, unseen 19/40") in report
+            f"`{tmp_path / 's0_again'}` full 24/30, extreme 5/10, unseen 19/40; "
+            f"`{tmp_path / 's0_third'}` full 21/30, extreme 3/10, unseen 22/40") in report
+    copy = _report(tmp_path, *runs, _publish(tmp_path / "s0_again_copy", 0, {"flow": (24, 5, 19)}))
+    assert copy.returncode == 2 and f"as {tmp_path / 's0_again'}" in copy.stderr  # a rerun published twice
 
 
 def _record(workspace: Path) -> subprocess.CompletedProcess:

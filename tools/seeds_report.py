@@ -42,9 +42,12 @@ def student_config(params: dict, sections: list[str]) -> tuple[tuple[str, object
     return tuple(sorted((k, json.dumps(v, sort_keys=True)) for k, v in flat.items()))
 
 
-def read_runs(folders: list[Path], sections: list[str]) -> tuple[list[StudentRun], list[tuple[StudentRun, StudentRun]], bool]:
-    """The students' runs in `folders`, each configuration's seed counted once; the reruns of a counted
-    seed, each beside the run it repeats; and whether any folder's experts learned synthetic motions."""
+Reruns = list[tuple[StudentRun, list[StudentRun]]]  # a counted run, and the runs that repeated it
+
+
+def read_runs(folders: list[Path], sections: list[str]) -> tuple[list[StudentRun], Reruns, bool]:
+    """The students' runs in `folders`, each configuration's seed counted once (its first run); each counted
+    seed's reruns, beside the run they repeat; and whether any folder's experts learned synthetic motions."""
     runs, synthetic = [], False
     for folder in folders:
         params_file = folder / "params.yaml"
@@ -64,17 +67,16 @@ def read_runs(folders: list[Path], sections: list[str]) -> tuple[list[StudentRun
                 raise InputError(metrics_file, "lacks one of the sets full, extreme, unseen")
             runs.append(StudentRun(str(folder), metrics["method"], int(params["dagger"].get("seed", 0)),
                                    student_config(params, sections), metrics["sets"]))
-    first: dict[tuple, StudentRun] = {}
-    counted, reruns = [], []
+    seen: dict[tuple, list[StudentRun]] = {}
     for run in runs:
-        earlier = first.setdefault((run.method, run.config, run.seed), run)
-        if earlier is run:
-            counted.append(run)
-        elif run.sets == earlier.sets:  # one run published twice: it would count as a rerun that agrees
+        same = seen.setdefault((run.method, run.config, run.seed), [])
+        twice = next((r for r in same if r.sets == run.sets), None)
+        if twice:  # one run published twice: it would count as a rerun that agrees
             raise InputError(run.folder, f"{run.method}: the same configuration, seed {run.seed} and evaluation "
-                                         f"as {earlier.folder}")
-        else:
-            reruns.append((earlier, run))
+                                         f"as {twice.folder}")
+        same.append(run)
+    counted = [same[0] for same in seen.values()]
+    reruns = [(same[0], same[1:]) for same in seen.values() if len(same) > 1]
     return counted, reruns, synthetic
 
 

@@ -102,17 +102,18 @@ def _counts(run: StudentRun) -> str:
     return ", ".join(f"{s} {_successes(v)}" for s, v in stats.items() if v)
 
 
-def _rerun_lines(reruns: list[tuple[StudentRun, StudentRun]]) -> list[str]:
+def _rerun_lines(reruns: list[tuple[StudentRun, list[StudentRun]]]) -> list[str]:
     if not reruns:
         return []
     lines = ["Reruns: the same student, configuration and seed run again (each folder's README says on which machine).",
-             "They are not in the means above; each shows how far one seed's result moved between two runs.", ""]
-    lines += [f"- {a.method}, seed {a.seed}: `{a.folder}` {_counts(a)}; `{b.folder}` {_counts(b)}" for a, b in reruns]
+             "They are not in the means above; each line shows how far one seed's result moved between runs.", ""]
+    lines += [f"- {a.method}, seed {a.seed}: " + "; ".join(f"`{r.folder}` {_counts(r)}" for r in [a, *again])
+              for a, again in reruns]
     return [*lines, ""]
 
 
 def students_over_seeds_markdown(
-    runs: list[StudentRun], synthetic: bool, regenerate: str, reruns: list[tuple[StudentRun, StudentRun]],
+    runs: list[StudentRun], synthetic: bool, regenerate: str, reruns: list[tuple[StudentRun, list[StudentRun]]],
 ) -> str:
     groups = group_runs(runs)
     rates = [r.sets[s]["over_episodes"]["success_rate"] for r in runs for s in SETS if r.sets[s]["over_episodes"]]
