@@ -731,6 +731,7 @@ stages:
     - omx_lib/errors.py
     - omx_lib/eval/__init__.py
     - omx_lib/eval/metrics.py
+    - omx_lib/eval/resumable.py
     - omx_lib/eval/rollout.py
     - omx_lib/eval/test_sets.py
     - omx_lib/io.py

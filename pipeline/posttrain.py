@@ -15,13 +15,17 @@ Evaluation, whatever the flags, in the conditions of `omx_lib.sim.config.POSTTRA
 with the aggressive column: rough terrain, 5-10 ms delays, restitution, larger initial noise), both
 under the standard termination thresholds, and `aggressive_relaxed` (the same under the relaxed
 training thresholds, as the paper evaluates). Base policy alone and base + residual, on every clip
-of every expert motion with the same seeds -> metrics.json.
+of every expert motion with the same seeds -> metrics.json. Each finished evaluation is kept in
+`evaluations.partial.json` until metrics.json is written, so a stage stopped in its evaluations
+(a GPU call's deadline) evaluates only the rest when rerun.
 """
 
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, replace
+from functools import partial
 from pathlib import Path
 
 import torch
@@ -29,10 +33,11 @@ import yaml
 
 from omx_lib.digest import file_sha256
 from omx_lib.errors import InputError
+from omx_lib.eval.resumable import ResumableResults
 from omx_lib.eval.rollout import evaluate_episodes, mean_over_motions
 from omx_lib.io import write_csv, write_json
 from omx_lib.layout import RESIDUAL_DIR
-from omx_lib.motion.canonical import load_canonical
+from omx_lib.motion.canonical import Motion, load_canonical
 from omx_lib.policy.export import FlowWithResidual, export_residual_onnx
 from omx_lib.policy.flow import FlowSampler
 from omx_lib.policy.loaders import load_flow
@@ -136,20 +141,27 @@ def main() -> None:
     def base_only(obs: dict) -> torch.Tensor:
         return torch.zeros(obs["actor"].shape[0], 29, device=obs["actor"].device)
 
-    eval_cfgs, results = {}, {}
-    for condition, spec in POSTTRAIN_EVAL_CONDITIONS.items():
-        eval_cfg = post_training(prior, True, spec.aggressive, True, knee_w, extra_delay_ms, **placement)
-        eval_cfgs[condition] = eval_cfg = replace(eval_cfg, terminations=spec.terminations)
+    eval_cfgs = {c: replace(post_training(prior, True, spec.aggressive, True, knee_w, extra_delay_ms, **placement),
+                            terminations=spec.terminations) for c, spec in POSTTRAIN_EVAL_CONDITIONS.items()}  # fmt: skip
+    done = ResumableResults(OUT_DIR / "evaluations.partial.json", {
+        "trained_on": fingerprint, "residual": file_sha256(OUT_DIR / "checkpoint.pt"), "rollouts": cfg.eval_rollouts,
+        "eval_env": {c: asdict(v) for c, v in eval_cfgs.items()},
+    })  # fmt: skip
+
+    def evaluate(motion: Motion, policy: Callable, eval_cfg: EnvConfig) -> dict:
+        evaluation = evaluate_episodes(motion, policy, eval_cfg, cfg.eval_rollouts, seed=cfg.seed + 1, make_env=make_env)
+        return evaluation.metrics.as_dict()
+
+    results = {}
+    for condition, eval_cfg in eval_cfgs.items():
         results[condition] = {"base": {}, "posttrained": {}}
         for m, motion in zip(motions, library, strict=True):
             for name, policy in (("base", base_only), ("posttrained", post)):
-                metrics = evaluate_episodes(
-                    motion, policy, eval_cfg, cfg.eval_rollouts, seed=cfg.seed + 1, make_env=make_env
-                ).metrics
-                results[condition][name][m] = metrics.as_dict()
+                run = partial(evaluate, motion, policy, eval_cfg)
+                metrics = results[condition][name][m] = done.get(f"{condition}/{name}/{m}", run)
                 print(
-                    f"{condition}: {name} on {m}: success {metrics.success_rate:.2f}, MPJPE {metrics.mpjpe_mm:.1f} mm, "
-                    f"torque clipped in {100 * metrics.torque_clipped_share:.1f} % of substeps"
+                    f"{condition}: {name} on {m}: success {metrics['success_rate']:.2f}, MPJPE {metrics['mpjpe_mm']:.1f} mm, "
+                    f"torque clipped in {100 * metrics['torque_clipped_share']:.1f} % of substeps"
                 )
     write_csv(OUT_DIR / "curve.csv", curve)
     write_json(
@@ -158,6 +170,7 @@ def main() -> None:
     )
     means = {c: {name: mean_over_motions(r[name]) for name in r} for c, r in results.items()}
     write_json(OUT_DIR / "metrics.json", {"flags": {"mc": cfg.mc, "adr": cfg.adr, "ps": cfg.ps}} | means | {"motions": results})
+    done.close()
 
 
 if __name__ == "__main__":

@@ -46,6 +46,10 @@ overrides:
   posttrain.num_envs: 4096
   posttrain.iterations: 100000
   posttrain.max_train_minutes: 20.0
+  # Table 4's episodes: 100 per clip and condition (the CPU default and the paper: 10). The test sets hold one clip per
+  # motion, so 10 gave 30 episodes a row, whose 95 % intervals (~25 points wide) could not tell any two rows apart
+  # (RESULTS, sessions 29-31). The rollouts of one evaluation run side by side, so on a GPU 100 cost about what 10 do.
+  posttrain.eval_rollouts: 100
   evaluate.backend: warp
   evaluate.device: cuda:0
   experiments.dagger: {num_envs: 4096, rounds: 5, steps_per_round: 250, epochs: 5, batch_size: 4096}
@@ -80,3 +84,8 @@ variants:
   # chain: --state its parts, the stages through table1, and --again train_scratch evaluate@scratch table1
   # (it ran so on 2026-12-24: reports/gpu_chain/).
   three_shipped_scratch_matched: {<<: *three_shipped, scratch.max_train_minutes: 0.0}
+  # Table 4's rows on one carried flow base (README, "Post-training variants on one distilled base"): every variant
+  # trains the same 100 PPO iterations (9.8 M env steps). three_shipped's 3-minute budget gave +MC 134 iterations and
+  # +MC+ADR 64 (its terrain env is slower), so the rows differed in training as well as in their flags. 100
+  # iterations take ~2.2 min (MC) to ~4.7 min (ADR) of an H100 (RESULTS, sessions 30-31).
+  three_shipped_table4: {<<: *three_shipped, posttrain.iterations: 100, posttrain.max_train_minutes: 0.0}

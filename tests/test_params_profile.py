@@ -109,6 +109,21 @@ def test_gpu_chain_matched_scratch_variant_lifts_only_the_time_budget():
     assert {k: v for k, v in matched.items() if k != "scratch"} == {k: v for k, v in base.items() if k != "scratch"}
 
 
+def test_gpu_chain_table4_variant_fixes_the_post_training_iterations_and_nothing_else():
+    """Table 4's rows on one carried base train the same PPO iterations whatever their env's speed, and
+    change nothing the base's stages read, so the carried experts and flow student stay done; each row's
+    evaluation is 100 rollouts per clip and condition (30 episodes could not tell rows apart)."""
+    base = _applied("gpu_chain.yaml", "three_shipped")
+    table4 = _applied("gpu_chain.yaml", "three_shipped_table4")
+    assert table4["posttrain"]["iterations"] == 100 and table4["posttrain"]["max_train_minutes"] == 0
+    assert table4["posttrain"]["eval_rollouts"] == base["posttrain"]["eval_rollouts"] == 100
+    budget = {"iterations": 0, "max_train_minutes": 0}
+    assert table4["posttrain"] | budget == base["posttrain"] | budget
+    assert {k: v for k, v in table4.items() if k != "posttrain"} == {k: v for k, v in base.items() if k != "posttrain"}
+    cfg = typed_config(PosttrainStageConfig, section(table4, "posttrain"), "posttrain")
+    assert cfg.iterations == 100 and cfg.eval_rollouts == 100
+
+
 def test_table4_rows_add_one_term_each_and_print_as_dvc_set_flags(tmp_path):
     """profiles/ablation.yaml holds Table 4's rows once (tools/ablation.sh and the GPU chain read it): +MC,
     +MC+ADR, Full (+PS), Full with the identified actuator. --dvc-set prints a row as `dvc exp run -S`

@@ -326,6 +326,7 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path, edits):
 
     second = _run(["dvc", "repro"], workdir, tmp_path)
     assert _stages_run(second.stdout) == set()
+    _check_posttrain_resumes_its_evaluations(workdir, tmp_path)
 
     if edits:
         _edit_motion_expert_and_rounds(workdir, tmp_path, params)
@@ -348,6 +349,25 @@ def test_dvc_repro_small_library_caches_per_motion(workdir, tmp_path, edits):
     # The report is a function of the recorded files: rendering again gives the same bytes.
     _run([sys.executable, "-m", "pipeline.ablation_report"], workdir, tmp_path)
     assert (workdir / "reports" / "ablation.md").read_text() == ablation
+
+
+def _check_posttrain_resumes_its_evaluations(workdir: Path, tmp_path: Path) -> None:
+    """posttrain killed after its first evaluation (a GPU call's deadline), then run again: it takes
+    that evaluation back, evaluates the rest, writes the metrics of an unstopped run and no record."""
+    residual = workdir / "models" / "residual"
+    unstopped = (residual / "metrics.json").read_bytes()
+    assert not (residual / "evaluations.partial.json").exists()  # the completed stage removed it
+    args = [sys.executable, "-u", "-m", "pipeline.posttrain"]
+    stopped = subprocess.Popen(args, cwd=workdir, env=_env(tmp_path), stdout=subprocess.PIPE, text=True)
+    first = next(line for line in stopped.stdout if line.startswith("actuator: base on walk"))
+    stopped.kill()
+    stopped.wait()
+    assert (residual / "evaluations.partial.json").exists()
+    again = _run(args, workdir, tmp_path)
+    assert "1 results of a stopped run taken back" in again.stdout and first in again.stdout
+    assert (residual / "metrics.json").read_bytes() == unstopped and not (residual / "evaluations.partial.json").exists()
+    status = _run(["dvc", "status", "posttrain"], workdir, tmp_path)
+    assert "up to date" in status.stdout, status.stdout  # every output the bytes of the unstopped run
 
 
 @pytest.mark.slow

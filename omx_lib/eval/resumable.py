@@ -1,0 +1,49 @@
+"""Evaluations that survive their stage being stopped: a GPU call ends at its deadline, and a stage
+rerun after it should not evaluate again what it had finished. Each result is written as it is done
+to a `.partial.json` file beside the stage's outputs, under a key of everything the results depend on
+(the caller's inputs and every source file of the library and the pipeline); a rerun with the same key
+takes them back, one with another key starts over. The stage deletes the file once its outputs are
+written, so a completed stage leaves none."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Callable
+from pathlib import Path
+
+from omx_lib.io import digest, write_json
+
+ROOT = Path(__file__).resolve().parent.parent.parent
+SOURCE_FOLDERS = ("omx_lib", "pipeline")  # an edit to any of them may change a result: it starts over
+
+
+def source_digest() -> str:
+    h = hashlib.sha256()
+    for folder in SOURCE_FOLDERS:
+        for path in sorted((ROOT / folder).rglob("*.py")):
+            h.update(str(path.relative_to(ROOT)).encode())
+            h.update(path.read_bytes())
+    return h.hexdigest()[:16]
+
+
+class ResumableResults:
+    """Named results kept in `path` under `key` (a digest of the inputs, see `source_digest`)."""
+
+    def __init__(self, path: Path, inputs: dict) -> None:
+        self.path, self.key = path, digest(inputs | {"sources": source_digest()})
+        earlier = json.loads(path.read_text()) if path.is_file() else {}
+        self.results: dict[str, dict] = earlier.get("results", {}) if earlier.get("key") == self.key else {}
+        if self.results:
+            print(f"{path}: {len(self.results)} results of a stopped run taken back", flush=True)
+
+    def get(self, name: str, run: Callable[[], dict]) -> dict:
+        """The result `name`: from the stopped run if it finished it, else `run()`, written at once."""
+        if name not in self.results:
+            self.results[name] = run()
+            write_json(self.path, {"key": self.key, "results": self.results})
+        return self.results[name]
+
+    def close(self) -> None:
+        """The stage's outputs are written: no run will resume these."""
+        self.path.unlink(missing_ok=True)
