@@ -48,7 +48,8 @@ overrides:
   posttrain.max_train_minutes: 20.0
   # Table 4's episodes: 100 per clip and condition (the CPU default and the paper: 10). The test sets hold one clip per
   # motion, so 10 gave 30 episodes a row, whose 95 % intervals (~25 points wide) could not tell any two rows apart
-  # (RESULTS, sessions 29-31). The rollouts of one evaluation run side by side, so on a GPU 100 cost about what 10 do.
+  # (RESULTS, sessions 29-31). The rollouts of one evaluation run side by side, so on a GPU 100 should cost about what 10
+  # do (not measured yet).
   posttrain.eval_rollouts: 100
   evaluate.backend: warp
   evaluate.device: cuda:0
