@@ -50,6 +50,36 @@ def test_a_missing_or_extra_code_dep_is_reported(tmp_path: Path):
     assert stage_deps.differences(fixed, tmp_path) == []
 
 
+def test_the_rewrite_keeps_dvc_yaml_s_comments_and_data_deps_as_written(tmp_path: Path):
+    (tmp_path / "pipeline").mkdir()
+    for f in ("__init__.py", "a.py", "b.py"):
+        (tmp_path / "pipeline" / f).write_text("")
+    text = (
+        "stages:\n"
+        "  s:\n"
+        "    foreach: [x]\n"
+        "    do:\n"
+        "      cmd: python -m pipeline.a ${item}\n"
+        "      deps:\n"
+        "      - data/in  # the clips\n"
+        "      - pipeline/b.py\n"
+        "      params:\n"
+        "      - motions.${item}  # its BVH unit\n"
+        "  t:\n"
+        "    cmd: python -m pipeline.b\n"
+        "    deps:\n"
+        "    - pipeline/__init__.py\n"
+        "    - pipeline/b.py\n"
+        "    outs:\n"
+        "    - out\n"
+    )
+    fixed = stage_deps.rewrite_text(text, tmp_path)
+    assert "      - data/in  # the clips\n      - pipeline/__init__.py\n      - pipeline/a.py\n      params:" in fixed
+    assert "- motions.${item}  # its BVH unit\n" in fixed and fixed.endswith("    - pipeline/b.py\n    outs:\n    - out\n")
+    assert yaml.safe_load(fixed) == stage_deps.rewrite(yaml.safe_load(text), tmp_path)
+    assert stage_deps.rewrite_text(fixed, tmp_path) == fixed
+
+
 def test_a_motion_s_retarget_stage_declares_its_own_entry_and_no_other():
     """The BVH unit and up_axis live in the motion's entry, which the command line does not carry: each
     retarget stage declares that entry as a param (so DVC reruns it when the entry changes), not the whole

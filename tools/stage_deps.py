@@ -95,6 +95,32 @@ def rewrite(dvc: dict, root: Path = ROOT) -> dict:
     return dvc
 
 
+STAGE_LINE = re.compile(r"^  ([^\s#][^:]*):\s*$")
+DEPS_LINE = re.compile(r"^(\s+)deps:\s*$")
+
+
+def rewrite_text(text: str, root: Path = ROOT) -> str:
+    """`rewrite` on dvc.yaml's text: each stage's `deps:` list keeps its data deps' lines as they are
+    (comments included) and lists its code deps after them; every other line is left untouched."""
+    bodies = stage_bodies(yaml.safe_load(text))
+    lines, out, stage, i = text.splitlines(keepends=True), [], None, 0
+    while i < len(lines):
+        line = lines[i]
+        out.append(line)
+        i += 1
+        if m := STAGE_LINE.match(line):
+            stage = m.group(1)
+        elif (m := DEPS_LINE.match(line)) and stage in bodies:
+            item = f"{m.group(1)}- "
+            block = []
+            while i < len(lines) and lines[i].startswith(item):
+                block.append(lines[i])
+                i += 1
+            out += [d for d in block if not is_code_dep(d[len(item):].strip())]
+            out += [f"{item}{d}\n" for d in code_deps(bodies[stage]["cmd"], root)]
+    return "".join(out)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--check", action="store_true")
@@ -105,7 +131,7 @@ def main() -> None:
         diff = differences(dvc)
         print("\n".join(diff) or "dvc.yaml: every stage's code deps equal its imports")
         sys.exit(1 if diff else 0)
-    path.write_text(yaml.safe_dump(rewrite(dvc), sort_keys=False, width=200))
+    path.write_text(rewrite_text(path.read_text()))
 
 
 if __name__ == "__main__":
