@@ -27,3 +27,10 @@ def test_finished_results_are_taken_back_under_the_same_inputs_only(tmp_path):
     assert other.get("aggressive/base/walk", run(0.3))["success_rate"] == 0.3 and calls == [0.1, 0.2, 0.3]
     other.close()
     assert not path.exists()
+
+
+def test_an_unreadable_record_is_evaluated_again(tmp_path):
+    path = tmp_path / "evaluations.partial.json"
+    for text in ("{not json", "[1, 2]", '{"key": 1, "results": 3}'):
+        path.write_text(text)
+        assert ResumableResults(path, {"residual": "abc"}).get("a", lambda: {"success_rate": 0.5}) == {"success_rate": 0.5}

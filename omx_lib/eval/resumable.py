@@ -27,12 +27,22 @@ def source_digest() -> str:
     return h.hexdigest()[:16]
 
 
+def _read(path: Path) -> dict:
+    """The record of a stopped run; none if there is no such file or it is not one (written atomically,
+    so only a foreign file is unreadable: evaluating again is always right)."""
+    try:
+        earlier = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return {}
+    return earlier if isinstance(earlier, dict) and isinstance(earlier.get("results"), dict) else {}
+
+
 class ResumableResults:
     """Named results kept in `path` under `key` (a digest of the inputs, see `source_digest`)."""
 
     def __init__(self, path: Path, inputs: dict) -> None:
         self.path, self.key = path, digest(inputs | {"sources": source_digest()})
-        earlier = json.loads(path.read_text()) if path.is_file() else {}
+        earlier = _read(path)
         self.results: dict[str, dict] = earlier.get("results", {}) if earlier.get("key") == self.key else {}
         if self.results:
             print(f"{path}: {len(self.results)} results of a stopped run taken back", flush=True)
