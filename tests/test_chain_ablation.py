@@ -14,8 +14,8 @@ from tests.conftest import REPO
 PARAMS = yaml.safe_load((REPO / "params.yaml").read_text())
 
 
-def _published(folder: Path, flags: dict, seed: int, base_success: float, success: float) -> Path:
-    """A published chain folder with post-training run under `flags` (posttrain keys)."""
+def _published(folder: Path, flags: dict, seed: int, base_success: float, success: float, iterations: int = 94) -> Path:
+    """A published chain folder with post-training run under `flags` (posttrain keys) for `iterations`."""
     params = json.loads(json.dumps(PARAMS))
     params["posttrain"] |= flags | {"seed": seed}
     cell = {"mpjpe_mm": 50.0, "dvel_mm_per_frame": 1.0, "dacc_mm_per_frame2": 1.0, "torque_clipped_share": 0.05,
@@ -24,6 +24,9 @@ def _published(folder: Path, flags: dict, seed: int, base_success: float, succes
     (folder / "models" / "residual").mkdir(parents=True)
     (folder / "params.yaml").write_text(yaml.safe_dump(params))
     (folder / "models" / "residual" / "metrics.json").write_text(json.dumps(metrics))
+    steps = 98_304
+    curve = "iteration,env_steps,return\n" + "".join(f"{i},{i * steps},1.0\n" for i in (10, iterations))
+    (folder / "models" / "residual" / "curve.csv").write_text(curve)
     (folder / "provenance.json").write_text(json.dumps({"machine": "test GPU", "date": "2026-12-24", "commit": "abc1234"}))
     return folder
 
@@ -61,3 +64,19 @@ def test_a_folder_without_post_training_or_of_no_row_is_refused_naming_the_file(
     a, b = _published(tmp_path / "a", MC, 1, 0.1, 0.2), _published(tmp_path / "b", MC, 1, 0.1, 0.3)
     refused = _render(tmp_path, a, b)
     assert refused.returncode == 2 and f"{b}" in refused.stderr and "pt-mc-seed1: the same row and seed twice" in refused.stderr
+
+
+def test_each_row_s_training_iterations_are_given_and_a_difference_is_flagged(tmp_path):
+    """Time-budgeted rows trained 134 (MC) and 64 (MC+ADR) iterations on 2026-12-24/25: the caption says so."""
+    mc = _published(tmp_path / "mc", MC, 0, 0.2, 0.2, iterations=134)
+    adr = _published(tmp_path / "adr", MC | {"adr": True}, 0, 0.2, 0.2, iterations=64)
+    assert _render(tmp_path, mc, adr).returncode == 0
+    report = (tmp_path / "t4.md").read_text()
+    assert f"`{mc}` 134 (13.2 M env steps); `{adr}` 64 (6.3 M env steps)" in report
+    assert "differ in training as well as in their flags" in report
+    same = _published(tmp_path / "adr100", MC | {"adr": True}, 0, 0.2, 0.2, iterations=134)
+    assert _render(tmp_path, mc, same).returncode == 0
+    assert "differ in training" not in (tmp_path / "t4.md").read_text()
+    (same / "models" / "residual" / "curve.csv").unlink()
+    refused = _render(tmp_path, mc, same)
+    assert refused.returncode == 2 and "curve.csv: missing" in refused.stderr

@@ -12,6 +12,7 @@ Rows of different sessions post-trained different flow students: each follows it
 from __future__ import annotations
 
 import argparse
+import csv
 import json
 from pathlib import Path
 
@@ -52,6 +53,28 @@ def read_run(folder: Path, rows: dict[str, dict]) -> tuple[tuple[str, dict, dict
     return (f"{name}-seed{posttrain.get('seed', 0)}", posttrain, metrics, provenance["commit"]), params, provenance
 
 
+def trained(folder: Path) -> tuple[int, int]:
+    """The residual's PPO iterations and env steps: the last row of its training curve."""
+    curve = folder / "models" / "residual" / "curve.csv"
+    if not curve.is_file():
+        raise InputError(curve, "missing: not a chain folder published by tools/publish_chain.py with posttrain")
+    rows = list(csv.DictReader(curve.read_text().splitlines()))
+    if not rows or not {"iteration", "env_steps"} <= rows[-1].keys():
+        raise InputError(curve, "has no iteration and env_steps rows")
+    return int(rows[-1]["iteration"]), int(rows[-1]["env_steps"])
+
+
+def training_lines(folders: list[Path]) -> tuple[str, ...]:
+    """The caption's account of each row's training budget, and whether the rows' budgets differ."""
+    budgets = [trained(f) for f in folders]
+    each = "; ".join(f"`{f}` {i} ({s / 1e6:.1f} M env steps)" for f, (i, s) in zip(folders, budgets, strict=True))
+    lines = (f"Residual PPO iterations per folder (its `models/residual/curve.csv`): {each}.",)
+    if len({i for i, _ in budgets}) > 1:
+        lines += ("The rows trained different numbers of iterations (a time budget, `posttrain.max_train_minutes`, "
+                  "stops a slower env sooner): they differ in training as well as in their flags.",)  # fmt: skip
+    return lines
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs", type=Path, nargs="+", required=True)
@@ -67,7 +90,8 @@ def main() -> None:
     where = "; ".join(f"`{f}`: {run[0]}, {p['machine']}, {p['date']}" for f, (run, _, p) in zip(args.runs, read, strict=True))
     records = ("Each row is rendered from a chain folder published by `tools/publish_chain.py` (`tools/chain_ablation.py`",
                f"--runs {' '.join(str(f) for f in args.runs)}); the commit is the folder's `provenance.json`'s.",
-               f"Measured on a GPU (the numbers regenerable only there, this table from the folders anywhere): {where}.")
+               f"Measured on a GPU (the numbers regenerable only there, this table from the folders anywhere): {where}.",
+               *training_lines(args.runs))
     write_text(args.out, ablation_markdown(table_order([run for run, _, _ in read]), synthetic, records))
     print(f"wrote {args.out} from {len(read)} runs")
 
