@@ -45,7 +45,7 @@ def test_a_missing_or_extra_code_dep_is_reported(tmp_path: Path):
         "s: imports pipeline/a.py but does not depend on it",
         "s: depends on pipeline/b.py but does not import it",
     ]
-    fixed = stage_deps.rewrite(dvc, tmp_path)
+    fixed = yaml.safe_load(stage_deps.rewrite(yaml.safe_dump(dvc, sort_keys=False), tmp_path))
     assert fixed["stages"]["s"]["do"]["deps"] == ["data/in", "pipeline/__init__.py", "pipeline/a.py"]
     assert stage_deps.differences(fixed, tmp_path) == []
 
@@ -73,11 +73,11 @@ def test_the_rewrite_keeps_dvc_yaml_s_comments_and_data_deps_as_written(tmp_path
         "    outs:\n"
         "    - out\n"
     )
-    fixed = stage_deps.rewrite_text(text, tmp_path)
+    fixed = stage_deps.rewrite(text, tmp_path)
     assert "      - data/in  # the clips\n      - pipeline/__init__.py\n      - pipeline/a.py\n      params:" in fixed
     assert "- motions.${item}  # its BVH unit\n" in fixed and fixed.endswith("    - pipeline/b.py\n    outs:\n    - out\n")
-    assert yaml.safe_load(fixed) == stage_deps.rewrite(yaml.safe_load(text), tmp_path)
-    assert stage_deps.rewrite_text(fixed, tmp_path) == fixed
+    assert stage_deps.differences(yaml.safe_load(fixed), tmp_path) == []
+    assert stage_deps.rewrite(fixed, tmp_path) == fixed
 
 
 def test_a_motion_s_retarget_stage_declares_its_own_entry_and_no_other():

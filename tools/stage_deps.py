@@ -88,20 +88,13 @@ def differences(dvc: dict, root: Path = ROOT) -> list[str]:
     return out
 
 
-def rewrite(dvc: dict, root: Path = ROOT) -> dict:
-    for body in stage_bodies(dvc).values():
-        data = [d for d in body.get("deps", []) if not is_code_dep(d)]
-        body["deps"] = data + code_deps(body["cmd"], root)
-    return dvc
-
-
 STAGE_LINE = re.compile(r"^  ([^\s#][^:]*):\s*$")
 DEPS_LINE = re.compile(r"^(\s+)deps:\s*$")
 
 
-def rewrite_text(text: str, root: Path = ROOT) -> str:
-    """`rewrite` on dvc.yaml's text: each stage's `deps:` list keeps its data deps' lines as they are
-    (comments included) and lists its code deps after them; every other line is left untouched."""
+def rewrite(text: str, root: Path = ROOT) -> str:
+    """dvc.yaml's text with each stage's `deps:` list keeping its data deps' lines as they are (comments
+    included) and listing its code deps after them; every other line is left untouched."""
     bodies = stage_bodies(yaml.safe_load(text))
     lines, out, stage, i = text.splitlines(keepends=True), [], None, 0
     while i < len(lines):
@@ -131,7 +124,7 @@ def main() -> None:
         diff = differences(dvc)
         print("\n".join(diff) or "dvc.yaml: every stage's code deps equal its imports")
         sys.exit(1 if diff else 0)
-    path.write_text(rewrite_text(path.read_text()))
+    path.write_text(rewrite(path.read_text()))
 
 
 if __name__ == "__main__":

@@ -7,7 +7,6 @@ written, so a completed stage leaves none."""
 
 from __future__ import annotations
 
-import hashlib
 import json
 from collections.abc import Callable
 from pathlib import Path
@@ -18,13 +17,8 @@ ROOT = Path(__file__).resolve().parent.parent.parent
 SOURCE_FOLDERS = ("omx_lib", "pipeline")  # an edit to any of them may change a result: it starts over
 
 
-def source_digest() -> str:
-    h = hashlib.sha256()
-    for folder in SOURCE_FOLDERS:
-        for path in sorted((ROOT / folder).rglob("*.py")):
-            h.update(str(path.relative_to(ROOT)).encode())
-            h.update(path.read_bytes())
-    return h.hexdigest()[:16]
+def source_files() -> list[Path]:
+    return [path for folder in SOURCE_FOLDERS for path in sorted((ROOT / folder).rglob("*.py"))]
 
 
 def _read(path: Path) -> dict:
@@ -38,10 +32,12 @@ def _read(path: Path) -> dict:
 
 
 class ResumableResults:
-    """Named results kept in `path` under `key` (a digest of the inputs, see `source_digest`)."""
+    """Named results kept in `path` under a key: a digest of `inputs` and of the `source_files`."""
 
     def __init__(self, path: Path, inputs: dict) -> None:
-        self.path, self.key = path, digest(inputs | {"sources": source_digest()})
+        sources = source_files()
+        self.path = path
+        self.key = digest(inputs | {"sources": [str(p.relative_to(ROOT)) for p in sources]}, sources)
         earlier = _read(path)
         self.results: dict[str, dict] = earlier.get("results", {}) if earlier.get("key") == self.key else {}
         if self.results:
