@@ -1,10 +1,11 @@
 """Move a file too big for one device call in parts: split it into numbered parts beside a manifest
 (the file's size and sha256, and each part's), and join parts back into the file, every byte checked.
 
-The device tool brings back files of at most 16 MiB, ~48 MiB a call in all (measured 2026-12-25: a fourth
-16 MiB part was left out), and carries at most 64 MiB into one (the project tree included), so a distilled
-flow student's checkpoint (199 MiB) travels over several calls: back from the machine that distilled it, and
-later to another machine that post-trains on it.
+The device tool brings back files of at most 16 MiB, between 50.8 and 66.7 MiB a call in all
+(2026-12-25: three 15.9 MiB parts and 3.1 MiB came back, a fourth part was left out), and carries at
+most 64 MiB into one (the project tree included), so a distilled flow student's checkpoint (199 MiB)
+travels over several calls: back from the machine that distilled it, and later to another machine that
+post-trains on it.
 
     # on the GPU machine: parts of 15.9 MiB, then three a call into $OUT
     python3 tools/file_parts.py split /tmp/chain/models/flow/checkpoint.pt --part-mib 15.9 --out /tmp/parts
